@@ -1,0 +1,36 @@
+"""One exception family. Messages say what was wrong and what is allowed."""
+
+from __future__ import annotations
+
+
+class NaowbcError(Exception):
+    """Base of every error naowbc raises on purpose. Exit code 1 unless a subclass says."""
+
+    exit_code = 1
+
+
+class ScenarioError(NaowbcError):
+    """Bad input in a scenario file: exit code 2, no traceback.
+
+    The message names the file, the key path (``controller.tasks[2].kp``), the bad value
+    and what is allowed.
+    """
+
+    exit_code = 2
+
+    def __init__(self, file: str, key_path: str, value: object, allowed: str):
+        self.file = file
+        self.key_path = key_path
+        self.value = value
+        self.allowed = allowed
+        super().__init__(f"{file}: {key_path or '<root>'} = {value!r}: {allowed}")
+
+
+class ModelError(NaowbcError):
+    """A model file or frame/joint name that cannot be used."""
+
+
+class DivergenceError(NaowbcError):
+    """The simulation produced non-finite or exploding state or torques (exit code 3)."""
+
+    exit_code = 3
