@@ -1,0 +1,126 @@
+"""The NAO model in Pinocchio: loading, the reduced model, named frames and limits.
+
+Conventions (DESIGN §4): ``q = [p_world, quat(x, y, z, w), joints]``, ``v = [v_lin, ω]`` of
+the torso in the torso (local) frame, then joint rates. ``na = nv - 6`` actuated joints,
+ordered as in :attr:`NaoModel.joint_names`.
+
+Hip yaw-pitch: on the real robot LHipYawPitch and RHipYawPitch are one motor. The model
+keeps them as two independent revolute joints (as the paper's simulation treats NAO as fully
+torque-controllable); hardware backends command the left one and the controller's posture
+task keeps the two equal. See models/PROVENANCE.md.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from naowbc.errors import ModelError
+
+FOOT_FRAMES = {"left": "l_sole", "right": "r_sole"}
+FOOT_BODIES = {"left": "l_ankle", "right": "r_ankle"}
+FSR_FRAMES = {
+    "left": ("LFsrFL", "LFsrFR", "LFsrRL", "LFsrRR"),
+    "right": ("RFsrFL", "RFsrFR", "RFsrRL", "RFsrRR"),
+}
+SOLE_HALF_LENGTH_M = 0.080
+SOLE_HALF_WIDTH_M = 0.0444
+# Sole-rectangle centre in the sole frame (facts §6.5: 30 mm ahead, 5.62 mm outward).
+SOLE_CENTRE_OFFSET_M = {"left": np.array([0.030, 0.00562]), "right": np.array([0.030, -0.00562])}
+GRAVITY_MPS2 = 9.81
+
+
+@dataclass(frozen=True, eq=False)
+class NaoModel:
+    """A Pinocchio model of NAO with a floating torso, possibly with some joints locked."""
+
+    urdf_path: Path
+    model: pin.Model
+    joint_names: tuple[str, ...]
+    locked_joints: Mapping[str, float] = field(default_factory=dict)
+
+    @property
+    def nq(self) -> int:
+        return self.model.nq
+
+    @property
+    def nv(self) -> int:
+        return self.model.nv
+
+    @property
+    def na(self) -> int:
+        return self.model.nv - 6
+
+    @property
+    def total_mass_kg(self) -> float:
+        return float(sum(inertia.mass for inertia in self.model.inertias))
+
+    def frame_id(self, name: str) -> int:
+        if not self.model.existFrame(name):
+            raise ModelError(f"no frame {name!r} in {self.urdf_path.name}")
+        return self.model.getFrameId(name)
+
+    def joint_index(self, name: str) -> int:
+        """Index of an actuated joint in ``tau`` / ``v[6:]`` / ``q[7:]``."""
+        try:
+            return self.joint_names.index(name)
+        except ValueError:
+            raise ModelError(
+                f"{name!r} is not an actuated joint of this model; allowed: "
+                + ", ".join(self.joint_names)
+            ) from None
+
+    def create_data(self) -> pin.Data:
+        return self.model.createData()
+
+    @property
+    def position_limits(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.model.lowerPositionLimit[7:].copy(), self.model.upperPositionLimit[7:].copy()
+
+    @property
+    def velocity_limits(self) -> np.ndarray:
+        return self.model.velocityLimit[6:].copy()
+
+    @property
+    def effort_limits(self) -> np.ndarray:
+        return self.model.effortLimit[6:].copy()
+
+    def neutral(self) -> np.ndarray:
+        return pin.neutral(self.model)
+
+
+def load_model(
+    urdf_path: str | Path,
+    locked_joints: Iterable[str] = (),
+    locked_positions: Mapping[str, float] | None = None,
+) -> NaoModel:
+    """Load the URDF with a free-flyer root; lock ``locked_joints`` at ``locked_positions``
+    (default 0 rad) to make the reduced model (``pin.buildReducedModel``)."""
+    urdf_path = Path(urdf_path)
+    if not urdf_path.is_file():
+        raise ModelError(f"model file not found: {urdf_path}")
+    full = pin.buildModelFromUrdf(str(urdf_path), pin.JointModelFreeFlyer())
+    locked_positions = dict(locked_positions or {})
+    lock = [name for name in locked_joints if full.existJointName(name)]
+    unknown = set(locked_positions) - set(lock)
+    if unknown:
+        raise ModelError(f"locked positions given for joints that are not locked: {unknown}")
+    model = full
+    if lock:
+        q_ref = pin.neutral(full)
+        for name in lock:
+            q_ref[full.joints[full.getJointId(name)].idx_q] = locked_positions.get(name, 0.0)
+        model = pin.buildReducedModel(full, [full.getJointId(n) for n in lock], q_ref)
+    names = tuple(model.names[i] for i in range(2, model.njoints))
+    if any(model.joints[i].nv != 1 for i in range(2, model.njoints)):
+        raise ModelError("every joint after the free flyer must be a 1-DoF joint")
+    return NaoModel(
+        urdf_path=urdf_path,
+        model=model,
+        joint_names=names,
+        locked_joints={n: float(locked_positions.get(n, 0.0)) for n in lock},
+    )
