@@ -1,0 +1,1 @@
+"""Experiments: scenario files, runs, metrics, recordings and results."""

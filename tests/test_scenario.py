@@ -1,0 +1,478 @@
+"""Scenario files: loading, variants, overrides, and the error messages of `validate`."""
+
+from __future__ import annotations
+
+import json
+import math
+import textwrap
+from pathlib import Path
+
+import click
+import pytest
+import yaml
+from click.testing import CliRunner
+from pydantic import ValidationError
+
+from naowbc.cli import main
+from naowbc.errors import ScenarioError
+from naowbc.experiment.scenario import (
+    DEFAULT_LOCKED_JOINTS,
+    CapturePointSpec,
+    ComHeightSpec,
+    FootPoseSpec,
+    ModelNames,
+    Scenario,
+    load_scenario,
+    load_scenario_file,
+    merge_overrides,
+    model_names,
+    scenario_json_schema,
+)
+from naowbc.paths import models_dir, scenarios_dir
+
+TINY_URDF = """\
+<?xml version="1.0"?>
+<robot name="tiny">
+  <link name="torso"/>
+  <link name="LThigh"/>
+  <link name="l_sole"/>
+  <link name="r_sole"/>
+  <joint name="LHipRoll" type="revolute">
+    <parent link="torso"/><child link="LThigh"/>
+    <limit lower="-0.4" upper="0.8" effort="10" velocity="5"/>
+  </joint>
+  <joint name="LWristYaw" type="revolute">
+    <parent link="torso"/><child link="r_sole"/>
+    <limit lower="-1" upper="1" effort="1" velocity="5"/>
+  </joint>
+  <joint name="l_sole_fixedjoint" type="fixed">
+    <parent link="LThigh"/><child link="l_sole"/>
+  </joint>
+</robot>
+"""
+
+GOOD = """\
+name: tiny_balance
+description: test scenario
+model: tiny.urdf
+duration: 2.0
+seed: 3
+backend: {type: dart, physics_dt: 0.001, ground_friction: 0.7}
+controller:
+  dt: 0.002
+  tasks:
+    - {type: com_height, kp: 100.0, kd: 20.0}
+    - {type: capture_point, k: 2.0}
+    - {type: cam, kd: 20.0}
+    - {type: posture, kp: 50.0, kd: 10.0}
+initial:
+  support: left
+  posture: {LHipRoll: 0.1}
+pushes:
+  - {body: torso, force: [20.0, 15.0, 0.0], start: 1.0, duration: 0.1}
+variants:
+  cp:
+    controller:
+      tasks:
+        - {type: capture_point, k: 3.0}
+        - {type: posture, kp: 5.0, kd: 1.0}
+  stiff:
+    backend: {ground_friction: 1.2}
+    initial: {support: double}
+"""
+
+
+@pytest.fixture
+def folder(tmp_path: Path) -> Path:
+    (tmp_path / "tiny.urdf").write_text(TINY_URDF)
+    return tmp_path
+
+
+def write(folder: Path, text: str, name: str = "scn.yaml") -> Path:
+    path = folder / name
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+def replace_in_good(old: str, new: str) -> str:
+    assert old in GOOD, old
+    return GOOD.replace(old, new, 1)
+
+
+def validate(*paths: Path):
+    result = CliRunner().invoke(main, ["validate", *map(str, paths)])
+    assert "Traceback" not in result.output
+    return result
+
+
+# ---------------------------------------------------------------------------- good files
+
+
+def test_good_file_loads_with_typed_values(folder: Path) -> None:
+    loaded = load_scenario_file(write(folder, GOOD))
+    assert loaded.variant_names == ("cp", "stiff")
+    scn = loaded.resolve()
+    assert scn.variant == "base"
+    assert scn.name == "tiny_balance"
+    assert scn.duration == 2.0 and scn.seed == 3
+    assert scn.controller.dt == 0.002
+    assert [t.type for t in scn.controller.tasks] == [
+        "com_height",
+        "capture_point",
+        "cam",
+        "posture",
+    ]
+    assert isinstance(scn.controller.tasks[0], ComHeightSpec)
+    assert scn.controller.tasks[0].height is None
+    assert scn.pushes[0].force == (20.0, 15.0, 0.0)
+    assert scn.initial.posture == {"LHipRoll": 0.1}
+    assert scn.urdf_path == (folder / "tiny.urdf").resolve()
+    # Only the default locked joints the model has.
+    assert scn.controller.locked_joints == ("LWristYaw",)
+    with pytest.raises(ValidationError):  # frozen
+        scn.duration = 3.0  # type: ignore[misc]
+
+
+def test_to_yaml_round_trips_through_load(folder: Path, tmp_path_factory) -> None:
+    loaded = load_scenario_file(write(folder, GOOD))
+    for variant in (None, "cp", "stiff"):
+        scn = loaded.resolve(variant)
+        text = scn.to_yaml()
+        assert "variants" not in yaml.safe_load(text)
+        # Written elsewhere (as a run folder's scenario.yaml): the model path still resolves.
+        elsewhere = tmp_path_factory.mktemp("run") / "scenario.yaml"
+        elsewhere.write_text(text)
+        again = load_scenario(elsewhere)
+        assert again == scn
+        assert again.variant == scn.variant
+        assert again.to_yaml() == text
+
+
+def test_model_names_reads_links_and_movable_joints(folder: Path) -> None:
+    names = model_names(folder / "tiny.urdf")
+    assert names == ModelNames(
+        links=frozenset({"torso", "LThigh", "l_sole", "r_sole"}),
+        joints=frozenset({"LHipRoll", "LWristYaw"}),
+    )
+    assert "l_sole_fixedjoint" not in names.joints
+
+
+def test_yaml_exponent_floats_are_numbers(folder: Path) -> None:
+    # Plain PyYAML reads 1e-3 as a string; scenario files read it as a number.
+    scn = load_scenario(write(folder, replace_in_good("dt: 0.002", "dt: 2e-3")))
+    assert scn.controller.dt == pytest.approx(0.002)
+
+
+def test_default_locked_joints_and_explicit_list(folder: Path) -> None:
+    assert DEFAULT_LOCKED_JOINTS == ("LWristYaw", "RWristYaw", "LHand", "RHand")
+    text = replace_in_good("  dt: 0.002\n", "  dt: 0.002\n  locked_joints: [LHipRoll]\n")
+    assert load_scenario(write(folder, text)).controller.locked_joints == ("LHipRoll",)
+
+
+def test_foot_pose_may_repeat_once_per_foot(folder: Path) -> None:
+    text = replace_in_good(
+        "    - {type: cam, kd: 20.0}\n",
+        "    - {type: cam, kd: 20.0}\n"
+        "    - {type: foot_pose, foot: right, kp: 200.0, kd: 30.0}\n"
+        "    - {type: foot_pose, foot: left, kp: 200.0, kd: 30.0}\n",
+    )
+    scn = load_scenario(write(folder, text))
+    feet = [t.foot for t in scn.controller.tasks if isinstance(t, FootPoseSpec)]
+    assert feet == ["right", "left"]
+
+
+# ------------------------------------------------------------------ variants, overrides
+
+
+def test_variant_mapping_merge_keeps_sibling_keys(folder: Path) -> None:
+    scn = load_scenario_file(write(folder, GOOD)).resolve("stiff")
+    assert scn.variant == "stiff"
+    assert scn.backend.ground_friction == 1.2
+    assert scn.backend.physics_dt == 0.001  # sibling kept
+    assert scn.backend.type == "dart"
+    assert scn.initial.support == "double"
+    assert scn.initial.posture == {"LHipRoll": 0.1}  # sibling kept
+    assert len(scn.controller.tasks) == 4  # untouched
+
+
+def test_variant_lists_replace(folder: Path) -> None:
+    scn = load_scenario_file(write(folder, GOOD)).resolve("cp")
+    assert [t.type for t in scn.controller.tasks] == ["capture_point", "posture"]
+    assert isinstance(scn.controller.tasks[0], CapturePointSpec)
+    assert scn.controller.tasks[0].k == 3.0
+    assert scn.controller.dt == 0.002  # sibling of tasks kept
+
+
+def test_merge_overrides_rule_and_no_mutation() -> None:
+    base = {"a": {"b": 1, "c": [1, 2]}, "d": 1}
+    override = {"a": {"c": [3]}, "d": {"x": 1}}
+    merged = merge_overrides(base, override)
+    assert merged == {"a": {"b": 1, "c": [3]}, "d": {"x": 1}}
+    assert base == {"a": {"b": 1, "c": [1, 2]}, "d": 1}
+
+
+def test_unknown_variant_lists_the_allowed_names(folder: Path) -> None:
+    loaded = load_scenario_file(write(folder, GOOD))
+    with pytest.raises(ScenarioError) as info:
+        loaded.resolve("cp+cam")
+    assert info.value.value == "cp+cam"
+    assert info.value.exit_code == 2
+    assert "cp, stiff" in str(info.value)
+    assert loaded.resolve("base") == loaded.resolve()
+
+
+def test_seed_and_duration_overrides(folder: Path) -> None:
+    loaded = load_scenario_file(write(folder, GOOD))
+    scn = loaded.resolve("cp", seed=42, duration=5.0)
+    assert (scn.seed, scn.duration, scn.variant) == (42, 5.0, "cp")
+    assert loaded.resolve("cp").seed == 3  # the file is unchanged
+    with pytest.raises(ScenarioError) as info:
+        loaded.resolve(duration=-1.0)
+    assert info.value.key_path == "duration"
+    with pytest.raises(ScenarioError) as info:
+        loaded.resolve(seed=-5)
+    assert info.value.key_path == "seed" and info.value.value == -5
+    # A shorter run than the push start is an error too.
+    with pytest.raises(ScenarioError) as info:
+        loaded.resolve(duration=0.5)
+    assert info.value.key_path == "pushes[0].start"
+
+
+# ------------------------------------------------------------------------ bad files
+
+BAD_CASES = {
+    # id: (old, new, key path, shown value)
+    "negative_duration": ("duration: 2.0", "duration: -1.5", "duration", "-1.5"),
+    "nan_gain": ("kp: 100.0", "kp: .nan", "controller.tasks[0].kp", "nan"),
+    "inf_force": (
+        "force: [20.0, 15.0, 0.0]",
+        "force: [20.0, .inf, 0.0]",
+        "pushes[0].force[1]",
+        "inf",
+    ),
+    "unknown_task_type": (
+        "{type: cam, kd: 20.0}",
+        "{type: cmo, kd: 20.0}",
+        "controller.tasks[2].type",
+        "'cmo'",
+    ),
+    "unknown_joint": (
+        "posture: {LHipRoll: 0.1}",
+        "posture: {LHipRol: 0.1}",
+        "initial.posture",
+        "'LHipRol'",
+    ),
+    "unknown_body": ("body: torso", "body: torsoo", "pushes[0].body", "'torsoo'"),
+    "unknown_key": ("seed: 3", "seed: 3\nsede: 4", "sede", "4"),
+    "unknown_task_key": (
+        "{type: cam, kd: 20.0}",
+        "{type: cam, kd: 20.0, kp: 1.0}",
+        "controller.tasks[2].kp",
+        "1.0",
+    ),
+    "wrong_type": ("kp: 50.0", "kp: fast", "controller.tasks[3].kp", "'fast'"),
+    "dt_not_multiple": ("dt: 0.002", "dt: 0.0025", "controller.dt", "0.0025"),
+    "bad_support": ("support: left", "support: both", "initial.support", "'both'"),
+    "bad_backend": ("type: dart", "type: mujoco", "backend.type", "'mujoco'"),
+    "physics_dt_too_big": ("physics_dt: 0.001", "physics_dt: 0.02", "backend.physics_dt", "0.02"),
+    "k_zero": ("k: 2.0", "k: 0", "controller.tasks[1].k", "0"),
+    "bool_gain": ("kd: 10.0", "kd: true", "controller.tasks[3].kd", "True"),
+    "push_after_end": ("start: 1.0", "start: 2.0", "pushes[0].start", "2.0"),
+    "duplicate_task": (
+        "{type: cam, kd: 20.0}",
+        "{type: com_height, kp: 1.0, kd: 1.0}",
+        "controller.tasks[2].type",
+        "'com_height'",
+    ),
+    "bad_name": ("name: tiny_balance", "name: Tiny Balance", "name", "'Tiny Balance'"),
+    "missing_model": ("model: tiny.urdf", "model: nosuch.urdf", "model", "'nosuch.urdf'"),
+    "error_in_variant": (
+        "{type: capture_point, k: 3.0}",
+        "{type: capture_point, k: -3.0}",
+        "variants.cp: controller.tasks[0].k",
+        "-3.0",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_CASES), ids=list(BAD_CASES))
+def test_bad_file_message_names_file_key_path_and_value(folder: Path, case: str) -> None:
+    old, new, key_path, shown = BAD_CASES[case]
+    path = write(folder, replace_in_good(old, new), name=f"{case}.yaml")
+    result = validate(path)
+    assert result.exit_code == 2, result.output
+    first = result.output.strip().splitlines()[0]
+    assert first.startswith(f"error: {path}: {key_path}"), first
+    assert f" = {shown}" in first, first
+
+
+def test_bad_values_are_the_actual_input(folder: Path) -> None:
+    with pytest.raises(ScenarioError) as info:
+        load_scenario_file(write(folder, replace_in_good("kp: 100.0", "kp: .nan")))
+    assert info.value.key_path == "controller.tasks[0].kp"
+    assert math.isnan(info.value.value)
+    assert info.value.allowed == "a finite number >= 0"
+
+
+def test_allowed_text_is_plain_words(folder: Path) -> None:
+    cases = {
+        ("{type: cam, kd: 20.0}", "{type: cmo, kd: 20.0}"): (
+            "one of: com_height, capture_point, cam, foot_pose, posture"
+        ),
+        ("posture: {LHipRoll: 0.1}", "posture: {LHipRol: 0.1}"): "a joint of tiny.urdf",
+        ("body: torso", "body: torsoo"): "did you mean 'torso'?",
+        ("seed: 3", "seed: 3\nsede: 4"): "did you mean 'seed'?",
+        ("dt: 0.002", "dt: 0.0025"): "an integer multiple of backend.physics_dt",
+        ("start: 1.0", "start: 2.0"): "push starts after the run ends",
+    }
+    for (old, new), allowed in cases.items():
+        with pytest.raises(ScenarioError) as info:
+            load_scenario_file(write(folder, replace_in_good(old, new)))
+        assert allowed in info.value.allowed, (new, info.value.allowed)
+
+
+def test_yaml_syntax_error_gives_line_and_column(folder: Path) -> None:
+    path = write(folder, "name: x\nduration: 1.0\ncontroller: {dt: 0.001\ninitial: {}\n")
+    result = validate(path)
+    assert result.exit_code == 2
+    assert str(path) in result.output
+    assert "line 3, column" in result.output or "line 4, column" in result.output
+    assert "valid YAML" in result.output
+
+
+def test_duplicate_yaml_key_is_an_error(folder: Path) -> None:
+    path = write(folder, replace_in_good("seed: 3", "seed: 3\nseed: 4"))
+    result = validate(path)
+    assert result.exit_code == 2
+    assert "duplicate key 'seed'" in result.output and "line " in result.output
+
+
+def test_missing_file_and_non_mapping_top_level(folder: Path) -> None:
+    result = validate(folder / "nope.yaml")
+    assert result.exit_code == 2
+    assert "nope.yaml" in result.output and "no such file" in result.output
+    result = validate(write(folder, "- 1\n- 2\n"))
+    assert result.exit_code == 2
+    assert "a mapping of scenario keys" in result.output
+
+
+def test_missing_required_keys(folder: Path) -> None:
+    with pytest.raises(ScenarioError) as info:
+        load_scenario_file(write(folder, "name: x\nmodel: tiny.urdf\n"))
+    paths = [e.key_path for e in info.value.errors]
+    assert paths == ["duration", "controller", "initial"]
+    assert "a required key" in info.value.allowed
+
+
+def test_several_errors_listed_first_line_complete(folder: Path) -> None:
+    text = replace_in_good("duration: 2.0", "duration: -1.0")
+    text = text.replace("kd: 20.0}\n    - {type: capture", "kd: .nan}\n    - {type: capture")
+    path = write(folder, text)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario_file(path)
+    lines = str(info.value).splitlines()
+    assert lines[0] == f"{path}: duration = -1.0: a finite number > 0 (s)"
+    assert any("controller.tasks[0].kd = nan" in line for line in lines[1:])
+    # A base problem is reported once, not once more per variant.
+    assert sum("duration = -1.0" in line for line in lines) == 1
+
+
+def test_kick_is_not_supported_yet(folder: Path) -> None:
+    path = write(folder, GOOD + "kick: {foot: right}\n")
+    result = validate(path)
+    assert result.exit_code == 2
+    assert f"{path}: kick = " in result.output
+
+
+def test_variant_named_base_is_rejected(folder: Path) -> None:
+    path = write(folder, GOOD + "  base: {seed: 1}\n")
+    result = validate(path)
+    assert result.exit_code == 2
+    assert "variants.base" in result.output
+
+
+# ------------------------------------------------------------------------------ CLI
+
+
+def test_validate_ok_lists_variants_and_mixed_exit_code(folder: Path) -> None:
+    good = write(folder, GOOD, name="good.yaml")
+    result = validate(good)
+    assert result.exit_code == 0, result.output
+    assert result.output.strip() == f"ok  {good} (variants: cp, stiff)"
+    bad = write(folder, replace_in_good("duration: 2.0", "duration: 0"), name="bad.yaml")
+    result = validate(good, bad)
+    assert result.exit_code == 2
+    assert f"ok  {good}" in result.output and f"error: {bad}: duration = 0" in result.output
+
+
+def test_schema_command_prints_json_schema() -> None:
+    result = CliRunner().invoke(main, ["schema"])
+    assert result.exit_code == 0
+    schema = json.loads(result.output)
+    assert "controller" in schema["properties"]
+    assert "variants" in schema["properties"]
+    assert schema == scenario_json_schema()
+    task_schema = json.dumps(schema["$defs"]["ControllerSpec"])
+    assert "capture_point" in task_schema or "CapturePointSpec" in task_schema
+
+
+def test_unexpected_error_is_one_line_without_traceback_unless_debug() -> None:
+    @main.command("boom-test")
+    def boom() -> None:
+        raise RuntimeError("kaboom\nsecond line")
+
+    try:
+        result = CliRunner().invoke(main, ["boom-test"])
+        assert result.exit_code == 1
+        assert "Traceback" not in result.output
+        lines = result.output.strip().splitlines()
+        assert len(lines) == 1 and "error: RuntimeError: kaboom" in lines[0]
+        result = CliRunner().invoke(main, ["--debug", "boom-test"])
+        assert result.exit_code == 1
+        assert "Traceback" in result.output
+    finally:
+        main.commands.pop("boom-test")
+
+
+def test_naowbc_error_exit_code_from_any_command() -> None:
+    @main.command("bad-input-test")
+    def bad_input() -> None:
+        raise ScenarioError("f.yaml", "duration", -1, "a finite number > 0")
+
+    try:
+        result = CliRunner().invoke(main, ["bad-input-test"])
+        assert result.exit_code == 2
+        assert result.output.strip() == "error: f.yaml: duration = -1: a finite number > 0"
+    finally:
+        main.commands.pop("bad-input-test")
+    assert isinstance(main, click.Group)
+
+
+# ------------------------------------------------------------- shipped scenario files
+
+SHIPPED = sorted(scenarios_dir().glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.name for p in SHIPPED])
+def test_shipped_scenarios_validate(path: Path) -> None:
+    if not (models_dir() / "nao_h25_v50.urdf").is_file():
+        pytest.skip("models/nao_h25_v50.urdf not there yet")
+    loaded = load_scenario_file(path)
+    for variant in (None, *loaded.variant_names):
+        scn = loaded.resolve(variant)
+        assert isinstance(scn, Scenario)
+        assert scn.variant == (variant or "base")
+
+
+def test_balance_left_is_the_baseline() -> None:
+    if not (models_dir() / "nao_h25_v50.urdf").is_file():
+        pytest.skip("models/nao_h25_v50.urdf not there yet")
+    scn = load_scenario(scenarios_dir() / "balance_left.yaml")
+    assert scn.initial.support == "left"
+    assert scn.duration == 10.0 and scn.pushes == ()
+    assert [t.type for t in scn.controller.tasks] == [
+        "com_height",
+        "capture_point",
+        "cam",
+        "posture",
+    ]
