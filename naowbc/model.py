@@ -41,6 +41,7 @@ class NaoModel:
     urdf_path: Path
     model: pin.Model
     joint_names: tuple[str, ...]
+    total_mass_kg: float
     locked_joints: Mapping[str, float] = field(default_factory=dict)
 
     @property
@@ -54,10 +55,6 @@ class NaoModel:
     @property
     def na(self) -> int:
         return self.model.nv - 6
-
-    @property
-    def total_mass_kg(self) -> float:
-        return float(sum(inertia.mass for inertia in self.model.inertias))
 
     def frame_id(self, name: str) -> int:
         if not self.model.existFrame(name):
@@ -122,5 +119,6 @@ def load_model(
         urdf_path=urdf_path,
         model=model,
         joint_names=names,
+        total_mass_kg=float(sum(inertia.mass for inertia in model.inertias)),
         locked_joints={n: float(locked_positions.get(n, 0.0)) for n in lock},
     )

@@ -1,0 +1,98 @@
+"""Contact-constrained dynamics and the contact-consistent torque space (paper eq. 2-6).
+
+With A the mass matrix, J_c the stacked 6-row Jacobians of the flat feet in contact and
+γ_c = J̇_c v their drift (DESIGN §5):
+
+    Λ_c = (J_c A⁻¹ J_cᵀ)⁻¹,   J̄_c = A⁻¹ J_cᵀ Λ_c,   N_c = I − J̄_c J_c,
+    v̇ = A⁻¹ N_cᵀ (Uᵀ τ − h) − J̄_c γ_c                                    (eq. 3)
+
+Because N_c is a projector and A⁻¹ N_cᵀ = N_c A⁻¹, everything reduces to one symmetric
+matrix ``P = N_c A⁻¹ = A⁻¹ − J̄_c Λ_c J̄_cᵀ``:
+
+    v̇ = P Uᵀ τ − w,   w = P h + J̄_c γ_c,    Φ = U N_c A⁻¹ N_cᵀ Uᵀ = P[6:, 6:]   (eq. 4-6)
+
+Φ is factored once per tick as ``Φ = B Bᵀ`` with ``B`` of full column rank (Cholesky in
+single support, where Φ is positive definite; a truncated eigen-decomposition in double
+support, where Φ has rank na − 6). ``B⁺`` whitens torque space for the task recursion.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg.lapack import dpotrf, dtrtri
+
+from naowbc.control.robot_state import RobotState
+
+# Eigenvalues of Φ below this fraction of the largest are its structural null space in
+# double support (exact zeros up to round-off, ~1e-16 relative); real ones are > 1e-6.
+PHI_RANK_RTOL = 1e-9
+
+
+@dataclass(frozen=True, eq=False)
+class ContactDynamics:
+    """The contact-constrained model at one state for one contact set."""
+
+    feet: tuple[str, ...]
+    jacobian: np.ndarray  # J_c (6k, nv), sole twists in the sole frames
+    drift: np.ndarray  # γ_c (6k,)
+    inertia: np.ndarray  # Λ_c (6k, 6k)
+    jacobian_dyn_inv: np.ndarray  # J̄_c (nv, 6k)
+    projected_inv_mass: np.ndarray  # P = N_c A⁻¹ (nv, nv), symmetric PSD
+    free_acceleration: np.ndarray  # w = P h + J̄_c γ_c, so v̇ = P Uᵀ τ − w
+    phi: np.ndarray  # Φ (na, na)
+    phi_factor: np.ndarray  # B (na, r), Φ = B Bᵀ
+    phi_factor_pinv: np.ndarray  # B⁺ (r, na)
+
+    @property
+    def null_space(self) -> np.ndarray:
+        """N_c = I − J̄_c J_c (eq. 3)."""
+        return np.eye(self.projected_inv_mass.shape[0]) - self.jacobian_dyn_inv @ self.jacobian
+
+    @property
+    def phi_pinv(self) -> np.ndarray:
+        """Φ⁺ = B⁺ᵀ B⁺."""
+        return self.phi_factor_pinv.T @ self.phi_factor_pinv
+
+    def acceleration(self, tau: np.ndarray) -> np.ndarray:
+        """v̇ from eq. 3 for actuated torques ``tau``."""
+        return self.projected_inv_mass[:, 6:] @ tau - self.free_acceleration
+
+
+def contact_dynamics(state: RobotState, feet: tuple[str, ...]) -> ContactDynamics:
+    """Build :class:`ContactDynamics` for the flat feet ``feet`` ("left", "right")."""
+    if not feet:
+        raise ValueError("a contact set needs at least one foot")
+    jc = np.vstack([state.feet[f].jacobian_local for f in feet])
+    gamma = np.concatenate([state.feet[f].drift_local for f in feet])
+    minv = state.mass_matrix_inv
+    minv_jct = minv @ jc.T
+    lam = np.linalg.inv(jc @ minv_jct)
+    jbar = minv_jct @ lam
+    p = minv - jbar @ minv_jct.T
+    phi = p[6:, 6:]
+    phi = 0.5 * (phi + phi.T)
+    if len(feet) == 1:
+        factor, info = dpotrf(phi, lower=1, clean=1)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"Φ is not positive definite in single support ({info})")
+        factor_pinv, info = dtrtri(factor, lower=1)
+    else:
+        eigval, eigvec = np.linalg.eigh(phi)
+        keep = eigval > PHI_RANK_RTOL * eigval[-1]
+        sqrt_val = np.sqrt(eigval[keep])
+        factor = eigvec[:, keep] * sqrt_val
+        factor_pinv = (eigvec[:, keep] / sqrt_val).T
+    return ContactDynamics(
+        feet=tuple(feet),
+        jacobian=jc,
+        drift=gamma,
+        inertia=lam,
+        jacobian_dyn_inv=jbar,
+        projected_inv_mass=p,
+        free_acceleration=p @ state.bias + jbar @ gamma,
+        phi=phi,
+        phi_factor=factor,
+        phi_factor_pinv=factor_pinv,
+    )

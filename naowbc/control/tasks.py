@@ -1,0 +1,198 @@
+"""Operational tasks. Each gives, at one state, its Jacobian J (rows × nv), drift J̇v,
+actual value, error and desired acceleration u (DESIGN §5).
+
+Tasks are small frozen values holding only gains; what they track arrives as a target
+value at each tick, so a trajectory (CP shift, kick swing) is just a sequence of targets.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from naowbc.control.robot_state import RobotState
+from naowbc.model import GRAVITY_MPS2
+
+
+@dataclass(frozen=True, eq=False)
+class TaskTerms:
+    """One task at one state: ẍ = J v̇ + drift is asked to equal ``desired_acceleration``."""
+
+    name: str
+    jacobian: np.ndarray
+    drift: np.ndarray
+    desired_acceleration: np.ndarray
+    actual: np.ndarray
+    desired: np.ndarray
+    error: np.ndarray
+    joint_space: bool = False  # J = U: the posture task (see wbosc)
+
+    @property
+    def dim(self) -> int:
+        return self.jacobian.shape[0]
+
+
+# ------------------------------------------------------------------------------ targets
+@dataclass(frozen=True)
+class ComHeightTarget:
+    height_m: float
+    velocity_mps: float = 0.0
+    acceleration_mps2: float = 0.0
+
+
+@dataclass(frozen=True, eq=False)
+class CapturePointTarget:
+    position_xy: np.ndarray  # world, m
+    ground_height_m: float = 0.0  # support-surface height: h = z_CoM − ground (eq. 23)
+
+
+@dataclass(frozen=True, eq=False)
+class FootPoseTarget:
+    position_world: np.ndarray
+    rotation_world: np.ndarray = field(default_factory=lambda: np.eye(3))
+    velocity_world: np.ndarray = field(default_factory=lambda: np.zeros(6))  # [ṗ; ω]
+    acceleration_world: np.ndarray = field(default_factory=lambda: np.zeros(6))
+
+
+@dataclass(frozen=True, eq=False)
+class PostureTarget:
+    positions: np.ndarray  # (na,) rad
+    velocities: np.ndarray | None = None
+
+
+# -------------------------------------------------------------------------------- tasks
+@dataclass(frozen=True)
+class ComHeightTask:
+    """CoM height: the z row of the CoM Jacobian (A_G's linear rows / m), PD on height."""
+
+    kp: float
+    kd: float
+    name: str = "com_height"
+
+    def evaluate(self, s: RobotState, target: ComHeightTarget) -> TaskTerms:
+        jac = s.centroidal_map[2:3] / s.mass_kg
+        drift = s.centroidal_map_dot_v[2:3] / s.mass_kg
+        z, dz = s.com_world[2], s.com_velocity_world[2]
+        err = target.height_m - z
+        u = target.acceleration_mps2 + self.kp * err + self.kd * (target.velocity_mps - dz)
+        return TaskTerms(
+            self.name, jac, drift, np.array([u]), np.array([z]), np.array([target.height_m]),
+            np.array([err]),
+        )
+
+
+@dataclass(frozen=True)
+class CapturePointTask:
+    """Capture point (eq. 24-28) on the x, y rows of the CoM Jacobian.
+
+    ω₀ = √(g/h), x_cp = x + ẋ/ω₀ and u = −ω₀ ẋ + K′ (x_cp^d − x_cp) with K′ = K g/h
+    (eq. 28). On a linear inverted pendulum this gives ẋ_cp = −K ω₀ (x_cp − x_cp^d)... with
+    the CoM acceleration realised exactly; see tests/test_tasks.py for the rate.
+    """
+
+    k: float
+    gravity_mps2: float = GRAVITY_MPS2
+    name: str = "capture_point"
+
+    def capture_point(self, s: RobotState, ground_height_m: float) -> np.ndarray:
+        omega0 = np.sqrt(self.gravity_mps2 / (s.com_world[2] - ground_height_m))
+        return s.com_world[:2] + s.com_velocity_world[:2] / omega0
+
+    def evaluate(self, s: RobotState, target: CapturePointTarget) -> TaskTerms:
+        height = s.com_world[2] - target.ground_height_m
+        g_over_h = self.gravity_mps2 / height
+        omega0 = np.sqrt(g_over_h)
+        xd = s.com_velocity_world[:2]
+        cp = s.com_world[:2] + xd / omega0
+        err = target.position_xy - cp
+        u = -omega0 * xd + self.k * g_over_h * err
+        return TaskTerms(
+            self.name,
+            s.centroidal_map[:2] / s.mass_kg,
+            s.centroidal_map_dot_v[:2] / s.mass_kg,
+            u,
+            cp,
+            np.asarray(target.position_xy, dtype=float),
+            err,
+        )
+
+
+@dataclass(frozen=True)
+class CamTask:
+    """Centroidal angular momentum (eq. 7-13): the angular rows of J_CM = I_G⁻¹ A_G.
+
+    The task variable is the average angular velocity ω_G = I_G,ang⁻¹ k_G (I_G is block
+    diagonal at the CoM). Its drift is J̇_CM v = I⁻¹ (Ȧ_G v − İ_G ω_G) on the angular rows.
+    u = −k_d ω_G damps it towards zero.
+    """
+
+    kd: float
+    name: str = "cam"
+
+    def evaluate(self, s: RobotState, target: None = None) -> TaskTerms:
+        inertia_inv = np.linalg.inv(s.centroidal_inertia[3:, 3:])
+        jac = inertia_inv @ s.centroidal_map[3:]
+        omega_g = jac @ s.v
+        drift = inertia_inv @ (s.centroidal_map_dot_v[3:] - s.centroidal_inertia_dot_ang @ omega_g)
+        return TaskTerms(
+            self.name, jac, drift, -self.kd * omega_g, omega_g, np.zeros(3), -omega_g
+        )
+
+
+@dataclass(frozen=True)
+class FootPoseTask:
+    """6-D sole-frame pose in world axes (origin position and orientation), PD on the SE(3)
+    error: e = [p_d − p; log(R_d Rᵀ)], u = a_d + K_p e + K_d (v_d − v)."""
+
+    foot: str
+    kp: float
+    kd: float
+
+    @property
+    def name(self) -> str:
+        return f"foot_pose_{self.foot}"
+
+    def evaluate(self, s: RobotState, target: FootPoseTarget) -> TaskTerms:
+        frame = s.feet[self.foot]
+        err = np.concatenate(
+            (
+                target.position_world - frame.position_world,
+                pin.log3(target.rotation_world @ frame.rotation_world.T),
+            )
+        )
+        u = (
+            target.acceleration_world
+            + self.kp * err
+            + self.kd * (target.velocity_world - frame.velocity_world)
+        )
+        return TaskTerms(
+            self.name, frame.jacobian_world, frame.drift_world, u,
+            frame.position_world, np.asarray(target.position_world, dtype=float), err,
+        )
+
+
+@dataclass(frozen=True)
+class PostureTask:
+    """Joint-space PD on the actuated joints (J = U, lowest priority)."""
+
+    kp: float
+    kd: float
+    name: str = "posture"
+
+    def evaluate(self, s: RobotState, target: PostureTarget) -> TaskTerms:
+        nv = s.nv
+        jac = np.zeros((nv - 6, nv))
+        jac[:, 6:] = np.eye(nv - 6)
+        joints = s.q[7:]
+        vel = s.v[6:]
+        vd = np.zeros(nv - 6) if target.velocities is None else target.velocities
+        err = target.positions - joints
+        u = self.kp * err + self.kd * (vd - vel)
+        return TaskTerms(
+            self.name, jac, np.zeros(nv - 6), u, joints, target.positions, err, joint_space=True
+        )
+
+
+Task = ComHeightTask | CapturePointTask | CamTask | FootPoseTask | PostureTask
