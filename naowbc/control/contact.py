@@ -64,20 +64,29 @@ def contact_dynamics(state: RobotState, feet: tuple[str, ...]) -> ContactDynamic
     """Build :class:`ContactDynamics` for the flat feet ``feet`` ("left", "right")."""
     if not feet:
         raise ValueError("a contact set needs at least one foot")
-    jc = np.vstack([state.feet[f].jacobian_local for f in feet])
-    gamma = np.concatenate([state.feet[f].drift_local for f in feet])
+    if len(feet) == 1:
+        jc, gamma = state.feet[feet[0]].jacobian_local, state.feet[feet[0]].drift_local
+    else:
+        jc = np.vstack([state.feet[f].jacobian_local for f in feet])
+        gamma = np.concatenate([state.feet[f].drift_local for f in feet])
     minv = state.mass_matrix_inv
-    minv_jct = minv @ jc.T
-    lam = np.linalg.inv(jc @ minv_jct)
-    jbar = minv_jct @ lam
-    p = minv - jbar @ minv_jct.T
-    phi = p[6:, 6:]
-    phi = 0.5 * (phi + phi.T)
+    jc_minv = jc @ minv
+    # Λ_c⁻¹ = J_c A⁻¹ J_cᵀ = Uᵀ U (Cholesky); with Y = U⁻ᵀ J_c A⁻¹:
+    # P = A⁻¹ − Yᵀ Y and J̄_c = Yᵀ U⁻ᵀ.
+    upper, info = dpotrf(jc_minv @ jc.T, lower=0, clean=1)
+    if info != 0:
+        raise np.linalg.LinAlgError("the contact Jacobian has lost rank (J_c A⁻¹ J_cᵀ singular)")
+    u_inv = dtrtri(upper, lower=0)[0]
+    y = u_inv.T @ jc_minv
+    p = minv - y.T @ y
+    jbar = y.T @ u_inv.T
+    lam = u_inv @ u_inv.T
+    phi = p[6:, 6:]  # symmetric; LAPACK reads one triangle
     if len(feet) == 1:
         factor, info = dpotrf(phi, lower=1, clean=1)
         if info != 0:
             raise np.linalg.LinAlgError(f"Φ is not positive definite in single support ({info})")
-        factor_pinv, info = dtrtri(factor, lower=1)
+        factor_pinv = dtrtri(factor, lower=1)[0]
     else:
         eigval, eigvec = np.linalg.eigh(phi)
         keep = eigval > PHI_RANK_RTOL * eigval[-1]

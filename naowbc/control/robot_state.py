@@ -128,9 +128,10 @@ def _centroidal_inertia_dot(
         İ_ang = Ȧ_ang,lin (−Rᵀ [r]×) + (Ȧ_ang,ang − I_ang R [ω_b]×) Rᵀ,   r = p_b − c.
     """
     rotation_t = base_rotation.T
-    return map_dot[3:, :3] @ (-rotation_t @ _skew(base_position - com)) + (
-        map_dot[3:, 3:6] - inertia_ang @ base_rotation @ _skew(base_omega_local)
-    ) @ rotation_t
+    return (
+        map_dot[3:, :3] @ (-rotation_t @ _skew(base_position - com))
+        + (map_dot[3:, 3:6] - inertia_ang @ base_rotation @ _skew(base_omega_local)) @ rotation_t
+    )
 
 
 def _symmetrized(upper: np.ndarray, upper_mask: np.ndarray) -> np.ndarray:
@@ -146,7 +147,9 @@ def compute_robot_state(
     model = nao.model
     pin.computeAllTerms(model, data, q, v)  # M (upper), nle, Jacobians, com, a at v̇ = 0
     upper_mask = _upper_mask(model.nv)
-    feet = {side: _frame_state(model, data, nao.frame_id(name), v) for side, name in FOOT_FRAMES.items()}
+    feet = {
+        side: _frame_state(model, data, nao.frame_id(name), v) for side, name in FOOT_FRAMES.items()
+    }
     mass_matrix = _symmetrized(data.M, upper_mask)
     bias = data.nle.copy() if include_bias else np.zeros(model.nv)
     com = data.com[0].copy()

@@ -17,10 +17,20 @@ from naowbc.model import FOOT_FRAMES, SOLE_CENTRE_OFFSET_M, NaoModel
 
 # Nominal posture: knees bent (the paper's boot-up crouch), arms down along the body.
 NOMINAL_POSTURE_RAD: dict[str, float] = {
-    "LHipPitch": -0.45, "LKneePitch": 0.9, "LAnklePitch": -0.45,
-    "RHipPitch": -0.45, "RKneePitch": 0.9, "RAnklePitch": -0.45,
-    "LShoulderPitch": 1.45, "LShoulderRoll": 0.15, "LElbowYaw": -1.2, "LElbowRoll": -0.5,
-    "RShoulderPitch": 1.45, "RShoulderRoll": -0.15, "RElbowYaw": 1.2, "RElbowRoll": 0.5,
+    "LHipPitch": -0.45,
+    "LKneePitch": 0.9,
+    "LAnklePitch": -0.45,
+    "RHipPitch": -0.45,
+    "RKneePitch": 0.9,
+    "RAnklePitch": -0.45,
+    "LShoulderPitch": 1.45,
+    "LShoulderRoll": 0.15,
+    "LElbowYaw": -1.2,
+    "LElbowRoll": -0.5,
+    "RShoulderPitch": 1.45,
+    "RShoulderRoll": -0.15,
+    "RElbowYaw": 1.2,
+    "RElbowRoll": 0.5,
 }
 FOOT_SEPARATION_M = 0.10  # sole-frame origins at y = ±5 cm (the hip offsets)
 SWING_LIFT_M = 0.02  # swing sole height in single support
@@ -30,7 +40,8 @@ IK_TOLERANCE = 1e-10  # squared task error at which the IK stops (sub-micrometre
 
 
 def support_centre_world(
-    foot_positions: Mapping[str, np.ndarray], foot_rotations: Mapping[str, np.ndarray],
+    foot_positions: Mapping[str, np.ndarray],
+    foot_rotations: Mapping[str, np.ndarray],
     feet: tuple[str, ...],
 ) -> np.ndarray:
     """Centre of the sole rectangle(s) of ``feet`` on the ground, world xy (the default CP
@@ -78,7 +89,8 @@ def standing_configuration(
             y, lift = -sign * FOOT_SEPARATION_M / 2 + sign * SWING_SEPARATION_M, SWING_LIFT_M
         goals[side] = pin.SE3(np.eye(3), np.array([0.0, y, lift]))
     com_goal = support_centre_world(
-        {s: g.translation for s, g in goals.items()}, {s: g.rotation for s, g in goals.items()},
+        {s: g.translation for s, g in goals.items()},
+        {s: g.rotation for s, g in goals.items()},
         stance,
     )
     ids = {side: nao.frame_id(name) for side, name in FOOT_FRAMES.items()}
@@ -114,6 +126,10 @@ def standing_configuration(
         raise ModelError(f"could not find a standing configuration for support {support!r}")
     lower, upper = nao.position_limits
     if np.any(q[7:] < lower) or np.any(q[7:] > upper):
-        bad = [n for n, x, lo, hi in zip(nao.joint_names, q[7:], lower, upper, strict=True) if not lo <= x <= hi]
+        bad = [
+            n
+            for n, x, lo, hi in zip(nao.joint_names, q[7:], lower, upper, strict=True)
+            if not lo <= x <= hi
+        ]
         raise ModelError(f"the standing configuration violates joint limits: {bad}")
     return q

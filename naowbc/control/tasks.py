@@ -78,7 +78,12 @@ class ComHeightTask:
         err = target.height_m - z
         u = target.acceleration_mps2 + self.kp * err + self.kd * (target.velocity_mps - dz)
         return TaskTerms(
-            self.name, jac, drift, np.array([u]), np.array([z]), np.array([target.height_m]),
+            self.name,
+            jac,
+            drift,
+            np.array([u]),
+            np.array([z]),
+            np.array([target.height_m]),
             np.array([err]),
         )
 
@@ -136,9 +141,7 @@ class CamTask:
         jac = inertia_inv @ s.centroidal_map[3:]
         omega_g = jac @ s.v
         drift = inertia_inv @ (s.centroidal_map_dot_v[3:] - s.centroidal_inertia_dot_ang @ omega_g)
-        return TaskTerms(
-            self.name, jac, drift, -self.kd * omega_g, omega_g, np.zeros(3), -omega_g
-        )
+        return TaskTerms(self.name, jac, drift, -self.kd * omega_g, omega_g, np.zeros(3), -omega_g)
 
 
 @dataclass(frozen=True)
@@ -168,8 +171,13 @@ class FootPoseTask:
             + self.kd * (target.velocity_world - frame.velocity_world)
         )
         return TaskTerms(
-            self.name, frame.jacobian_world, frame.drift_world, u,
-            frame.position_world, np.asarray(target.position_world, dtype=float), err,
+            self.name,
+            frame.jacobian_world,
+            frame.drift_world,
+            u,
+            frame.position_world,
+            np.asarray(target.position_world, dtype=float),
+            err,
         )
 
 

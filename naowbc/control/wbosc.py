@@ -25,14 +25,15 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg.lapack import dpotrf, dtrtrs
+from scipy.linalg.lapack import dpotrf, dtrtri
 
 from naowbc.control.contact import ContactDynamics
 from naowbc.control.tasks import TaskTerms
 
-# A level whose Λ*⁻¹ has a Cholesky pivot² below this fraction of its trace conflicts with
-# the higher tasks (a direction they already use); it falls back to an eigen-decomposition
-# and drops those directions instead of inverting round-off.
+# A level whose Λ*⁻¹ has a Cholesky pivot² below this fraction of the task's own scale
+# (trace of H Hᵀ before projection) conflicts with the higher tasks (a direction they
+# already use); it falls back to an eigen-decomposition and drops those directions instead
+# of inverting round-off.
 LEVEL_RANK_RTOL = 1e-9
 
 
@@ -46,20 +47,23 @@ class WboscSolution:
 
     @property
     def predicted_accelerations(self) -> tuple[np.ndarray, ...]:
-        return tuple(g @ self.torque + a for g, a in zip(self.task_gains, self.task_offsets))
+        return tuple(g @ self.torque + a for g, a in zip(self.task_gains, self.task_offsets, strict=False))
 
 
-def _whitened_level(h_p: np.ndarray, residual: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _whitened_level(
+    h_p: np.ndarray, residual: np.ndarray, scale: float
+) -> tuple[np.ndarray, np.ndarray]:
     """For one level with whitened, projected rows ``h_p``: the step ``h_pᵀ Λ r`` and the
-    projector decrement ``h_pᵀ Λ h_p`` with Λ = (h_p h_pᵀ)⁺."""
+    projector decrement ``h_pᵀ Λ h_p`` with Λ = (h_p h_pᵀ)⁺. ``scale`` is the size of the
+    unprojected rows, against which lost rank is judged."""
     gram = h_p @ h_p.T
-    chol, info = dpotrf(gram, lower=1, clean=1)
-    if info == 0 and chol.diagonal().min() ** 2 > LEVEL_RANK_RTOL * np.trace(gram):
-        z, _ = dtrtrs(chol, np.column_stack((h_p, residual)), lower=1)
-        y = z[:, :-1]
-        return y.T @ z[:, -1], y.T @ y
+    upper, info = dpotrf(gram, lower=0, clean=1)  # gram = Uᵀ U, so Λ = U⁻¹ U⁻ᵀ
+    if info == 0 and upper.diagonal().min() ** 2 > LEVEL_RANK_RTOL * scale:
+        u_inv_t = dtrtri(upper, lower=0)[0].T
+        y = u_inv_t @ h_p
+        return y.T @ (u_inv_t @ residual), y.T @ y
     eigval, eigvec = np.linalg.eigh(gram)  # rank-deficient: a conflict with higher tasks
-    keep = eigval > LEVEL_RANK_RTOL * max(eigval[-1], 0.0)
+    keep = eigval > LEVEL_RANK_RTOL * scale
     y = (eigvec[:, keep] / np.sqrt(eigval[keep])).T @ h_p
     r = (eigvec[:, keep] / np.sqrt(eigval[keep])).T @ residual
     return y.T @ r, y.T @ y
@@ -87,11 +91,9 @@ def wbosc_torque(contact: ContactDynamics, tasks: Sequence[TaskTerms]) -> WboscS
             h = g @ b_pinv.T
             residual = terms.desired_acceleration - a - h @ s
             h_p = h if null_s is None else h @ null_s
-            step, used = _whitened_level(h_p, residual)
+            step, used = _whitened_level(h_p, residual, (h * h).sum())
             s = s + step
             null_s = (np.eye(rank) if null_s is None else null_s) - used
         gains.append(g)
         offsets.append(a)
-    return WboscSolution(
-        torque=b_pinv.T @ s, task_gains=tuple(gains), task_offsets=tuple(offsets)
-    )
+    return WboscSolution(torque=b_pinv.T @ s, task_gains=tuple(gains), task_offsets=tuple(offsets))

@@ -1,0 +1,172 @@
+"""WBOSC torques checked through an independent contact-constrained forward dynamics (the
+KKT system, which never forms Λ_c, N_c or Φ), and against the literal formulas of DESIGN §5.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from naowbc.control.contact import contact_dynamics
+from naowbc.control.robot_state import compute_robot_state
+from naowbc.control.stance import support_centre_world
+from naowbc.control.tasks import (
+    CamTask,
+    CapturePointTarget,
+    CapturePointTask,
+    ComHeightTarget,
+    ComHeightTask,
+    FootPoseTarget,
+    FootPoseTask,
+    PostureTarget,
+    PostureTask,
+)
+from naowbc.control.wbosc import wbosc_torque
+from tests.test_dynamics import kkt_acceleration, random_state
+
+# Task accelerations are O(1-100) m/s², rad/s²; the KKT solve and the whitened recursion
+# round off at ~1e-12 relative to the torques (~1 N·m) times the inverse mass (~1e3).
+ACC_TOL = 1e-7
+
+SUPPORTS = [("left", ("left",)), ("double", ("left", "right"))]
+
+
+def balance_stack(nao, s, feet, with_swing=True):
+    centre = support_centre_world(
+        {k: f.position_world for k, f in s.feet.items()},
+        {k: f.rotation_world for k, f in s.feet.items()},
+        feet,
+    )
+    terms = [
+        ComHeightTask(100.0, 20.0).evaluate(s, ComHeightTarget(0.25)),
+        CapturePointTask(2.0).evaluate(s, CapturePointTarget(centre + 0.01)),
+        CamTask(20.0).evaluate(s),
+    ]
+    if with_swing and len(feet) == 1:
+        swing = FootPoseTask("right", 200.0, 30.0)
+        target = s.feet["right"].position_world + np.array([0.02, -0.01, 0.01])
+        terms.append(swing.evaluate(s, FootPoseTarget(target)))
+    return terms
+
+
+def solve_and_simulate(nao, s, feet, terms):
+    c = contact_dynamics(s, feet)
+    sol = wbosc_torque(c, terms)
+    vdot = kkt_acceleration(s.mass_matrix, s.bias, c.jacobian, c.drift, sol.torque)
+    return c, sol, vdot
+
+
+def achieved(terms, vdot):
+    return terms.jacobian @ vdot + terms.drift
+
+
+@pytest.mark.parametrize("support, feet", SUPPORTS)
+def test_compatible_stack_is_met_exactly_and_feet_stay_put(nao, rng, support, feet):
+    for _ in range(3):
+        q, v = random_state(nao, rng, support)
+        v *= 0.3
+        s = compute_robot_state(nao, nao.create_data(), q, v)
+        terms = balance_stack(nao, s, feet)
+        c, sol, vdot = solve_and_simulate(nao, s, feet, terms)
+        np.testing.assert_allclose(c.jacobian @ vdot + c.drift, 0.0, atol=ACC_TOL)
+        for t, predicted in zip(terms, sol.predicted_accelerations, strict=True):
+            np.testing.assert_allclose(
+                achieved(t, vdot), t.desired_acceleration, atol=ACC_TOL, err_msg=t.name
+            )
+            np.testing.assert_allclose(predicted, achieved(t, vdot), atol=ACC_TOL)
+
+
+@pytest.mark.parametrize("support, feet", SUPPORTS)
+def test_consistent_targets_recover_the_generating_torque(nao, rng, support, feet):
+    """Ask every task (posture last) for the accelerations some torque τ₀ produces: all are
+    compatible, so all are met, and in single support (Φ invertible) τ = τ₀."""
+    q, v = random_state(nao, rng, support)
+    s = compute_robot_state(nao, nao.create_data(), q, v)
+    c = contact_dynamics(s, feet)
+    tau0 = c.phi @ rng.standard_normal(nao.na)  # in range(Φ): reachable in double support
+    vdot0 = c.acceleration(tau0)
+    terms = balance_stack(nao, s, feet)
+    terms.append(PostureTask(50.0, 10.0).evaluate(s, PostureTarget(q[7:])))
+    terms = [dataclasses.replace(t, desired_acceleration=achieved(t, vdot0)) for t in terms]
+    _, sol, vdot = solve_and_simulate(nao, s, feet, terms)
+    for t in terms:
+        np.testing.assert_allclose(
+            achieved(t, vdot), t.desired_acceleration, atol=ACC_TOL, err_msg=t.name
+        )
+    np.testing.assert_allclose(vdot, vdot0, atol=ACC_TOL)
+    if len(feet) == 1:
+        np.testing.assert_allclose(sol.torque, tau0, atol=1e-8)
+
+
+@pytest.mark.parametrize("support, feet", SUPPORTS)
+def test_conflicting_lower_task_never_changes_higher_ones(nao, rng, support, feet):
+    q, v = random_state(nao, rng, support)
+    s = compute_robot_state(nao, nao.create_data(), q, v)
+    high = balance_stack(nao, s, feet, with_swing=False)
+    # A lower task asking for a different CoM acceleration (same rows as CP and height) plus
+    # a feasible extra row: only the part outside the higher tasks may be served.
+    com_jac = s.centroidal_map[:3] / s.mass_kg
+    extra = s.feet["right"].jacobian_world[3:4] if len(feet) == 1 else np.zeros((0, nao.nv))
+    conflicting = dataclasses.replace(
+        high[0],
+        name="conflict",
+        jacobian=np.vstack((com_jac, extra)),
+        drift=np.concatenate((s.centroidal_map_dot_v[:3] / s.mass_kg, np.zeros(len(extra)))),
+        desired_acceleration=rng.standard_normal(3 + len(extra)) * 5.0,
+    )
+    posture = PostureTask(50.0, 10.0).evaluate(s, PostureTarget(q[7:] + 0.3))
+    _, _, vdot_high = solve_and_simulate(nao, s, feet, high)
+    _, _, vdot_all = solve_and_simulate(nao, s, feet, [*high, conflicting, posture])
+    for t in high:
+        np.testing.assert_allclose(
+            achieved(t, vdot_all), achieved(t, vdot_high), atol=ACC_TOL, err_msg=t.name
+        )
+        np.testing.assert_allclose(achieved(t, vdot_all), t.desired_acceleration, atol=ACC_TOL)
+
+
+def literal_design_recursion(s, feet, terms):
+    """DESIGN §5 written out with explicit inverses and pseudo-inverses (slow, obvious)."""
+    a_inv = np.linalg.inv(s.mass_matrix)
+    jc = np.vstack([s.feet[f].jacobian_local for f in feet])
+    gamma = np.concatenate([s.feet[f].drift_local for f in feet])
+    lam_c = np.linalg.inv(jc @ a_inv @ jc.T)
+    jbar_c = a_inv @ jc.T @ lam_c
+    n_c = np.eye(s.nv) - jbar_c @ jc
+    u = np.hstack((np.zeros((s.nv - 6, 6)), np.eye(s.nv - 6)))
+    phi = u @ n_c @ a_inv @ n_c.T @ u.T
+    phi_pinv = np.linalg.pinv(phi, rcond=1e-9, hermitian=True)
+    un_bar = a_inv @ n_c.T @ u.T @ phi_pinv
+    tau = np.zeros(s.nv - 6)
+    n_star = np.eye(s.nv - 6)
+    for t in terms:
+        j_star = t.jacobian @ un_bar
+        a_k = t.drift - t.jacobian @ a_inv @ n_c.T @ s.bias - t.jacobian @ jbar_c @ gamma
+        j_kp = j_star @ n_star
+        lam = np.linalg.pinv(j_kp @ phi @ j_kp.T, rcond=1e-9, hermitian=True)
+        tau = tau + j_kp.T @ lam @ (t.desired_acceleration - a_k - j_star @ phi @ tau)
+        n_star = n_star @ (np.eye(s.nv - 6) - phi @ j_kp.T @ lam @ j_kp)
+    return tau
+
+
+@pytest.mark.parametrize("support, feet", SUPPORTS)
+def test_whitened_recursion_equals_the_literal_formulas(nao, rng, support, feet):
+    q, v = random_state(nao, rng, support)
+    s = compute_robot_state(nao, nao.create_data(), q, v)
+    terms = balance_stack(nao, s, feet)
+    sol = wbosc_torque(contact_dynamics(s, feet), terms)
+    # pinv round-off on Φ (condition ~1e6) bounds the agreement
+    np.testing.assert_allclose(sol.torque, literal_design_recursion(s, feet, terms), atol=1e-6)
+
+
+def test_bias_off_drops_gravity_and_coriolis(nao, rng):
+    q, v = random_state(nao, rng)
+    s = compute_robot_state(nao, nao.create_data(), q, v, include_bias=False)
+    assert not s.bias.any()
+    terms = balance_stack(nao, s, ("left",))
+    c = contact_dynamics(s, ("left",))
+    sol = wbosc_torque(c, terms)
+    vdot = kkt_acceleration(s.mass_matrix, np.zeros(nao.nv), c.jacobian, c.drift, sol.torque)
+    for t in terms:
+        np.testing.assert_allclose(achieved(t, vdot), t.desired_acceleration, atol=ACC_TOL)
