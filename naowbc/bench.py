@@ -1,0 +1,97 @@
+"""``naowbc bench``: per-component timing of one WBOSC tick (a benchmark, not a test).
+
+The stack is the paper's balance controller, com_height > capture_point > cam > posture,
+on the reduced model (wrists locked, na = 22), in single (left) and double support.
+Timings are wall-clock ``perf_counter`` over many ticks at a fixed state; median and p99.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+import pinocchio as pin
+
+from naowbc.control.contact import contact_dynamics
+from naowbc.control.controller import WboscController
+from naowbc.control.robot_state import compute_robot_state
+from naowbc.control.stance import standing_configuration, support_centre_world, support_feet
+from naowbc.control.tasks import (
+    CamTask,
+    CapturePointTarget,
+    CapturePointTask,
+    ComHeightTarget,
+    ComHeightTask,
+    PostureTarget,
+    PostureTask,
+)
+from naowbc.control.wbosc import wbosc_torque
+from naowbc.model import load_model
+from naowbc.paths import models_dir
+
+REDUCED_LOCK = ("LWristYaw", "RWristYaw")
+COMPONENTS = ("robot_state", "contact", "tasks", "wbosc", "tick")
+
+
+def _timed(fn: Callable[[], object], repeats: int) -> np.ndarray:
+    out = np.empty(repeats)
+    for i in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        out[i] = time.perf_counter() - t0
+    return out * 1e6
+
+
+def bench_tick(support: str, repeats: int = 2000, warmup: int = 200) -> dict[str, np.ndarray]:
+    """Microsecond samples per component for one support case."""
+    nao = load_model(models_dir() / "nao_h25_v50.urdf", REDUCED_LOCK)
+    feet = support_feet(support)
+    rng = np.random.default_rng(0)
+    q = standing_configuration(nao, support)
+    v = 0.1 * rng.standard_normal(nao.nv)
+    tasks = [
+        ComHeightTask(100.0, 20.0),
+        CapturePointTask(2.0),
+        CamTask(20.0),
+        PostureTask(50.0, 10.0),
+    ]
+    controller = WboscController(nao, tasks)
+    data = nao.create_data()
+    s = compute_robot_state(nao, data, q, v)
+    centre = support_centre_world(
+        {k: f.position_world for k, f in s.feet.items()},
+        {k: f.rotation_world for k, f in s.feet.items()},
+        feet,
+    )
+    targets = {
+        "com_height": ComHeightTarget(float(s.com_world[2])),
+        "capture_point": CapturePointTarget(centre),
+        "posture": PostureTarget(q[7:].copy()),
+    }
+    c = contact_dynamics(s, feet)
+    terms = tuple(t.evaluate(s, targets.get(t.name)) for t in tasks)
+    parts = {
+        "robot_state": lambda: compute_robot_state(nao, data, q, v),
+        "contact": lambda: contact_dynamics(s, feet),
+        "tasks": lambda: tuple(t.evaluate(s, targets.get(t.name)) for t in tasks),
+        "wbosc": lambda: wbosc_torque(c, terms),
+        "tick": lambda: controller.tick(q, v, feet, targets),
+    }
+    for fn in parts.values():
+        _timed(fn, warmup)
+    return {name: _timed(fn, repeats) for name, fn in parts.items()}
+
+
+def run_bench(repeats: int = 2000) -> dict[str, float]:
+    """Flat figures: ``<component>_<single|double>_us_p50/p99`` and the contract keys
+    ``tick_single_us_p50``, ``tick_single_us_p99``, ``tick_double_us_p50``, ... ."""
+    figures: dict[str, float] = {}
+    for support, label in (("left", "single"), ("double", "double")):
+        samples = bench_tick(support, repeats)
+        for name, us in samples.items():
+            figures[f"{name}_{label}_us_p50"] = float(np.median(us))
+            figures[f"{name}_{label}_us_p99"] = float(np.percentile(us, 99))
+    figures["repeats"] = repeats
+    figures["pinocchio_version"] = pin.__version__
+    return figures

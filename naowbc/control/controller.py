@@ -1,0 +1,59 @@
+"""One WBOSC control tick: model quantities → contact model → task terms → torque.
+
+The controller is a pure function of model, state, contact set and task targets; its only
+state is a Pinocchio workspace (``pin.Data``), reused across ticks to avoid allocation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from naowbc.control.contact import ContactDynamics, contact_dynamics
+from naowbc.control.robot_state import RobotState, compute_robot_state
+from naowbc.control.tasks import Task, TaskTerms
+from naowbc.control.wbosc import WboscSolution, wbosc_torque
+from naowbc.model import NaoModel
+
+
+@dataclass(frozen=True, eq=False)
+class ControlTick:
+    """Everything one tick computed (for logging, metrics and tests)."""
+
+    torque: np.ndarray
+    state: RobotState
+    contact: ContactDynamics
+    terms: tuple[TaskTerms, ...]
+    solution: WboscSolution
+
+
+class WboscController:
+    """The prioritized task stack ``tasks`` (highest first) on ``nao``.
+
+    ``include_bias=False`` drops gravity and Coriolis terms (paper Sec. VII-C).
+    """
+
+    def __init__(self, nao: NaoModel, tasks: Sequence[Task], include_bias: bool = True):
+        names = [t.name for t in tasks]
+        if len(set(names)) != len(names):
+            raise ValueError(f"task names must be unique, got {names}")
+        self.nao = nao
+        self.tasks = tuple(tasks)
+        self.include_bias = include_bias
+        self._data = nao.create_data()
+
+    def tick(
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        feet: tuple[str, ...],
+        targets: Mapping[str, object],
+    ) -> ControlTick:
+        """Torque for state ``(q, v)`` with ``feet`` in contact; ``targets`` by task name."""
+        state = compute_robot_state(self.nao, self._data, q, v, self.include_bias)
+        contact = contact_dynamics(state, feet)
+        terms = tuple(task.evaluate(state, targets.get(task.name)) for task in self.tasks)
+        solution = wbosc_torque(contact, terms)
+        return ControlTick(solution.torque, state, contact, terms, solution)
