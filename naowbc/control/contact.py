@@ -44,6 +44,7 @@ class ContactDynamics:
     phi: np.ndarray  # Φ (na, na)
     phi_factor: np.ndarray  # B (na, r), Φ = B Bᵀ
     phi_factor_pinv: np.ndarray  # B⁺ (r, na)
+    whitening: np.ndarray  # K = P Uᵀ B⁺ᵀ (nv, r): a task's whitened rows are H = J K
 
     @property
     def null_space(self) -> np.ndarray:
@@ -104,4 +105,5 @@ def contact_dynamics(state: RobotState, feet: tuple[str, ...]) -> ContactDynamic
         phi=phi,
         phi_factor=factor,
         phi_factor_pinv=factor_pinv,
+        whitening=p[:, 6:] @ factor_pinv.T,
     )

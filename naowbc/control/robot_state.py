@@ -1,8 +1,9 @@
 """Everything one control tick needs from the rigid-body model, computed once.
 
-A tick calls Pinocchio three times (``computeAllTerms``, ``dccrba``, ``computeMinverse``)
-and reads frames; every task and the contact model then work from this frozen snapshot,
-so no quantity is computed twice across tasks.
+A tick calls Pinocchio five times (``forwardKinematics``, ``computeJointJacobians``,
+``nonLinearEffects``, ``dccrba``, ``computeMinverse``) and reads two frames; every task
+and the contact model then work from this frozen snapshot, so no quantity is computed twice
+across tasks.
 """
 
 from __future__ import annotations
@@ -70,10 +71,10 @@ class RobotState:
     Momentum rows are [linear; angular] (Pinocchio order).
     """
 
+    nao: NaoModel
     q: np.ndarray
     v: np.ndarray
     mass_kg: float
-    mass_matrix: np.ndarray
     mass_matrix_inv: np.ndarray
     bias: np.ndarray
     com_world: np.ndarray
@@ -89,6 +90,12 @@ class RobotState:
     def nv(self) -> int:
         return self.v.shape[0]
 
+    @functools.cached_property
+    def mass_matrix(self) -> np.ndarray:
+        """A (eq. 2), by CRBA on a fresh workspace; the tick itself only needs A⁻¹."""
+        model = self.nao.model
+        return _symmetrized(pin.crba(model, model.createData(), self.q), _upper_mask(model.nv))
+
     @property
     def centroidal_momentum(self) -> np.ndarray:
         """h_G = A_G v (eq. 7), [linear; angular] about the CoM."""
@@ -101,7 +108,7 @@ def _frame_state(model: pin.Model, data: pin.Data, frame_id: int, v: np.ndarray)
         placement.rotation,
         placement.translation,
         pin.getFrameJacobian(model, data, frame_id, LOCAL),
-        pin.getFrameAcceleration(model, data, frame_id, LOCAL).vector,
+        pin.getFrameAcceleration(model, data, frame_id, LOCAL).vector.copy(),  # data.a is reused
         v,
     )
 
@@ -145,26 +152,28 @@ def compute_robot_state(
     """Evaluate the model at ``(q, v)``. ``include_bias=False`` sets h = 0 (the paper drops
     gravity and Coriolis terms in its virtual-model mode, Sec. VII-C)."""
     model = nao.model
-    pin.computeAllTerms(model, data, q, v)  # M (upper), nle, Jacobians, com, a at v̇ = 0
+    # Forward kinematics at v̇ = 0 leaves the drifts (zero-acceleration body accelerations)
+    # in data.a; read the frames before dccrba overwrites them.
+    pin.forwardKinematics(model, data, q, v, np.zeros(model.nv))
+    pin.computeJointJacobians(model, data)  # at the placements just computed
     upper_mask = _upper_mask(model.nv)
     feet = {
         side: _frame_state(model, data, nao.frame_id(name), v) for side, name in FOOT_FRAMES.items()
     }
-    mass_matrix = _symmetrized(data.M, upper_mask)
-    bias = data.nle.copy() if include_bias else np.zeros(model.nv)
-    com = data.com[0].copy()
+    bias = pin.nonLinearEffects(model, data, q, v).copy() if include_bias else np.zeros(model.nv)
     base = data.oMi[1]
     base_rotation = base.rotation.copy()
     pin.dccrba(model, data, q, v)
+    com = data.com[0].copy()
     inertia_g = data.Ig.matrix()
     inertia_dot_ang = _centroidal_inertia_dot(
         inertia_g[3:, 3:], data.dAg, base_rotation, base.translation, v[3:6], com
     )
     return RobotState(
+        nao=nao,
         q=q,
         v=v,
         mass_kg=nao.total_mass_kg,
-        mass_matrix=mass_matrix,
         mass_matrix_inv=_symmetrized(pin.computeMinverse(model, data, q), upper_mask),
         bias=bias,
         com_world=com,

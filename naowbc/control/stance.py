@@ -71,9 +71,10 @@ def standing_configuration(
 ) -> np.ndarray:
     """A configuration ``q`` standing on ``support`` ("left", "right", "double").
 
-    Stance sole(s) flat at z = 0 with origins at y = ±5 cm, the swing sole (single support)
-    lifted 3 cm, flat, 9 cm beside the stance sole, the torso upright, the CoM above the support centre. Joint angles stay near the
-    nominal posture (with ``posture`` overrides) in the least-squares sense.
+    Stance sole(s) flat at z = 0 with origins at y = ±5 cm; in single support the swing sole
+    lifted 2 cm, flat, 9 cm beside the stance sole; the torso upright; the CoM above the
+    support centre. The remaining freedom stays near the nominal posture (with ``posture``
+    overrides).
     """
     model, data = nao.model, nao.create_data()
     nominal = nominal_joint_positions(nao, posture)

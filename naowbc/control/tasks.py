@@ -7,6 +7,8 @@ value at each tick, so a trajectory (CP shift, kick swing) is just a sequence of
 
 from __future__ import annotations
 
+import functools
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -102,13 +104,13 @@ class CapturePointTask:
     name: str = "capture_point"
 
     def capture_point(self, s: RobotState, ground_height_m: float) -> np.ndarray:
-        omega0 = np.sqrt(self.gravity_mps2 / (s.com_world[2] - ground_height_m))
+        omega0 = math.sqrt(self.gravity_mps2 / (float(s.com_world[2]) - ground_height_m))
         return s.com_world[:2] + s.com_velocity_world[:2] / omega0
 
     def evaluate(self, s: RobotState, target: CapturePointTarget) -> TaskTerms:
-        height = s.com_world[2] - target.ground_height_m
+        height = float(s.com_world[2]) - target.ground_height_m
         g_over_h = self.gravity_mps2 / height
-        omega0 = np.sqrt(g_over_h)
+        omega0 = math.sqrt(g_over_h)
         xd = s.com_velocity_world[:2]
         cp = s.com_world[:2] + xd / omega0
         err = target.position_xy - cp
@@ -190,17 +192,22 @@ class PostureTask:
     name: str = "posture"
 
     def evaluate(self, s: RobotState, target: PostureTarget) -> TaskTerms:
-        nv = s.nv
-        jac = np.zeros((nv - 6, nv))
-        jac[:, 6:] = np.eye(nv - 6)
+        jac, zero = _joint_selection(s.nv)
         joints = s.q[7:]
-        vel = s.v[6:]
-        vd = np.zeros(nv - 6) if target.velocities is None else target.velocities
         err = target.positions - joints
-        u = self.kp * err + self.kd * (vd - vel)
-        return TaskTerms(
-            self.name, jac, np.zeros(nv - 6), u, joints, target.positions, err, joint_space=True
-        )
+        vel_err = -s.v[6:] if target.velocities is None else target.velocities - s.v[6:]
+        u = self.kp * err + self.kd * vel_err
+        return TaskTerms(self.name, jac, zero, u, joints, target.positions, err, joint_space=True)
+
+
+@functools.cache
+def _joint_selection(nv: int) -> tuple[np.ndarray, np.ndarray]:
+    """U = [0 I] and a zero drift, shared read-only across ticks."""
+    u = np.hstack((np.zeros((nv - 6, 6)), np.eye(nv - 6)))
+    zero = np.zeros(nv - 6)
+    u.flags.writeable = False
+    zero.flags.writeable = False
+    return u, zero
 
 
 Task = ComHeightTask | CapturePointTask | CamTask | FootPoseTask | PostureTask

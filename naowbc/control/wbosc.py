@@ -42,12 +42,14 @@ class WboscSolution:
     """The torque and, for checking, each task's acceleration model ẍ_k = G_k τ + a_k."""
 
     torque: np.ndarray  # (na,)
-    task_gains: tuple[np.ndarray, ...]  # G_k = J_k P Uᵀ
-    task_offsets: tuple[np.ndarray, ...]  # a_k = J̇_k v − J_k w
+    contact: ContactDynamics
+    tasks: tuple[TaskTerms, ...]
 
     @property
     def predicted_accelerations(self) -> tuple[np.ndarray, ...]:
-        return tuple(g @ self.torque + a for g, a in zip(self.task_gains, self.task_offsets, strict=False))
+        """G_k τ + a_k with G_k = J_k P Uᵀ and a_k = J̇_k v − J_k w (eq. 4-6)."""
+        v_dot = self.contact.acceleration(self.torque)
+        return tuple(t.jacobian @ v_dot + t.drift for t in self.tasks)
 
 
 def _whitened_level(
@@ -69,31 +71,60 @@ def _whitened_level(
     return y.T @ r, y.T @ y
 
 
+def _stacked_solution(
+    h: np.ndarray, residual: np.ndarray, row_scale: np.ndarray
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """All levels at once when the stacked whitened rows ``h`` have full row rank.
+
+    Then no task conflicts with a higher one, every level is met exactly and the recursion
+    returns the minimum-norm solution of the stacked system, s = Hᵀ (H Hᵀ)⁻¹ r, with
+    N_s = I − Hᵀ (H Hᵀ)⁻¹ H. With H Hᵀ = Uᵀ U (Cholesky), the pivot U_kk² is row k's
+    squared norm outside the span of the rows above it: a row is in conflict exactly when
+    its pivot vanishes. Returns (s, Y) with N_s = I − Yᵀ Y, or None on a conflict.
+    """
+    gram = h @ h.T
+    upper, info = dpotrf(gram, lower=0, clean=1)
+    if info != 0 or not (upper.diagonal() ** 2 > LEVEL_RANK_RTOL * row_scale).all():
+        return None
+    u_inv_t = dtrtri(upper, lower=0)[0].T
+    y = u_inv_t @ h
+    return y.T @ (u_inv_t @ residual), y
+
+
 def wbosc_torque(contact: ContactDynamics, tasks: Sequence[TaskTerms]) -> WboscSolution:
     """Torque for ``tasks`` (highest priority first) under ``contact``."""
-    p_tau = contact.projected_inv_mass[:, 6:]  # v̇ = P Uᵀ τ − w
-    w = contact.free_acceleration
-    b_pinv = contact.phi_factor_pinv  # (r, na)
-    rank = b_pinv.shape[0]
+    whitening = contact.whitening  # H = J K
+    w = contact.free_acceleration  # v̇ = P Uᵀ τ − w
+    rank = whitening.shape[1]
+    operational = [t for t in tasks if not t.joint_space]
+    joint_space = [t for t in tasks if t.joint_space]
+    if len(joint_space) > 1 or (joint_space and tasks[-1] is not joint_space[0]):
+        raise ValueError("a joint-space (posture) task can only be the last task")
     s = np.zeros(rank)
-    null_s: np.ndarray | None = None  # None stands for the identity (nothing used yet)
-    gains, offsets = [], []
-    for terms in tasks:
-        if terms.joint_space:  # J = U: G = Φ, a = −w_joints, whitened rows = I
-            g, a = contact.phi, terms.drift - w[6:]
-            residual = terms.desired_acceleration - a - g @ (b_pinv.T @ s)
-            step = b_pinv @ residual
-            s = s + (step if null_s is None else null_s @ step)
-            null_s = np.zeros((rank, rank))  # it uses every freedom left
-        else:
-            g = terms.jacobian @ p_tau
-            a = terms.drift - terms.jacobian @ w
-            h = g @ b_pinv.T
-            residual = terms.desired_acceleration - a - h @ s
-            h_p = h if null_s is None else h @ null_s
-            step, used = _whitened_level(h_p, residual, (h * h).sum())
-            s = s + step
-            null_s = (np.eye(rank) if null_s is None else null_s) - used
-        gains.append(g)
-        offsets.append(a)
-    return WboscSolution(torque=b_pinv.T @ s, task_gains=tuple(gains), task_offsets=tuple(offsets))
+    null_y = np.zeros((0, rank))  # N_s = I − Yᵀ Y (fast path)
+    null_s = None  # explicit N_s (level-by-level path)
+    if operational:
+        jac = np.vstack([t.jacobian for t in operational])
+        h = jac @ whitening
+        residual = np.concatenate([t.desired_acceleration - t.drift for t in operational]) + jac @ w
+        stacked = _stacked_solution(h, residual, (h * h).sum(axis=1))
+        if stacked is not None:
+            s, null_y = stacked
+        else:  # some task conflicts with a higher one: one level at a time
+            null_s = np.eye(rank)
+            row = 0
+            for t in operational:
+                rows = slice(row, row + t.dim)
+                row += t.dim
+                h_k = h[rows]
+                step, used = _whitened_level(
+                    h_k @ null_s, residual[rows] - h_k @ s, (h_k * h_k).sum()
+                )
+                s = s + step
+                null_s = null_s - used
+    for t in joint_space:
+        # J = U: G = Φ, a = −w_joints, G τ = Φ B⁺ᵀ s = B s; whitened rows are I.
+        residual = t.desired_acceleration - t.drift + w[6:] - contact.phi_factor @ s
+        step = contact.phi_factor_pinv @ residual
+        s = s + (step - null_y.T @ (null_y @ step) if null_s is None else null_s @ step)
+    return WboscSolution(torque=contact.phi_factor_pinv.T @ s, contact=contact, tasks=tuple(tasks))
