@@ -1,0 +1,94 @@
+"""The backend interface (DESIGN §6): what every simulated or real robot offers the runner.
+
+A backend is driven in ticks: :meth:`Backend.reset` puts the robot in a state, then each
+:meth:`Backend.step` holds a joint-torque vector constant for a duration (an integer number
+of physics steps) and returns an :class:`Observation`. Conventions (DESIGN §4): world frame
+z up, x forward, y left; SI units; ``q, v`` in Pinocchio's convention for the controller's
+(possibly reduced) model, ``tau`` ordered as :attr:`NaoModel.joint_names`.
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+FOOT_SIDES = ("left", "right")
+
+
+@dataclass(frozen=True, eq=False)
+class Observation:
+    """What the backend reports after a reset or a step.
+
+    - ``time_s``: simulated (or robot) time since the reset.
+    - ``q, v``: the robot state in Pinocchio convention of the controller's model
+      (``[p, quat xyzw, joints]``, ``[v_lin, ω]`` local then joint rates). Ground truth for
+      the ``dart`` backend.
+    - ``foot_contact``: ``{"left": bool, "right": bool}``, a foot touches the ground.
+    - ``foot_wrench_world``: per foot, ``[f, m]`` (6,) the ground contact force on the foot
+      and its moment about the sole-frame origin, both in world axes.
+    - ``cop_world``: (3,) centre of pressure of both feet on the ground plane (z = 0); NaN
+      when the feet carry no vertical force.
+    - ``non_foot_ground_contact``: names of robot bodies other than the feet that touch the
+      ground (a fall), sorted.
+    - ``ball_position``: (3,) ball centre in the world, or None without a ball.
+    """
+
+    time_s: float
+    q: np.ndarray
+    v: np.ndarray
+    foot_contact: Mapping[str, bool]
+    foot_wrench_world: Mapping[str, np.ndarray]
+    cop_world: np.ndarray
+    non_foot_ground_contact: tuple[str, ...] = ()
+    ball_position: np.ndarray | None = None
+
+    @property
+    def fell(self) -> bool:
+        """A body other than a foot touches the ground (one of the fall criteria, §3)."""
+        return bool(self.non_foot_ground_contact)
+
+
+class Backend(abc.ABC):
+    """A robot the runner can reset and step. Use as a context manager to close it."""
+
+    @property
+    @abc.abstractmethod
+    def physics_dt(self) -> float:
+        """The backend's internal step in s; ``step`` durations are multiples of it."""
+
+    @property
+    def control_period_s(self) -> float | None:
+        """The control period the robot imposes (10 ms on NAO V5 hardware), or None when
+        any multiple of :attr:`physics_dt` is accepted (simulation)."""
+        return None
+
+    @abc.abstractmethod
+    def reset(self, q: np.ndarray, v: np.ndarray) -> Observation:
+        """Put the robot in state ``(q, v)`` at time 0 with no forces; return what it sees."""
+
+    @abc.abstractmethod
+    def step(
+        self,
+        tau: np.ndarray,
+        duration_s: float,
+        external_forces: Mapping[str, np.ndarray] | None = None,
+    ) -> Observation:
+        """Apply joint torques ``tau`` (na,) constantly for ``duration_s``.
+
+        ``external_forces`` maps a body (link) name to a world-frame force (3,) in N applied
+        at that body's centre of mass for this whole step (a push). ``duration_s`` must be
+        a positive integer multiple of :attr:`physics_dt` (to within 1e-9 of a step).
+        Raises :class:`naowbc.errors.DivergenceError` when the state blows up.
+        """
+
+    def close(self) -> None:  # noqa: B027 - a no-op is a valid default
+        """Release resources (sockets, viewers). Idempotent."""
+
+    def __enter__(self) -> Backend:
+        return self
+
+    def __exit__(self, *exc_info) -> None:
+        self.close()

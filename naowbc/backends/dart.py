@@ -1,0 +1,403 @@
+"""The ``dart`` backend: NAO in a DART world, fully torque controlled (the paper's Sec. VI).
+
+World: gravity (0, 0, -9.81), a static ground box whose top face is z = 0, the NAO skeleton
+from :func:`~naowbc.backends.dart_state.load_dart_skeleton`, optionally a ball.
+
+Choices, and why:
+
+- Actuation: every unlocked joint is a DART ``FORCE`` joint driven by
+  ``Skeleton.setForces``, which DART does *not* clip to the URDF effort limits (checked:
+  100 N·m on HeadYaw, limit 1.547 N·m, gives the full acceleration). Respecting effort
+  limits is the controller's job; the simulation shows what the commanded torque does.
+- Locked joints (a reduced controller model) use DART's ``LOCKED`` actuator at their locked
+  angle: a velocity constraint in the LCP, so they hold exactly under any load (see
+  ``tests/test_dart_backend.py``).
+- Joint position limits are enforced by DART's joint-limit constraint. DART would also
+  enforce the URDF *velocity* limits with the same constraint, an unmodelled brake acting
+  on a torque-controlled robot; those are set to infinity (speed limits of real servos
+  belong to the ``emulated`` backend).
+- Friction: DART combines two shapes' coefficients with ``min(μ_a, μ_b)`` (and
+  restitution with the product, 0 here: inelastic contacts). Ground, every robot collision
+  shape and the ball get ``ground_friction``, so every pair has exactly that coefficient.
+- Collision detector: ``"bullet"`` by default. Every detector in dartpy 6.20 (FCL, DART,
+  Bullet, ODE) gives the four corner contacts of a flat box sole and rests a box or sphere
+  at the right height; FCL and DART's own detector let a cylinder lying on the ground sink
+  by 2.7 mm (FCL also 1 mm standing upright), Bullet and ODE do not, and Bullet was as fast
+  as any for NAO standing (about 0.1 ms a step; measured in the tests' timing printout).
+- Deactivation ("sleeping" of slow bodies, on by default in DART 6.20) is turned off: a
+  torque-controlled robot standing still must keep responding to its torques.
+- Self-collision stays off (DART's default for a skeleton): neighbouring NAO shapes overlap
+  at the joints.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import dartpy as dart
+import numpy as np
+import pinocchio as pin
+
+from naowbc.backends.base import FOOT_SIDES, Backend, Observation
+from naowbc.backends.dart_state import DartStateMap, load_dart_skeleton
+from naowbc.errors import DivergenceError, ModelError, NaowbcError
+from naowbc.model import FOOT_BODIES, FOOT_FRAMES, GRAVITY_MPS2, NaoModel
+
+__all__ = ["COLLISION_DETECTORS", "DartBackend"]
+
+COLLISION_DETECTORS = {
+    "bullet": dart.collision.BulletCollisionDetector,
+    "fcl": dart.collision.FCLCollisionDetector,
+    "dart": dart.collision.DARTCollisionDetector,
+    "ode": dart.collision.OdeCollisionDetector,
+}
+GROUND_SIZE_M = (20.0, 20.0, 0.1)  # large and thin; its top face is the plane z = 0
+# A state is "diverged" past this speed (m/s or rad/s): NAO joints top out near 25 rad/s.
+MAX_SPEED = 1e3
+# Vertical force (N) below which the CoP is undefined (NaN): ~0.1 % of NAO's weight.
+MIN_COP_FORCE_N = 0.05
+
+
+class DartBackend(Backend):
+    """NAO in DART, torque controlled, with ground contact, pushes and an optional ball.
+
+    Args:
+        nao: the controller's model (possibly reduced); ``q, v, tau`` follow it.
+        physics_dt: DART time step, s.
+        ground_friction: Coulomb friction coefficient of every contact pair.
+        ball: optional ``(mass_kg, radius_m, (x, y))``; a free solid sphere resting on the
+            ground at ``(x, y)``.
+        collision_detector: one of :data:`COLLISION_DETECTORS`.
+    """
+
+    def __init__(
+        self,
+        nao: NaoModel,
+        physics_dt: float = 0.001,
+        ground_friction: float = 0.7,
+        ball: tuple[float, float, Sequence[float]] | None = None,
+        collision_detector: str = "bullet",
+    ):
+        if not (np.isfinite(physics_dt) and physics_dt > 0):
+            raise NaowbcError(f"physics_dt = {physics_dt!r}: must be a positive number of seconds")
+        if not (np.isfinite(ground_friction) and ground_friction >= 0):
+            raise NaowbcError(f"ground_friction = {ground_friction!r}: must be >= 0")
+        if collision_detector not in COLLISION_DETECTORS:
+            raise NaowbcError(
+                f"collision_detector = {collision_detector!r}: allowed "
+                + ", ".join(COLLISION_DETECTORS)
+            )
+        self.nao = nao
+        self._dt = float(physics_dt)
+        self.friction = float(ground_friction)
+        self.world = dart.simulation.World()
+        self.world.setGravity(np.array([0.0, 0.0, -GRAVITY_MPS2]))
+        self.world.setTimeStep(self._dt)
+        self.world.setCollisionDetector(COLLISION_DETECTORS[collision_detector]())
+        options = self.world.getDeactivationOptions()
+        options.mEnabled = False
+        self.world.setDeactivationOptions(options)
+
+        self.ground = self._make_ground()
+        self.world.addSkeleton(self.ground)
+        self.skeleton = load_dart_skeleton(nao.urdf_path)
+        self.state_map = DartStateMap(nao, self.skeleton)
+        self._configure_robot()
+        self.world.addSkeleton(self.skeleton)
+
+        self.ball = None
+        self._ball_start = None
+        if ball is not None:
+            mass, radius, position_xy = ball
+            self.ball = self._make_ball(float(mass), float(radius))
+            self._ball_start = np.array([*np.asarray(position_xy, dtype=float)[:2], float(radius)])
+            self.world.addSkeleton(self.ball)
+
+        self._bodies = {b.getName(): b for b in self.skeleton.getBodyNodes()}
+        self._foot_index = {FOOT_BODIES[side]: i for i, side in enumerate(FOOT_SIDES)}
+        self._sole_offsets = self._sole_offsets_in_foot_bodies()
+        # Collision shape node -> owner ("ground", "ball" or a robot body name). Keyed by the
+        # dartpy wrapper objects: pybind11 hands back the same wrapper for the same C++
+        # shape node while one is alive (this dict keeps them alive), which makes
+        # classifying a contact a hash look-up (0.4 us) instead of a getName() call (3 us).
+        # _owner_by_name is the fallback should a binding ever return a fresh wrapper.
+        self._shape_owner: dict[object, str] = {}
+        skeletons = [("ground", self.ground), ("robot", self.skeleton)]
+        if self.ball is not None:
+            skeletons.append(("ball", self.ball))
+        for kind, skeleton in skeletons:
+            for body in skeleton.getBodyNodes():
+                for shape in body.getShapeNodes():
+                    if shape.hasCollisionAspect():
+                        self._shape_owner[shape] = body.getName() if kind == "robot" else kind
+        self._owner_by_name = {s.getName(): owner for s, owner in self._shape_owner.items()}
+        self._n_steps = 0
+
+    # --- construction --------------------------------------------------------------------
+
+    def _set_friction(self, shape_node) -> None:
+        aspect = shape_node.getDynamicsAspect() or shape_node.createDynamicsAspect()
+        aspect.setFrictionCoeff(self.friction)
+        aspect.setRestitutionCoeff(0.0)
+
+    def _make_ground(self) -> dart.dynamics.Skeleton:
+        ground = dart.dynamics.Skeleton("ground")
+        joint, body = ground.createWeldJointAndBodyNodePair()
+        body.setName("ground")
+        offset = dart.math.Isometry3()
+        offset.set_translation(np.array([0.0, 0.0, -GROUND_SIZE_M[2] / 2]))
+        joint.setTransformFromParentBodyNode(offset)
+        shape = body.createShapeNode(dart.dynamics.BoxShape(np.array(GROUND_SIZE_M)))
+        shape.setName("ground_shape")
+        shape.createCollisionAspect()
+        self._set_friction(shape)
+        ground.setMobile(False)
+        return ground
+
+    def _make_ball(self, mass: float, radius: float) -> dart.dynamics.Skeleton:
+        if not (mass > 0 and radius > 0):
+            raise NaowbcError(f"ball mass {mass!r} kg and radius {radius!r} m must be > 0")
+        ball = dart.dynamics.Skeleton("ball")
+        _, body = ball.createFreeJointAndBodyNodePair()
+        body.setName("ball")
+        # Solid sphere, I = 2/5 m r². (A hollow shell would be 2/3 m r².)
+        body.setInertia(
+            dart.dynamics.Inertia(mass, np.zeros(3), np.eye(3) * 0.4 * mass * radius**2)
+        )
+        shape = body.createShapeNode(dart.dynamics.SphereShape(radius))
+        shape.setName("ball_shape")
+        shape.createCollisionAspect()
+        self._set_friction(shape)
+        return ball
+
+    def _configure_robot(self) -> None:
+        locked = set(self.nao.locked_joints)
+        for i in range(self.skeleton.getNumJoints()):
+            joint = self.skeleton.getJoint(i)
+            if joint.getNumDofs() != 1:
+                continue  # the FreeJoint root (the massless frames' weld joints are gone)
+            joint.setActuatorType(
+                dart.dynamics.ActuatorType.LOCKED
+                if joint.getName() in locked
+                else dart.dynamics.ActuatorType.FORCE
+            )
+            joint.setLimitEnforcement(True)
+            joint.setVelocityLowerLimit(0, -np.inf)
+            joint.setVelocityUpperLimit(0, np.inf)
+        for body in self.skeleton.getBodyNodes():
+            for shape in body.getShapeNodes():
+                if shape.hasCollisionAspect():
+                    self._set_friction(shape)
+
+    def _sole_offsets_in_foot_bodies(self) -> dict[str, np.ndarray]:
+        """Sole-frame origin in each foot body's frame, from the Pinocchio model's frames."""
+        data = self.nao.create_data()
+        pin.framesForwardKinematics(self.nao.model, data, self.nao.neutral())
+        offsets = {}
+        for side in FOOT_SIDES:
+            body = data.oMf[self.nao.frame_id(FOOT_BODIES[side])]
+            sole = data.oMf[self.nao.frame_id(FOOT_FRAMES[side])]
+            relative = body.actInv(sole)
+            if not np.allclose(relative.rotation, np.eye(3), atol=1e-12):
+                raise ModelError(f"{FOOT_FRAMES[side]} must be parallel to {FOOT_BODIES[side]}")
+            offsets[side] = relative.translation.copy()
+        return offsets
+
+    # --- Backend interface ---------------------------------------------------------------
+
+    @property
+    def physics_dt(self) -> float:
+        return self._dt
+
+    @property
+    def time_s(self) -> float:
+        return self._n_steps * self._dt
+
+    def reset(self, q: np.ndarray, v: np.ndarray) -> Observation:
+        q = np.asarray(q, dtype=float)
+        v = np.asarray(v, dtype=float)
+        if q.shape != (self.nao.nq,) or v.shape != (self.nao.nv,):
+            raise NaowbcError(
+                f"reset needs q of shape ({self.nao.nq},) and v of shape ({self.nao.nv},), "
+                f"got {q.shape} and {v.shape}"
+            )
+        if not (np.isfinite(q).all() and np.isfinite(v).all()):
+            raise NaowbcError("reset state must be finite")
+        positions, velocities = self.state_map.to_dart(q, v)
+        self.skeleton.setPositions(positions)
+        self.skeleton.setVelocities(velocities)
+        self.skeleton.resetAccelerations()
+        self.skeleton.resetGeneralizedForces()
+        self.skeleton.clearExternalForces()
+        self.skeleton.clearConstraintImpulses()
+        if self.ball is not None:
+            self.ball.setPositions(np.concatenate([np.zeros(3), self._ball_start]))
+            self.ball.setVelocities(np.zeros(6))
+            self.ball.resetGeneralizedForces()
+            self.ball.clearExternalForces()
+        self.world.setTime(0.0)
+        self._n_steps = 0
+        # No step has run, so there are no contact forces yet; contact flags come from a
+        # geometric query so the controller knows its initial support.
+        result = dart.collision.CollisionResult()
+        self.world.getConstraintSolver().getCollisionGroup().collide(
+            dart.collision.CollisionOption(True, 1000), result
+        )
+        return self._observe(result.getContacts(), with_forces=False)
+
+    def step(
+        self,
+        tau: np.ndarray,
+        duration_s: float,
+        external_forces: Mapping[str, np.ndarray] | None = None,
+    ) -> Observation:
+        """See :meth:`Backend.step`. Runs ``duration_s / physics_dt`` DART steps with the
+        same torques and pushes; the observed contacts, wrenches and CoP are those of the
+        last physics step (after a reset: contact flags from geometry, zero wrenches)."""
+        tau = np.asarray(tau, dtype=float)
+        if tau.shape != (self.nao.na,):
+            raise NaowbcError(f"tau must have shape ({self.nao.na},), got {tau.shape}")
+        if not np.isfinite(tau).all():
+            bad = [self.nao.joint_names[i] for i in np.flatnonzero(~np.isfinite(tau))]
+            raise DivergenceError(
+                f"non-finite joint torque at t = {self.time_s:.4f} s on {', '.join(bad)}"
+            )
+        n = round(duration_s / self._dt)
+        if n < 1 or abs(n * self._dt - duration_s) > 1e-9:
+            raise NaowbcError(
+                f"step duration {duration_s!r} s must be a positive multiple of "
+                f"physics_dt = {self._dt} s"
+            )
+        pushes = self._resolve_pushes(external_forces or {})
+        forces = self.state_map.torque_to_dart(tau)
+        for _ in range(n):
+            self.skeleton.setForces(forces)
+            for body, force, com in pushes:
+                # world-frame force (isForceLocal=False) at the body CoM in body coordinates
+                body.addExtForce(force, com, False, True)
+            self._apply_ball_rolling_resistance()
+            self.world.step()  # also clears the forces set above (resetCommand=True)
+            self._n_steps += 1
+            self._check_divergence()
+        return self._observe(self.world.getLastCollisionResult().getContacts(), with_forces=True)
+
+    def close(self) -> None:
+        """Nothing to release: the world lives as long as this object."""
+
+    # --- hooks ---------------------------------------------------------------------------
+
+    def _apply_ball_rolling_resistance(self) -> None:
+        """Hook called before every physics step to resist the ball's rolling.
+
+        DART's contacts have no rolling resistance, so a ball on flat ground rolls forever.
+        A model (e.g. a torque ``-c_rr m g r ω̂`` about the contact point, or a damping of
+        the ball's angular velocity) belongs here, added with ``BodyNode.setExtTorque`` /
+        ``addExtTorque``; it is left unimplemented (a later issue) rather than guessed.
+        """
+
+    # --- internals -----------------------------------------------------------------------
+
+    def _resolve_pushes(self, external_forces: Mapping[str, np.ndarray]):
+        pushes = []
+        for name, force in external_forces.items():
+            body = self._bodies.get(name)
+            if body is None:
+                raise ModelError(
+                    f"cannot push {name!r}: not a body of the DART robot; allowed: "
+                    + ", ".join(self._bodies)
+                )
+            force = np.asarray(force, dtype=float)
+            if force.shape != (3,) or not np.isfinite(force).all():
+                raise NaowbcError(f"push on {name!r} must be a finite 3-vector, got {force!r}")
+            pushes.append((body, force, np.asarray(body.getLocalCOM())))
+        return pushes
+
+    def _check_divergence(self) -> None:
+        positions = self.skeleton.getPositions()
+        velocities = self.skeleton.getVelocities()
+        if not (np.isfinite(positions).all() and np.isfinite(velocities).all()):
+            raise DivergenceError(f"DART robot state became non-finite at t = {self.time_s:.4f} s")
+        speed = np.abs(velocities).max()
+        if speed > MAX_SPEED:
+            dof = self.skeleton.getDof(int(np.abs(velocities).argmax())).getName()
+            raise DivergenceError(
+                f"DART robot speed {speed:.3g} on dof {dof} exceeds {MAX_SPEED:g} "
+                f"(m/s or rad/s) at t = {self.time_s:.4f} s"
+            )
+
+    def _observe(self, contacts, with_forces: bool) -> Observation:
+        q, v = self.state_map.from_dart(self.skeleton.getPositions(), self.skeleton.getVelocities())
+        sole_origins = np.array(
+            [
+                self._bodies[FOOT_BODIES[side]].getTransform().multiply(self._sole_offsets[side])
+                for side in FOOT_SIDES
+            ]
+        )
+        sides, points, forces = [], [], []
+        others: set[str] = set()
+        for contact in contacts:
+            owner1 = self._owner(contact.collisionObject1.getShapeFrame())
+            owner2 = self._owner(contact.collisionObject2.getShapeFrame())
+            if owner1 == "ground":
+                body, sign = owner2, -1.0  # DART's contact force acts on object 1
+            elif owner2 == "ground":
+                body, sign = owner1, 1.0
+            else:
+                continue  # robot-ball contact: not a ground contact
+            if body == "ball" or body is None:
+                continue
+            side = self._foot_index.get(body)
+            if side is None:
+                others.add(body)
+                continue
+            sides.append(side)
+            points.append(contact.point)
+            forces.append(sign * contact.force if with_forces else np.zeros(3))
+        wrenches = np.zeros((len(FOOT_SIDES), 6))
+        if sides:
+            sides_arr = np.array(sides)
+            f = np.array(forces)
+            moments = _cross_rows(np.array(points) - sole_origins[sides_arr], f)
+            np.add.at(wrenches, sides_arr, np.hstack([f, moments]))
+        return Observation(
+            time_s=self.time_s,
+            q=q,
+            v=v,
+            foot_contact={side: i in sides for i, side in enumerate(FOOT_SIDES)},
+            foot_wrench_world=dict(zip(FOOT_SIDES, wrenches, strict=True)),
+            cop_world=_cop(wrenches, sole_origins),
+            non_foot_ground_contact=tuple(sorted(others)),
+            ball_position=None
+            if self.ball is None
+            else np.asarray(self.ball.getBodyNode(0).getTransform().translation()).copy(),
+        )
+
+    def _owner(self, shape_frame) -> str | None:
+        owner = self._shape_owner.get(shape_frame)
+        return owner if owner is not None else self._owner_by_name.get(shape_frame.getName())
+
+
+def _cop(wrenches: np.ndarray, sole_origins: np.ndarray) -> np.ndarray:
+    """CoP on the ground plane z = 0 from the feet's wrenches (rows ``[f, m]`` about the
+    sole origins, world axes).
+
+    With the total force ``F`` and moment ``M`` about the world origin, the point
+    ``p = (-M_y / F_z, M_x / F_z, 0)`` is where the moment has no x, y components.
+    """
+    force = wrenches[:, :3].sum(axis=0)
+    if force[2] < MIN_COP_FORCE_N:
+        return np.full(3, np.nan)
+    moment = (wrenches[:, 3:] + _cross_rows(sole_origins, wrenches[:, :3])).sum(axis=0)
+    return np.array([-moment[1] / force[2], moment[0] / force[2], 0.0])
+
+
+def _cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of (n, 3) arrays; ~10x faster than ``np.cross`` for small n."""
+    return np.stack(
+        [
+            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
+        ],
+        axis=1,
+    )
