@@ -1,0 +1,70 @@
+"""The metrics table of a run (DESIGN §3): one row, NaN where a metric does not apply.
+
+Tracking metrics are taken until the fall (a fallen robot's errors say nothing about the
+controller); ``tick_ms`` and ``realtime_factor`` describe the whole run.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+METRIC_COLUMNS = (
+    "scenario", "variant", "backend", "seed", "status", "fell", "fall_time_s",
+    "max_cp_error_m", "rms_cp_error_m", "max_com_height_error_m", "max_torso_tilt_deg",
+    "rms_cam", "peak_cam", "swing_foot_rms_m", "ball_distance_m", "ball_speed_mps",
+    "tick_ms_p50", "tick_ms_p99", "realtime_factor", "orientation_rms_deg",
+    "joint_tracking_rms_rad",
+)  # fmt: skip
+NAN = float("nan")
+
+
+def _norm_rows(ts: pd.DataFrame, columns: list[str]) -> np.ndarray:
+    return np.sqrt(np.sum(ts[columns].to_numpy() ** 2, axis=1))
+
+
+def compute_metrics(outcome) -> dict[str, object]:
+    """Metrics of a :class:`~naowbc.experiment.runner.RunOutcome`."""
+    sc = outcome.scenario
+    ts = outcome.timeseries
+    until = ts if outcome.fall_time_s is None else ts[ts["time_s"] <= outcome.fall_time_s]
+    m: dict[str, object] = dict.fromkeys(METRIC_COLUMNS, NAN)
+    m.update(
+        scenario=sc.name, variant=sc.variant, backend=sc.backend.type, seed=sc.seed,
+        status=outcome.status, fell=outcome.status == "fell",
+        fall_time_s=NAN if outcome.fall_time_s is None else float(outcome.fall_time_s),
+    )  # fmt: skip
+    if len(until):
+        if "cp_x" in until:
+            err = np.hypot(
+                until["cp_x"] - until["cp_target_x"], until["cp_y"] - until["cp_target_y"]
+            )
+            m["max_cp_error_m"] = float(err.max())
+            m["rms_cp_error_m"] = float(np.sqrt(np.mean(err**2)))
+        if "task_com_height_actual_0" in until:
+            err = until["task_com_height_desired_0"] - until["task_com_height_actual_0"]
+            m["max_com_height_error_m"] = float(np.abs(err).max())
+        m["max_torso_tilt_deg"] = float(until["torso_tilt_deg"].max())
+        cam = _norm_rows(until, ["cam_x", "cam_y", "cam_z"])
+        m["rms_cam"] = float(np.sqrt(np.mean(cam**2)))
+        m["peak_cam"] = float(cam.max())
+    if len(ts):
+        m["tick_ms_p50"] = float(np.median(ts["tick_ms"]))
+        m["tick_ms_p99"] = float(np.percentile(ts["tick_ms"], 99))
+    if outcome.wall_time_s > 0 and outcome.simulated_s > 0:
+        m["realtime_factor"] = outcome.simulated_s / outcome.wall_time_s
+    return m
+
+
+def metrics_frame(metrics: dict[str, object]) -> pd.DataFrame:
+    return pd.DataFrame([{k: metrics[k] for k in METRIC_COLUMNS}])
+
+
+def format_value(value: object) -> str:
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "—"
+        return f"{value:.4g}"
+    return str(value)

@@ -1,0 +1,59 @@
+"""One run end to end: a run folder, the simulation, and every result file in it."""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from naowbc.experiment.metrics import compute_metrics, metrics_frame
+from naowbc.experiment.results import Manifest, atomic_write_bytes, atomic_write_text, new_run_dir
+from naowbc.experiment.runner import RunOutcome, simulate
+from naowbc.experiment.scenario import Scenario
+
+
+@dataclass(frozen=True, eq=False)
+class RunResult:
+    folder: Path
+    metrics: dict[str, object]
+    outcome: RunOutcome
+
+
+def run_scenario(
+    scenario: Scenario,
+    out_root: Path = Path("results"),
+    *,
+    recording: bool = True,
+    progress: Callable[[float], None] | None = None,
+) -> RunResult:
+    """Simulate ``scenario`` and write its run folder (DESIGN §3)."""
+    folder = new_run_dir(out_root, scenario.name, scenario.variant)
+    manifest = Manifest(folder, scenario.name, scenario.variant, scenario.seed)
+    atomic_write_text(folder / "scenario.yaml", scenario.to_yaml())
+    outcome = simulate(scenario, progress=progress)
+    metrics = compute_metrics(outcome)
+    buf = io.BytesIO()
+    outcome.timeseries.to_parquet(buf, index=False)
+    atomic_write_bytes(folder / "timeseries.parquet", buf.getvalue())
+    atomic_write_text(folder / "metrics.csv", metrics_frame(metrics).to_csv(index=False))
+    if recording:
+        from naowbc.experiment.recording import write_recording
+
+        write_recording(
+            folder / "recording.rrd",
+            outcome.timeseries,
+            scenario.urdf_path,
+            scenario_name=scenario.name,
+            variant=scenario.variant,
+            locked_positions=dict.fromkeys(scenario.controller.locked_joints, 0.0),
+        )
+    manifest.finish(
+        outcome.status,
+        fall_time_s=outcome.fall_time_s,
+        fall_reason=outcome.fall_reason,
+        divergence=outcome.divergence,
+        simulated_s=outcome.simulated_s,
+        wall_time_s=outcome.wall_time_s,
+    )
+    return RunResult(folder, metrics, outcome)

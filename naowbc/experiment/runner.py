@@ -1,0 +1,266 @@
+"""The runner: one scenario through one backend and the WBOSC controller, tick by tick.
+
+Each control tick: observation → behaviour references → controller torque → actuator
+saturation at the stall torques (:data:`naowbc.model.STALL_TORQUE_NM`: a motor cannot give
+more, whatever the controller asks) → backend step with the pushes active at that time. Ground truth is logged for metrics; the run stops
+half a second after a fall (metrics are taken until the fall), on divergence, or on Ctrl-C.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from naowbc.backends.base import Backend, Observation
+from naowbc.control.controller import WboscController
+from naowbc.control.robot_state import compute_robot_state
+from naowbc.control.stance import standing_configuration
+from naowbc.control.tasks import (
+    CamTask,
+    CapturePointTask,
+    ComHeightTask,
+    FootPoseTask,
+    PostureTask,
+    Task,
+)
+from naowbc.errors import DivergenceError, NaowbcError
+from naowbc.experiment.behaviour import Balance
+from naowbc.experiment.scenario import Scenario
+from naowbc.model import NaoModel, load_model
+
+FALL_TILT_DEG = 45.0  # DESIGN §3 fall criteria
+FALL_COM_HEIGHT_FRACTION = 0.6
+AFTER_FALL_S = 0.5  # keep simulating this long after a fall, for the recording
+
+
+@dataclass(frozen=True, eq=False)
+class RunOutcome:
+    """What a run produced, before it is written to a run folder."""
+
+    scenario: Scenario
+    joint_names: tuple[str, ...]
+    timeseries: pd.DataFrame
+    status: str  # ok | fell | diverged | interrupted
+    fall_time_s: float | None
+    fall_reason: str | None
+    divergence: str | None
+    wall_time_s: float
+    simulated_s: float
+
+
+def build_tasks(scenario: Scenario) -> list[Task]:
+    """Task objects from the scenario's task specs, in priority order."""
+    tasks: list[Task] = []
+    for spec in scenario.controller.tasks:
+        if spec.type == "com_height":
+            tasks.append(ComHeightTask(spec.kp, spec.kd))
+        elif spec.type == "capture_point":
+            tasks.append(CapturePointTask(spec.k))
+        elif spec.type == "cam":
+            tasks.append(CamTask(spec.kd))
+        elif spec.type == "foot_pose":
+            tasks.append(FootPoseTask(spec.foot, spec.kp, spec.kd))
+        elif spec.type == "posture":
+            tasks.append(PostureTask(spec.kp, spec.kd))
+        else:  # the schema forbids this; keep the failure loud
+            raise NaowbcError(f"unknown task type {spec.type!r}")
+    return tasks
+
+
+def build_model(scenario: Scenario) -> NaoModel:
+    return load_model(scenario.urdf_path, scenario.controller.locked_joints)
+
+
+def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
+    kind = scenario.backend.type
+    if kind == "dart":
+        from naowbc.backends.dart import DartBackend
+
+        ball = scenario.ball
+        return DartBackend(
+            nao,
+            physics_dt=scenario.backend.physics_dt,
+            ground_friction=scenario.backend.ground_friction,
+            ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
+        )
+    raise NaowbcError(
+        f"backend {kind!r} is not available yet in this version; use backend.type: dart"
+    )
+
+
+def _task_param(scenario: Scenario, kind: str, key: str):
+    for spec in scenario.controller.tasks:
+        if spec.type == kind:
+            return getattr(spec, key)
+    return None
+
+
+def torso_tilt_deg(rotation_world: np.ndarray) -> float:
+    """Angle between the torso z axis and the world vertical."""
+    return math.degrees(math.acos(max(-1.0, min(1.0, float(rotation_world[2, 2])))))
+
+
+class _Log:
+    """Preallocated per-tick columns (a dict of arrays), turned into a DataFrame at the end."""
+
+    def __init__(self, n: int):
+        self.n = n
+        self.rows = 0
+        self.columns: dict[str, np.ndarray] = {}
+        self.text: dict[str, list[str]] = {}
+        self.flags: set[str] = set()
+
+    def put_flag(self, name: str, value: bool) -> None:
+        self.flags.add(name)
+        self.put(name, float(value))
+
+    def put(self, name: str, value) -> None:
+        col = self.columns.get(name)
+        if col is None:
+            col = self.columns[name] = np.full(self.n, np.nan)
+        col[self.rows] = value
+
+    def put_vector(self, prefix: str, values: np.ndarray, names) -> None:
+        for name, value in zip(names, values, strict=True):
+            self.put(f"{prefix}{name}", value)
+
+    def put_text(self, name: str, value: str) -> None:
+        self.text.setdefault(name, []).append(value)
+
+    def frame(self) -> pd.DataFrame:
+        data = {
+            k: (v[: self.rows] > 0.5 if k in self.flags else v[: self.rows])
+            for k, v in self.columns.items()
+        }
+        data.update({k: v[: self.rows] for k, v in self.text.items()})
+        return pd.DataFrame(data)
+
+
+def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None) -> RunOutcome:
+    """Run ``scenario`` to the end (or a fall, divergence or Ctrl-C) and return the log."""
+    nao = build_model(scenario)
+    q0 = standing_configuration(nao, scenario.initial.support, scenario.initial.posture)
+    v0 = np.zeros(nao.nv)
+    include_bias = scenario.controller.gravity_compensation
+    controller = WboscController(nao, build_tasks(scenario), include_bias=include_bias)
+    initial_state = compute_robot_state(nao, nao.create_data(), q0, v0)
+    behaviour = Balance(
+        initial_state,
+        scenario.initial.support,
+        com_height_m=_task_param(scenario, "com_height", "height"),
+        cp_target_xy=_task_param(scenario, "capture_point", "target"),
+    )
+    dt = scenario.controller.dt
+    n_ticks = round(scenario.duration / dt)
+    log = _Log(n_ticks + 1)
+    joints = nao.joint_names
+    com_start_z = float(initial_state.com_world[2])
+    status, fall_time, fall_reason, divergence = "ok", None, None, None
+    torque_limit = nao.stall_torques
+    wall_start = time.perf_counter()
+    with make_backend(scenario, nao) as backend:
+        obs = backend.reset(q0, v0)
+        try:
+            for k in range(n_ticks):
+                t = k * dt
+                refs = behaviour.references(t)
+                t0 = time.perf_counter()
+                tick = controller.tick(obs.q, obs.v, refs.feet, refs.targets)
+                tick_ms = (time.perf_counter() - t0) * 1e3
+                if not np.all(np.isfinite(tick.torque)):
+                    raise DivergenceError(f"non-finite controller torque at t = {t:.3f} s")
+                tau = np.clip(tick.torque, -torque_limit, torque_limit)
+                forces = _active_pushes(scenario, t)
+                _record(log, t, obs, tick, tau, joints, forces, refs.phase, tick_ms, torque_limit)
+                log.rows += 1
+                reason = _fall_reason(obs, tick.state, com_start_z)
+                if reason and fall_time is None:
+                    status, fall_time, fall_reason = "fell", t, reason
+                if fall_time is not None and t - fall_time >= AFTER_FALL_S:
+                    break
+                obs = backend.step(tau, dt, forces)
+                if progress is not None:
+                    progress(obs.time_s)
+        except DivergenceError as exc:
+            status, divergence = "diverged", str(exc)
+        except KeyboardInterrupt:
+            status = "interrupted"
+    wall = time.perf_counter() - wall_start
+    ts = log.frame()
+    simulated = float(ts["time_s"].iloc[-1] + dt) if len(ts) else 0.0
+    return RunOutcome(
+        scenario=scenario,
+        joint_names=joints,
+        timeseries=ts,
+        status=status,
+        fall_time_s=fall_time,
+        fall_reason=fall_reason,
+        divergence=divergence,
+        wall_time_s=wall,
+        simulated_s=simulated,
+    )
+
+
+def _active_pushes(scenario: Scenario, t: float) -> dict[str, np.ndarray]:
+    forces: dict[str, np.ndarray] = {}
+    for push in scenario.pushes:
+        # [start, start + duration), with a half-tick guard against float round-off
+        if push.start - 1e-9 <= t < push.start + push.duration - 1e-9:
+            forces[push.body] = forces.get(push.body, np.zeros(3)) + np.asarray(push.force)
+    return forces
+
+
+def _fall_reason(obs: Observation, state, com_start_z: float) -> str | None:
+    tilt = torso_tilt_deg(state.torso_rotation_world)
+    if tilt > FALL_TILT_DEG:
+        return f"torso tilt {tilt:.0f}° > {FALL_TILT_DEG:.0f}°"
+    if state.com_world[2] < FALL_COM_HEIGHT_FRACTION * com_start_z:
+        return f"CoM height below {FALL_COM_HEIGHT_FRACTION:.0%} of its start"
+    if obs.non_foot_ground_contact:
+        return "ground contact of " + ", ".join(obs.non_foot_ground_contact)
+    return None
+
+
+_XYZ = ("x", "y", "z")
+_QUAT = ("qx", "qy", "qz", "qw")
+
+
+def _record(log, t, obs, tick, tau, joints, forces, phase, tick_ms, torque_limit) -> None:
+    s = tick.state
+    log.put("time_s", t)
+    log.put_vector("base_", obs.q[:3], _XYZ)
+    log.put_vector("base_", obs.q[3:7], _QUAT)
+    log.put_vector("q_", obs.q[7:], joints)
+    log.put_vector("v_", obs.v[6:], joints)
+    log.put_vector("tau_", tau, joints)  # as applied (saturated)
+    log.put("saturated_joints", int(np.count_nonzero(np.abs(tick.torque) > torque_limit)))
+    log.put_vector("com_", s.com_world, _XYZ)
+    log.put_vector("com_v", s.com_velocity_world, _XYZ)
+    log.put_vector("cam_", s.centroidal_momentum[3:], _XYZ)
+    log.put("torso_tilt_deg", torso_tilt_deg(s.torso_rotation_world))
+    log.put_vector("cop_", obs.cop_world[:2], _XYZ[:2])
+    for side in ("left", "right"):
+        log.put_flag(f"contact_{side}", obs.foot_contact[side])
+        log.put_vector(f"{side}_foot_", s.feet[side].position_world, _XYZ)
+    log.put_flag("non_foot_contact", bool(obs.non_foot_ground_contact))
+    force = sum(forces.values()) if forces else np.zeros(3)
+    log.put_vector("push_", force, _XYZ)
+    log.put_text("push_body", ",".join(forces))
+    for terms in tick.terms:
+        if terms.joint_space:
+            continue
+        if terms.name == "capture_point":
+            log.put_vector("cp_", terms.actual, _XYZ[:2])
+            log.put_vector("cp_target_", terms.desired, _XYZ[:2])
+        for i, (a, d) in enumerate(zip(terms.actual, terms.desired, strict=True)):
+            log.put(f"task_{terms.name}_actual_{i}", a)
+            log.put(f"task_{terms.name}_desired_{i}", d)
+    if obs.ball_position is not None:
+        log.put_vector("ball_", obs.ball_position, _XYZ)
+    log.put_text("phase", phase)
+    log.put("tick_ms", tick_ms)
