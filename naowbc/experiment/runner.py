@@ -2,8 +2,9 @@
 
 Each control tick: observation → behaviour references → controller torque → actuator
 saturation at the stall torques (:data:`naowbc.model.STALL_TORQUE_NM`: a motor cannot give
-more, whatever the controller asks) → backend step with the pushes active at that time. Ground truth is logged for metrics; the run stops
-half a second after a fall (metrics are taken until the fall), on divergence, or on Ctrl-C.
+more, whatever the controller asks) → backend step with the pushes active at that time.
+Ground truth is logged for metrics. The run stops half a second after a fall (metrics are
+taken until the fall), on divergence, or on Ctrl-C.
 """
 
 from __future__ import annotations
