@@ -12,6 +12,7 @@ import dataclasses
 import json
 import sys
 import traceback
+from pathlib import Path
 from typing import Any
 
 import click
@@ -123,8 +124,174 @@ def schema() -> None:
     click.echo(json.dumps(scenario_json_schema(), indent=2))
 
 
-if __name__ == "__main__":  # pragma: no cover
-    main()
+def _run_options(fn):
+    """Options shared by ``run`` and ``compare``."""
+    opts = [
+        click.option("--out", type=click.Path(file_okay=False, path_type=Path),
+                     default=Path("results"), show_default=True,
+                     help="Results folder; one sub-folder per scenario and run."),
+        click.option("--seed", type=int, default=None, help="Override the scenario's seed."),
+        click.option("--duration", type=float, default=None,
+                     help="Override the scenario's duration (s)."),
+        click.option("--no-recording", is_flag=True, help="Skip the rerun recording."),
+        click.option("--json", "as_json", is_flag=True,
+                     help="Print the metrics as JSON on the last line of stdout."),
+    ]  # fmt: skip
+    for opt in reversed(opts):
+        fn = opt(fn)
+    return fn
+
+
+def _json_line(obj) -> str:
+    """JSON with NaN as null (strict JSON for scripts)."""
+
+    def clean(v):
+        if isinstance(v, float) and v != v:
+            return None
+        if hasattr(v, "item"):
+            return v.item()
+        return v
+
+    if isinstance(obj, list):
+        return json.dumps([{k: clean(v) for k, v in row.items()} for row in obj])
+    return json.dumps({k: clean(v) for k, v in obj.items()})
+
+
+STATUS_EXIT = {"ok": 0, "fell": 0, "diverged": 3, "interrupted": 130}
+
+
+@main.command(short_help="Run one scenario and write its run folder.")
+@click.argument("scenario", type=click.Path(dir_okay=False, path_type=str))
+@click.option("--variant", default=None, help="Variant of the scenario to run.")
+@_run_options
+def run(scenario, variant, out, seed, duration, no_recording, as_json) -> None:
+    """Run SCENARIO (YAML) on its backend and write results/<name>/<time>-<variant>-<id>/
+    with metrics.csv, timeseries.parquet, recording.rrd, scenario.yaml, manifest.json.
+
+    A fall is a result (exit 0); a diverged simulation exits 3, Ctrl-C 130, bad input 2.
+
+    \b
+    Examples:
+      naowbc run scenarios/balance_left.yaml
+      naowbc run scenarios/push_15N_20N.yaml --variant cp+cam --duration 3
+      naowbc run scenarios/balance_left.yaml --json | tail -1 | jq .status
+      rerun results/balance_left/*/recording.rrd     # open the recording
+    """
+    from naowbc.console import metrics_table, sim_progress, stdout
+    from naowbc.experiment.run import run_scenario
+    from naowbc.experiment.scenario import load_scenario
+
+    resolved = load_scenario(scenario, variant, seed=seed, duration=duration)
+    with sim_progress(resolved.duration, f"{resolved.name}:{resolved.variant}") as progress:
+        result = run_scenario(resolved, out, recording=not no_recording, progress=progress)
+    console = stdout()
+    title = f"{resolved.name} ({resolved.variant}) — {result.outcome.status}"
+    if result.outcome.fall_reason:
+        title += f": {result.outcome.fall_reason}"
+    console.print(metrics_table([result.metrics], [resolved.variant], title))
+    if result.outcome.divergence:
+        click.echo(f"diverged: {result.outcome.divergence}", err=True)
+    console.print(f"run folder: {result.folder}")
+    if not no_recording:
+        console.print(f"open the recording: rerun {result.folder / 'recording.rrd'}")
+    if as_json:
+        click.echo(_json_line(result.metrics))
+    raise click.exceptions.Exit(STATUS_EXIT[result.outcome.status])
+
+
+@main.command(short_help="Run variants or files side by side; table, CSV and plot.")
+@click.argument("scenarios", nargs=-1, required=True,
+                type=click.Path(dir_okay=False, path_type=str))  # fmt: skip
+@click.option("--variant", "variants", multiple=True,
+              help="A variant of the (single) scenario; repeat for each.")  # fmt: skip
+@_run_options
+def compare(scenarios, variants, out, seed, duration, no_recording, as_json) -> None:
+    """Run several variants of one scenario, or several scenario files, and show their
+    metrics side by side. Writes each run folder plus comparison.csv and comparison.png
+    (CP and CAM desired vs actual, one column per run, falls marked, as the paper's Fig. 4).
+
+    \b
+    Examples:
+      naowbc compare scenarios/push_15N_20N.yaml --variant cp --variant cp+cam
+      naowbc compare scenarios/balance_left.yaml scenarios/push_cp_20N.yaml
+    """
+    from naowbc.console import metrics_table, sim_progress, stdout
+    from naowbc.experiment.compare import compare as run_compare
+    from naowbc.experiment.compare import run_label
+    from naowbc.experiment.scenario import load_scenario_file
+
+    if variants and len(scenarios) != 1:
+        raise click.UsageError("--variant compares variants of ONE scenario file")
+    if variants:
+        loaded = load_scenario_file(scenarios[0])
+        resolved = [loaded.resolve(v, seed=seed, duration=duration) for v in variants]
+    else:
+        resolved = [load_scenario_file(f).resolve(None, seed=seed, duration=duration)
+                    for f in scenarios]  # fmt: skip
+    if len(resolved) < 2:
+        raise click.UsageError("compare needs at least two runs (files or --variant)")
+    bars = []
+
+    def on_run(i, sc):
+        bar = sim_progress(sc.duration, f"[{i + 1}/{len(resolved)}] {run_label(sc)}")
+        bars.append(bar)
+        return bar.__enter__()
+
+    try:
+        result = run_compare(resolved, out, recording=not no_recording, on_run=on_run)
+    finally:
+        for bar in bars:
+            bar.__exit__(None, None, None)
+    rows = result.table.to_dict("records")
+    console = stdout()
+    console.print(metrics_table(rows, [run_label(r.outcome.scenario) for r in result.runs],
+                                "Comparison"))  # fmt: skip
+    console.print(f"comparison: {result.folder / 'comparison.csv'}")
+    if result.plot:
+        console.print(f"plot:       {result.plot}")
+    if as_json:
+        click.echo(_json_line([r.metrics for r in result.runs]))
+    worst = max(STATUS_EXIT[r.outcome.status] for r in result.runs)
+    raise click.exceptions.Exit(worst)
+
+
+@main.command(short_help="Run the regression suite against a stored baseline.")
+@click.argument("scenarios", nargs=-1, type=click.Path(dir_okay=False, path_type=str))
+@click.option(
+    "--baseline",
+    type=click.Path(dir_okay=False, path_type=Path),
+    required=True,
+    help="Baseline YAML: suite, tolerances and stored results.",
+)
+@click.option("--update", is_flag=True, help="Rewrite the stored results with this run's.")
+def regress(scenarios, baseline, update) -> None:
+    """Run the suite listed in BASELINE (or only its entries for SCENARIOS) and compare
+    each run's metrics with the stored ones within per-metric tolerances. Exit 1 and a
+    table of what moved on a regression; --update rewrites the stored results instead.
+
+    \b
+    Examples:
+      naowbc regress --baseline tests/regression_baseline.yaml
+      naowbc regress scenarios/balance_left.yaml --baseline tests/regression_baseline.yaml
+      naowbc regress --baseline tests/regression_baseline.yaml --update
+    """
+    from naowbc.console import moved_table, stdout
+    from naowbc.experiment.regress import run_suite, write_baseline
+
+    console = stdout()
+    data, report = run_suite(baseline, scenarios,
+                             on_entry=lambda key: console.print(f"running {key}"))  # fmt: skip
+    if update:
+        write_baseline(baseline, data, report.results)
+        console.print(f"baseline updated: {baseline} ({len(report.results)} runs)")
+        return
+    for key in report.missing:
+        console.print(f"no stored result for {key} (run with --update to add it)")
+    if report.moved:
+        console.print(moved_table(report.moved))
+    if not report.ok:
+        raise click.exceptions.Exit(1)
+    console.print(f"no regression: {len(report.results)} runs within tolerance")
 
 
 @main.command(short_help="Time one controller tick, split by component.")
@@ -164,3 +331,7 @@ def bench(repeats: int, as_json: bool) -> None:
             ),
         )
     Console().print(table)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

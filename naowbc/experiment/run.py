@@ -9,7 +9,7 @@ from pathlib import Path
 
 from naowbc.experiment.metrics import compute_metrics, metrics_frame
 from naowbc.experiment.results import Manifest, atomic_write_bytes, atomic_write_text, new_run_dir
-from naowbc.experiment.runner import RunOutcome, simulate
+from naowbc.experiment.runner import RunOutcome, locked_positions, simulate
 from naowbc.experiment.scenario import Scenario
 
 
@@ -46,7 +46,7 @@ def run_scenario(
             scenario.urdf_path,
             scenario_name=scenario.name,
             variant=scenario.variant,
-            locked_positions=dict.fromkeys(scenario.controller.locked_joints, 0.0),
+            locked_positions=locked_positions(scenario),
         )
     manifest.finish(
         outcome.status,

@@ -20,7 +20,7 @@ import pandas as pd
 from naowbc.backends.base import Backend, Observation
 from naowbc.control.controller import WboscController
 from naowbc.control.robot_state import compute_robot_state
-from naowbc.control.stance import standing_configuration
+from naowbc.control.stance import NOMINAL_POSTURE_RAD, standing_configuration
 from naowbc.control.tasks import (
     CamTask,
     CapturePointTask,
@@ -73,8 +73,17 @@ def build_tasks(scenario: Scenario) -> list[Task]:
     return tasks
 
 
+def locked_positions(scenario: Scenario) -> dict[str, float]:
+    """Locked joints are held at their initial angle (the nominal standing posture unless
+    ``initial.posture`` says otherwise), so locking never changes the stance."""
+    posture = {**NOMINAL_POSTURE_RAD, **scenario.initial.posture}
+    return {j: float(posture.get(j, 0.0)) for j in scenario.controller.locked_joints}
+
+
 def build_model(scenario: Scenario) -> NaoModel:
-    return load_model(scenario.urdf_path, scenario.controller.locked_joints)
+    return load_model(
+        scenario.urdf_path, scenario.controller.locked_joints, locked_positions(scenario)
+    )
 
 
 def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:

@@ -1,0 +1,69 @@
+"""Terminal presentation: progress bars on a TTY, readable tables. No logic lives here."""
+
+from __future__ import annotations
+
+import contextlib
+import sys
+from collections.abc import Callable, Iterator, Sequence
+
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.table import Table
+
+from naowbc.experiment.metrics import METRIC_COLUMNS, format_value
+
+UNITS = {
+    "fall_time_s": "s", "max_cp_error_m": "m", "rms_cp_error_m": "m",
+    "max_com_height_error_m": "m", "max_torso_tilt_deg": "°", "rms_cam": "kg·m²/s",
+    "peak_cam": "kg·m²/s", "swing_foot_rms_m": "m", "ball_distance_m": "m",
+    "ball_speed_mps": "m/s", "tick_ms_p50": "ms", "tick_ms_p99": "ms",
+    "orientation_rms_deg": "°", "joint_tracking_rms_rad": "rad",
+}  # fmt: skip
+
+
+def stdout() -> Console:
+    return Console(soft_wrap=True)
+
+
+@contextlib.contextmanager
+def sim_progress(total_s: float, label: str) -> Iterator[Callable[[float], None] | None]:
+    """A bar with ETA over simulated time on a terminal (stderr); nothing otherwise."""
+    if not sys.stderr.isatty():
+        yield None
+        return
+    columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.fields[t]}"),
+               TimeRemainingColumn())  # fmt: skip
+    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task(label, total=total_s, t="")
+        last = [0.0]
+
+        def update(t: float) -> None:
+            if t - last[0] >= 0.05 or t >= total_s:  # redraws cost time: every 50 ms of sim
+                last[0] = t
+                bar.update(task, completed=t, t=f"{t:5.2f}/{total_s:.2f} s")
+
+        yield update
+
+
+def metrics_table(rows: Sequence[dict], labels: Sequence[str], title: str) -> Table:
+    """Metrics as rows, runs as columns (side by side for comparisons)."""
+    table = Table(title=title, title_justify="left")
+    table.add_column("metric")
+    for label in labels:
+        table.add_column(label, justify="right")
+    for name in METRIC_COLUMNS:
+        if name in ("scenario", "variant"):
+            continue
+        unit = UNITS.get(name)
+        table.add_row(name + (f" [{unit}]" if unit else ""),
+                      *(format_value(r[name]) for r in rows))  # fmt: skip
+    return table
+
+
+def moved_table(moved) -> Table:
+    table = Table(title="Metrics that moved beyond their tolerance", title_justify="left")
+    for col in ("run", "metric", "baseline", "now", "allowed"):
+        table.add_column(col)
+    for m in moved:
+        table.add_row(m.entry, m.metric, format_value(m.baseline), format_value(m.new), m.allowed)
+    return table

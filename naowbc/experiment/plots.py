@@ -1,0 +1,149 @@
+"""Static figures of runs (matplotlib, Agg): the paper's Fig. 4 layout.
+
+One column per run, three rows sharing their y-limits across columns:
+(1) capture point x and y, actual (solid) vs target (dashed); (2) centroidal angular
+momentum, its norm and components; (3) torso tilt from vertical. Push intervals are shaded,
+a fall is a red vertical line with its time. No pyplot: each call builds its own
+:class:`matplotlib.figure.Figure`, so it is safe in threads and needs no display.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+__all__ = ["comparison_figure", "run_figure"]
+
+Run = tuple[str, pd.DataFrame, float | None]
+
+_X_COLOR, _Y_COLOR = "tab:blue", "tab:orange"
+_CAM_COLORS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}
+
+
+def _col(ts: pd.DataFrame, name: str) -> np.ndarray | None:
+    if name not in ts.columns:
+        return None
+    return pd.to_numeric(ts[name], errors="coerce").to_numpy(dtype=float)
+
+
+def _time(ts: pd.DataFrame) -> np.ndarray:
+    t = _col(ts, "time_s")
+    return t if t is not None else np.arange(len(ts), dtype=float) * 1e-3
+
+
+def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
+    forces = [_col(ts, f"push_{a}") for a in "xyz"]
+    forces = [np.nan_to_num(f) for f in forces if f is not None]
+    if not forces or len(t) == 0:
+        return []
+    active = np.any(np.column_stack(forces) != 0.0, axis=1)
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], active.astype(np.int8), [0]])))
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+    return [(t[a], t[b - 1] + dt) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+
+
+def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
+    for a, color in (("x", _X_COLOR), ("y", _Y_COLOR)):
+        actual, target = _col(ts, f"cp_{a}"), _col(ts, f"cp_target_{a}")
+        if actual is not None:
+            ax.plot(t, actual, color=color, lw=1.4, label=f"CP {a}")
+        if target is not None:
+            ax.plot(t, target, color=color, lw=1.0, ls="--", label=f"target {a}")
+    ax.set_ylabel("capture point (m)")
+
+
+def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
+    comps = {a: _col(ts, f"cam_{a}") for a in "xyz"}
+    present = {a: c for a, c in comps.items() if c is not None}
+    for a, c in present.items():
+        ax.plot(t, c, color=_CAM_COLORS[a], lw=0.9, alpha=0.8, label=f"CAM {a}")
+    if present:
+        norm = np.linalg.norm(np.column_stack(list(present.values())), axis=1)
+        ax.plot(t, norm, color="black", lw=1.6, label="|CAM|")
+    ax.set_ylabel("CAM (kg·m²/s)")
+
+
+def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
+    tilt = _col(ts, "torso_tilt_deg")
+    if tilt is not None:
+        ax.plot(t, tilt, color="tab:purple", lw=1.4, label="torso tilt")
+    ax.set_ylabel("torso tilt (deg)")
+    ax.set_xlabel("time (s)")
+
+
+_ROWS = (_draw_cp, _draw_cam, _draw_tilt)
+
+
+def _figure(runs: Sequence[Run]) -> Figure:
+    if not runs:
+        raise ValueError("comparison_figure needs at least one run (label, ts, fall_time_s)")
+    ncols = len(runs)
+    fig = Figure(figsize=(max(4.0, 4.2 * ncols), 8.0), dpi=110, layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = np.asarray(fig.subplots(len(_ROWS), ncols, sharey="row", squeeze=False))
+    for j, (label, ts, fall_time_s) in enumerate(runs):
+        t = _time(ts)
+        spans = _push_spans(ts, t)
+        for i, draw in enumerate(_ROWS):
+            ax: Axes = axes[i, j]
+            draw(ax, ts, t)
+            for k, (a, b) in enumerate(spans):
+                ax.axvspan(a, b, color="0.85", zorder=0, label="push" if k == 0 else None)
+            if fall_time_s is not None and np.isfinite(fall_time_s):
+                ax.axvline(fall_time_s, color="red", lw=1.5, label="fall")
+                if i == 0:
+                    ax.annotate(
+                        f"fall {fall_time_s:.2f} s",
+                        xy=(fall_time_s, 1.0),
+                        xycoords=("data", "axes fraction"),
+                        xytext=(3, -3),
+                        textcoords="offset points",
+                        color="red",
+                        va="top",
+                        fontsize=8,
+                    )
+            ax.grid(True, lw=0.4, alpha=0.5)
+            if len(t):
+                ax.set_xlim(t[0], t[-1] if t[-1] > t[0] else t[0] + 1e-3)
+            if j > 0:
+                ax.set_ylabel("")
+                ax.tick_params(labelleft=False)
+            if i < len(_ROWS) - 1:
+                ax.set_xlabel("")
+            if j == 0 and ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=7, loc="best", ncols=2)
+        axes[0, j].set_title(label)
+    return fig
+
+
+def _save(fig: Figure, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        fig.savefig(tmp, format="png")
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    return path
+
+
+def comparison_figure(runs: Sequence[Run], path: str | Path) -> Path:
+    """Fig. 4 style PNG, one column per ``(label, ts, fall_time_s or None)``; written
+    atomically to ``path``, which is returned."""
+    return _save(_figure(runs), path)
+
+
+def run_figure(
+    ts: pd.DataFrame, path: str | Path, title: str, fall_time_s: float | None = None
+) -> Path:
+    """The same rows for one run."""
+    return _save(_figure([(title, ts, fall_time_s)]), path)

@@ -1,0 +1,688 @@
+"""A run's rerun recording (``recording.rrd``, DESIGN §3): the 3-D robot and plots.
+
+:func:`write_recording` turns the per-tick time series of a run into a ``.rrd`` file that
+``rerun recording.rrd`` opens:
+
+- ``world/ground``, and ``world/robot/<link>``: one entity per URDF link that has primitive
+  shapes (box, cylinder, sphere), the shapes logged once as static data under
+  ``world/robot/<link>/shapes``, the link's world pose (forward kinematics of the *full*
+  model) on the ``sim_time`` timeline at ``robot_hz``;
+- ``world/com``, ``world/com_ground``, ``world/cp``, ``world/cp_target``, ``world/cop``,
+  ``world/push`` (an arrow ending at the pushed body, length = force × ``push_scale_m_per_n``,
+  present only while a push acts), ``world/ball``, ``world/phase``;
+- ``plots/<task>/<i>/desired|actual`` for every task in the series, ``plots/cp/x|y/...``,
+  ``plots/angular_momentum/x|y|z|norm`` (CAM), ``plots/torso_tilt_deg``,
+  ``plots/contact/left|right``, ``plots/push/x|y|z``,
+  ``plots/estimator/roll_deg|pitch_deg/est|true`` at ``plot_hz``;
+- ``info`` (a text document naming the scenario) and ``log/phase`` (phase changes).
+
+Everything temporal goes through ``send_columns`` (columnar, one call per entity), so a
+10 s run records in a fraction of a second. Uses the rerun-sdk 0.41 API
+(``rr.RecordingStream``, ``rr.TimeColumn(duration=...)``, ``Archetype.columns(...)``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import re
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pinocchio as pin
+import rerun as rr
+import rerun.blueprint as rrb
+
+from naowbc.errors import NaowbcError
+from naowbc.model import load_model
+
+__all__ = ["APPLICATION_ID", "TIMELINE", "LinkShape", "urdf_link_shapes", "write_recording"]
+
+APPLICATION_ID = "naowbc"
+TIMELINE = "sim_time"
+
+_DEFAULT_RGBA = (0.85, 0.85, 0.88, 1.0)
+_GROUND_Z = 0.002  # ground markers float 2 mm above the ground box so they stay visible
+_C_COM = (255, 150, 0)
+_C_CP = (220, 30, 30)
+_C_CP_TARGET = (30, 170, 60)
+_C_COP = (40, 110, 230)
+_C_PUSH = (230, 0, 200)
+_C_BALL = (240, 240, 240)
+_C_ACTUAL = (40, 110, 230)
+_C_DESIRED = (150, 150, 150)
+_XYZ = ("x", "y", "z")
+_TASK_COLUMN = re.compile(r"^task_(?P<task>.+)_(?P<kind>actual|desired)_(?P<i>\d+)$")
+
+
+@dataclass(frozen=True)
+class LinkShape:
+    """One primitive shape of a URDF link, in the link frame.
+
+    ``kind`` is ``box`` (``size`` = full extents x, y, z), ``cylinder`` (``size`` = radius,
+    length; axis along the shape's z) or ``sphere`` (``size`` = radius,).
+    """
+
+    kind: str
+    size: tuple[float, ...]
+    xyz: tuple[float, float, float]
+    quat_xyzw: tuple[float, float, float, float]
+    rgba: tuple[float, float, float, float]
+
+
+def _floats(text: str | None, default: tuple[float, ...]) -> tuple[float, ...]:
+    return tuple(float(x) for x in text.split()) if text else default
+
+
+def urdf_link_shapes(urdf_path: str | Path) -> dict[str, list[LinkShape]]:
+    """The primitive ``<visual>`` shapes of each link (``<collision>`` ones for links without
+    visuals). Meshes are skipped; links without shapes are left out."""
+    root = ET.parse(str(urdf_path)).getroot()
+    materials: dict[str, tuple[float, ...]] = {}
+    for mat in root.iter("material"):
+        color = mat.find("color")
+        if mat.get("name") and color is not None and color.get("rgba"):
+            materials[mat.get("name", "")] = _floats(color.get("rgba"), _DEFAULT_RGBA)
+    shapes: dict[str, list[LinkShape]] = {}
+    for link in root.findall("link"):
+        elements = link.findall("visual") or link.findall("collision")
+        found: list[LinkShape] = []
+        for element in elements:
+            geometry = element.find("geometry")
+            if geometry is None:
+                continue
+            origin = element.find("origin")
+            xyz = _floats(origin.get("xyz") if origin is not None else None, (0.0, 0.0, 0.0))
+            rpy = _floats(origin.get("rpy") if origin is not None else None, (0.0, 0.0, 0.0))
+            quat = pin.Quaternion(pin.rpy.rpyToMatrix(*rpy)).coeffs()  # x, y, z, w
+            rgba = _DEFAULT_RGBA
+            mat = element.find("material")
+            if mat is not None:
+                color = mat.find("color")
+                if color is not None and color.get("rgba"):
+                    rgba = _floats(color.get("rgba"), _DEFAULT_RGBA)
+                else:
+                    rgba = materials.get(mat.get("name", ""), _DEFAULT_RGBA)
+            for prim in geometry:
+                if prim.tag == "box":
+                    size: tuple[float, ...] = _floats(prim.get("size"), (0.0, 0.0, 0.0))
+                elif prim.tag == "cylinder":
+                    size = (float(prim.get("radius", 0)), float(prim.get("length", 0)))
+                elif prim.tag == "sphere":
+                    size = (float(prim.get("radius", 0)),)
+                else:  # mesh or unknown: not a primitive
+                    continue
+                found.append(
+                    LinkShape(
+                        prim.tag,
+                        size,
+                        tuple(xyz),  # type: ignore[arg-type]
+                        tuple(float(c) for c in quat),  # type: ignore[arg-type]
+                        tuple(rgba),  # type: ignore[arg-type]
+                    )
+                )
+        if found:
+            shapes[link.get("name", "")] = found
+    return shapes
+
+
+def _rgba8(rgba: tuple[float, ...]) -> list[int]:
+    return [int(round(255 * min(max(c, 0.0), 1.0))) for c in rgba]
+
+
+def _sample_indices(t: np.ndarray, hz: float) -> np.ndarray:
+    """Indices of the first row at or after each multiple of ``1/hz`` (all rows when the
+    series is coarser than ``hz``)."""
+    n = len(t)
+    if n == 0:
+        return np.zeros(0, dtype=np.int64)
+    if not np.isfinite(hz) or hz <= 0:
+        return np.arange(n)
+    bins = np.floor((t - t[0]) * hz + 1e-6)
+    keep = np.ones(n, dtype=bool)
+    keep[1:] = bins[1:] != bins[:-1]
+    return np.flatnonzero(keep)
+
+
+def _column(ts: pd.DataFrame, name: str, default: float = np.nan) -> np.ndarray:
+    if name in ts.columns:
+        return pd.to_numeric(ts[name], errors="coerce").to_numpy(dtype=float)
+    return np.full(len(ts), default)
+
+
+def _has(ts: pd.DataFrame, *names: str) -> bool:
+    return all(n in ts.columns for n in names)
+
+
+def _ffill(a: np.ndarray, fill: np.ndarray | float) -> np.ndarray:
+    """Forward-fill non-finite entries of an (n, k) array (a diverged run holds its last
+    finite pose), then put ``fill`` in the leading ones."""
+    out = pd.DataFrame(np.where(np.isfinite(a), a, np.nan)).ffill().to_numpy(dtype=float)
+    return np.where(np.isnan(out), fill, out)
+
+
+def _time_index(times: np.ndarray) -> list[rr.TimeColumn]:
+    return [rr.TimeColumn(TIMELINE, duration=np.asarray(times, dtype=float))]
+
+
+class _Writer:
+    """Sends the columns of one recording; holds the stream and the sampled times."""
+
+    def __init__(self, rec: rr.RecordingStream, t: np.ndarray):
+        self.rec = rec
+        self.t = t
+
+    def scalars(self, entity: str, idx: np.ndarray, values: np.ndarray, **style) -> None:
+        if len(idx) == 0:
+            return
+        if style:
+            self.rec.log(entity, rr.SeriesLines(**style), static=True)
+        self.rec.send_columns(
+            entity,
+            indexes=_time_index(self.t[idx]),
+            columns=rr.Scalars.columns(scalars=np.asarray(values, dtype=float)[idx]),
+        )
+
+    def points(
+        self,
+        entity: str,
+        idx: np.ndarray,
+        xyz: np.ndarray,
+        *,
+        color,
+        radius: float,
+        labels: list[str] | None = None,
+    ) -> None:
+        """One point per sampled row; rows with a non-finite coordinate get none."""
+        if len(idx) == 0:
+            return
+        xyz = xyz[idx]
+        valid = np.all(np.isfinite(xyz), axis=1)
+        self.rec.log(
+            entity,
+            rr.Points3D.from_fields(
+                colors=[color], radii=[radius], show_labels=True if labels is not None else None
+            ),
+            static=True,
+        )
+        fields = {"positions": xyz[valid]}
+        if labels is not None:
+            fields["labels"] = [labels[i] for i in np.flatnonzero(valid)]
+        self.rec.send_columns(
+            entity,
+            indexes=_time_index(self.t[idx]),
+            columns=rr.Points3D.columns(**fields).partition(valid.astype(np.int64)),
+        )
+
+
+def _forward_kinematics(
+    ts: pd.DataFrame,
+    rows: np.ndarray,
+    urdf_path: Path,
+    bodies: list[str],
+    locked_positions: Mapping[str, float],
+) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """World poses ``[x, y, z, qx, qy, qz, qw]`` (len(rows), 7) of the BODY frames named in
+    ``bodies`` at the given rows of ``ts``, with the full model. Also returns the CoM."""
+    nao = load_model(urdf_path)
+    model = nao.model
+    data = model.createData()
+    n = len(rows)
+    q = np.tile(pin.neutral(model), (max(n, 1), 1))
+    if n:
+        base = np.column_stack([_column(ts, f"base_{a}")[rows] for a in _XYZ])
+        quat = np.column_stack([_column(ts, f"base_q{a}")[rows] for a in (*_XYZ, "w")])
+        q[:n, :3] = _ffill(base, 0.0)
+        quat = _ffill(quat, np.array([0.0, 0.0, 0.0, 1.0]))
+        norm = np.linalg.norm(quat, axis=1, keepdims=True)
+        bad = ~(norm[:, 0] > 1e-9)
+        quat[bad] = (0.0, 0.0, 0.0, 1.0)
+        norm[bad] = 1.0
+        q[:n, 3:7] = quat / norm
+        for name in nao.joint_names:
+            iq = model.joints[model.getJointId(name)].idx_q
+            fallback = float(locked_positions.get(name, 0.0))
+            values = _column(ts, f"q_{name}", fallback)[rows]
+            q[:n, iq] = _ffill(values[:, None], fallback)[:, 0]
+    else:  # no data at all: stand the neutral robot on the ground
+        for name, angle in locked_positions.items():
+            if model.existJointName(name):
+                q[0, model.joints[model.getJointId(name)].idx_q] = angle
+    ids = {
+        b: model.getFrameId(b, pin.FrameType.BODY)
+        for b in bodies
+        if model.existFrame(b, pin.FrameType.BODY)
+    }
+    poses = {b: np.empty((len(q), 7)) for b in ids}
+    com = np.empty((len(q), 3))
+    for k in range(len(q)):
+        pin.framesForwardKinematics(model, data, q[k])
+        for b, fid in ids.items():
+            poses[b][k] = pin.SE3ToXYZQUAT(data.oMf[fid])
+        com[k] = pin.centerOfMass(model, data, q[k], False)
+    if n == 0:
+        lowest = min(
+            (data.oMf[model.getFrameId(f)].translation[2] for f in ("l_sole", "r_sole"))
+            if all(model.existFrame(f) for f in ("l_sole", "r_sole"))
+            else [0.0]
+        )
+        for pose in poses.values():
+            pose[:, 2] -= lowest
+    return poses, com
+
+
+def _log_static_scene(
+    rec: rr.RecordingStream, shapes: Mapping[str, list[LinkShape]], info: str
+) -> None:
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    rec.log(
+        "world/ground",
+        rr.Boxes3D(
+            centers=[[0.0, 0.0, -0.005]],
+            half_sizes=[[1.5, 1.5, 0.005]],
+            colors=[[120, 130, 120, 255]],
+            fill_mode=rr.components.FillMode.Solid,
+        ),
+        static=True,
+    )
+    for link, link_shapes in shapes.items():
+        entity = f"world/robot/{rr.escape_entity_path_part(link)}/shapes"
+        by_kind: dict[str, list[LinkShape]] = {}
+        for s in link_shapes:
+            by_kind.setdefault(s.kind, []).append(s)
+        for kind, group in by_kind.items():
+            centers = [s.xyz for s in group]
+            quats = [rr.Quaternion(xyzw=s.quat_xyzw) for s in group]
+            colors = [_rgba8(s.rgba) for s in group]
+            if kind == "box":
+                archetype = rr.Boxes3D(
+                    half_sizes=[[0.5 * c for c in s.size] for s in group],
+                    centers=centers,
+                    quaternions=quats,
+                    colors=colors,
+                    fill_mode=rr.components.FillMode.Solid,
+                )
+            elif kind == "cylinder":
+                archetype = rr.Cylinders3D(
+                    radii=[s.size[0] for s in group],
+                    lengths=[s.size[1] for s in group],
+                    centers=centers,
+                    quaternions=quats,
+                    colors=colors,
+                    fill_mode=rr.components.FillMode.Solid,
+                )
+            else:
+                archetype = rr.Ellipsoids3D(
+                    half_sizes=[[s.size[0]] * 3 for s in group],
+                    centers=centers,
+                    quaternions=quats,
+                    colors=colors,
+                    fill_mode=rr.components.FillMode.Solid,
+                )
+            rec.log(entity, archetype, static=True)
+    rec.log("info", rr.TextDocument(info, media_type=rr.MediaType.MARKDOWN), static=True)
+
+
+def _push_rows(ts: pd.DataFrame, robot_rows: np.ndarray) -> np.ndarray:
+    """Rows at which to log the push arrow: the robot rows plus every row where the push
+    starts, stops or changes (so that a push shorter than a robot frame still shows)."""
+    force = np.column_stack([_column(ts, f"push_{a}", 0.0) for a in _XYZ])
+    force = np.nan_to_num(force)
+    body = ts["push_body"].astype(str).to_numpy() if "push_body" in ts.columns else None
+    change = np.zeros(len(ts), dtype=bool)
+    if len(ts):
+        change[1:] = np.any(force[1:] != force[:-1], axis=1)
+        if body is not None:
+            change[1:] |= body[1:] != body[:-1]
+    return np.union1d(robot_rows, np.flatnonzero(change))
+
+
+def _blueprint(task_names: list[str], groups: list[str]) -> rrb.Blueprint:
+    def series(origin: str, name: str) -> rrb.TimeSeriesView:
+        return rrb.TimeSeriesView(origin=origin, name=name)
+
+    main = [
+        series(f"plots/{g}", g) for g in ("cp", "angular_momentum", "torso_tilt_deg") if g in groups
+    ]
+    tabs = [series(f"plots/{t}", f"task {t}") for t in task_names]
+    tabs += [series(f"plots/{g}", g) for g in ("contact", "push", "estimator") if g in groups]
+    right: list = main + ([rrb.Tabs(*tabs)] if tabs else [])
+    left = rrb.Vertical(
+        rrb.Spatial3DView(origin="world", name="robot"),
+        rrb.Horizontal(
+            rrb.TextDocumentView(origin="info", name="run"),
+            rrb.TextLogView(origin="log", name="phases"),
+        ),
+        row_shares=[5, 1],
+    )
+    if not right:
+        return rrb.Blueprint(left, collapse_panels=False)
+    return rrb.Blueprint(
+        rrb.Horizontal(left, rrb.Vertical(*right), column_shares=[3, 2]), collapse_panels=False
+    )
+
+
+def write_recording(
+    path: str | Path,
+    ts: pd.DataFrame,
+    urdf_path: str | Path,
+    *,
+    scenario_name: str,
+    variant: str,
+    locked_positions: Mapping[str, float] | None = None,
+    push_scale_m_per_n: float = 0.01,
+    robot_hz: float = 50.0,
+    plot_hz: float = 200.0,
+    ground_friction_note: str | None = None,
+    ball_radius_m: float | None = None,
+) -> Path:
+    """Write the rerun recording of one run to ``path`` (atomically) and return ``path``.
+
+    ``ts`` is the run's time series (one row per control tick, columns as in
+    ``timeseries.parquet``); any column may be missing and ``ts`` may have 0 or 1 rows (an
+    interrupted run) — the file is valid anyway. Joints absent from ``ts`` (locked ones)
+    are drawn at ``locked_positions`` (default 0 rad). ``ball_radius_m`` defaults to the
+    lowest height of the ball's centre (it rests on the ground), else 5 cm.
+    """
+    path = Path(path)
+    urdf_path = Path(urdf_path)
+    locked_positions = dict(locked_positions or {})
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".rrd.tmp")
+
+    n = len(ts)
+    t = _column(ts, "time_s") if "time_s" in ts.columns else np.arange(n, dtype=float) * 1e-3
+    t = np.nan_to_num(t)
+    shapes = urdf_link_shapes(urdf_path)
+
+    # --- which entities to plot -------------------------------------------------------
+    tasks: dict[str, dict[int, set[str]]] = {}
+    for col in ts.columns:
+        m = _TASK_COLUMN.match(str(col))
+        if m:
+            tasks.setdefault(m["task"], {}).setdefault(int(m["i"]), set()).add(m["kind"])
+    groups = []
+    if _has(ts, "cp_x") or _has(ts, "cp_target_x"):
+        groups.append("cp")
+    if _has(ts, "cam_x"):
+        groups.append("angular_momentum")
+    if _has(ts, "torso_tilt_deg"):
+        groups.append("torso_tilt_deg")
+    if _has(ts, "contact_left") or _has(ts, "contact_right"):
+        groups.append("contact")
+    if _has(ts, "push_x"):
+        groups.append("push")
+    if any(_has(ts, c) for c in ("est_roll", "est_pitch", "true_roll", "true_pitch")):
+        groups.append("estimator")
+
+    info = f"# {scenario_name} / {variant}\n\n{n} control ticks"
+    if n:
+        info += f", {t[0]:.3f} s to {t[-1]:.3f} s"
+    if ground_friction_note:
+        info += f"\n\nground: {ground_friction_note}"
+
+    rec = rr.RecordingStream(APPLICATION_ID, send_properties=True)
+    if not rec.is_enabled():
+        raise NaowbcError(
+            f"cannot write {path}: rerun logging is disabled (RERUN={os.environ.get('RERUN')!r});"
+            " unset RERUN, or run without a recording (--no-recording)"
+        )
+    try:
+        rec.save(tmp, default_blueprint=_blueprint(sorted(tasks), groups))
+        rec.send_recording_name(f"{scenario_name}/{variant}")
+        _log_static_scene(rec, shapes, info)
+        w = _Writer(rec, t)
+
+        # --- the robot at robot_hz -----------------------------------------------------
+        robot_rows = _sample_indices(t, robot_hz)
+        push_rows = _push_rows(ts, robot_rows) if _has(ts, "push_x") else robot_rows
+        fk_rows = np.union1d(robot_rows, push_rows)
+        push_bodies = set()
+        if "push_body" in ts.columns:
+            for names in ts["push_body"].dropna().astype(str).unique():
+                push_bodies.update(b for b in names.split(",") if b)
+        bodies = sorted(set(shapes) | {"torso"} | push_bodies)
+        poses, fk_com = _forward_kinematics(ts, fk_rows, urdf_path, bodies, locked_positions)
+        at = np.searchsorted(fk_rows, robot_rows)
+        for link, pose in poses.items():
+            entity = f"world/robot/{rr.escape_entity_path_part(link)}"
+            if n == 0:
+                rec.log(
+                    entity,
+                    rr.Transform3D(translation=pose[0, :3], quaternion=pose[0, 3:]),
+                    static=True,
+                )
+                continue
+            rec.send_columns(
+                entity,
+                indexes=_time_index(t[robot_rows]),
+                columns=rr.Transform3D.columns(translation=pose[at, :3], quaternion=pose[at, 3:]),
+            )
+
+        if n:
+            com = np.column_stack([_column(ts, f"com_{a}") for a in _XYZ])
+            if not _has(ts, "com_x"):  # fall back on the model's CoM
+                com = np.full((n, 3), np.nan)
+                com[fk_rows] = fk_com[: len(fk_rows)]
+            ground = np.column_stack([com[:, 0], com[:, 1], np.full(n, _GROUND_Z)])
+            w.points("world/com", robot_rows, com, color=_C_COM, radius=0.015)
+            w.points("world/com_ground", robot_rows, ground, color=_C_COM, radius=0.008)
+            for name, color in (("cp", _C_CP), ("cp_target", _C_CP_TARGET), ("cop", _C_COP)):
+                if _has(ts, f"{name}_x", f"{name}_y"):
+                    xy = np.column_stack(
+                        [_column(ts, f"{name}_x"), _column(ts, f"{name}_y"), np.full(n, _GROUND_Z)]
+                    )
+                    w.points(f"world/{name}", robot_rows, xy, color=color, radius=0.012)
+            if _has(ts, "ball_x", "ball_y", "ball_z"):
+                ball = np.column_stack([_column(ts, f"ball_{a}") for a in _XYZ])
+                radius = ball_radius_m
+                if radius is None:
+                    zmin = np.nanmin(ball[:, 2]) if np.isfinite(ball[:, 2]).any() else np.nan
+                    radius = float(zmin) if np.isfinite(zmin) and 0.005 < zmin < 0.5 else 0.05
+                rows = robot_rows[np.all(np.isfinite(ball[robot_rows]), axis=1)]
+                lengths = np.isin(robot_rows, rows).astype(np.int64)
+                rec.log(
+                    "world/ball",
+                    rr.Ellipsoids3D.from_fields(
+                        colors=[_C_BALL], fill_mode=rr.components.FillMode.Solid
+                    ),
+                    static=True,
+                )
+                rec.send_columns(
+                    "world/ball",
+                    indexes=_time_index(t[robot_rows]),
+                    columns=rr.Ellipsoids3D.columns(
+                        centers=ball[rows], half_sizes=np.full((len(rows), 3), radius)
+                    ).partition(lengths),
+                )
+            if "phase" in ts.columns:
+                phase = ts["phase"].fillna("").astype(str).to_numpy()
+                if np.any(phase != ""):
+                    label_pos = com + np.array([0.0, 0.0, 0.3])
+                    w.points(
+                        "world/phase",
+                        robot_rows,
+                        label_pos,
+                        color=(255, 255, 255),
+                        radius=0.002,
+                        labels=list(phase[robot_rows]),
+                    )
+                    change = np.ones(n, dtype=bool)
+                    change[1:] = phase[1:] != phase[:-1]
+                    rows = np.flatnonzero(change)
+                    rec.send_columns(
+                        "log/phase",
+                        indexes=_time_index(t[rows]),
+                        columns=rr.TextLog.columns(
+                            text=[f"phase: {p or '-'}" for p in phase[rows]],
+                            level=["INFO"] * len(rows),
+                        ),
+                    )
+            if _has(ts, "push_x"):
+                _log_pushes(rec, ts, t, push_rows, fk_rows, poses, fk_com, push_scale_m_per_n)
+
+        # --- plots at plot_hz ----------------------------------------------------------
+        prows = _sample_indices(t, plot_hz)
+        for task, comps in sorted(tasks.items()):
+            for i, kinds in sorted(comps.items()):
+                for kind in sorted(kinds):
+                    color = _C_ACTUAL if kind == "actual" else _C_DESIRED
+                    w.scalars(
+                        f"plots/{task}/{i}/{kind}",
+                        prows,
+                        _column(ts, f"task_{task}_{kind}_{i}"),
+                        colors=[color],
+                        names=[f"{task}[{i}] {kind}"],
+                    )
+        for a in ("x", "y"):
+            if _has(ts, f"cp_{a}"):
+                w.scalars(
+                    f"plots/cp/{a}/actual",
+                    prows,
+                    _column(ts, f"cp_{a}"),
+                    colors=[_C_CP],
+                    names=[f"CP {a}"],
+                )
+            if _has(ts, f"cp_target_{a}"):
+                w.scalars(
+                    f"plots/cp/{a}/target",
+                    prows,
+                    _column(ts, f"cp_target_{a}"),
+                    colors=[_C_CP_TARGET],
+                    names=[f"CP target {a}"],
+                )
+        if _has(ts, "cam_x", "cam_y", "cam_z"):
+            cam = np.column_stack([_column(ts, f"cam_{a}") for a in _XYZ])
+            for k, (a, rgb) in enumerate(zip(_XYZ, (_C_CP, _C_CP_TARGET, _C_COP), strict=True)):
+                w.scalars(
+                    f"plots/angular_momentum/{a}",
+                    prows,
+                    cam[:, k],
+                    colors=[rgb],
+                    names=[f"CAM {a}"],
+                )
+            w.scalars(
+                "plots/angular_momentum/norm",
+                prows,
+                np.linalg.norm(cam, axis=1),
+                colors=[(0, 0, 0)],
+                names=["|CAM|"],
+                widths=[2.0],
+            )
+        if _has(ts, "torso_tilt_deg"):
+            w.scalars(
+                "plots/torso_tilt_deg",
+                prows,
+                _column(ts, "torso_tilt_deg"),
+                colors=[_C_COM],
+                names=["torso tilt (deg)"],
+            )
+        for k, side in enumerate(("left", "right")):
+            if _has(ts, f"contact_{side}"):
+                flag = _column(ts, f"contact_{side}", 0.0)
+                w.scalars(
+                    f"plots/contact/{side}",
+                    # every change of contact must show, not only the plot_hz samples
+                    np.union1d(prows, _changes(flag)),
+                    flag,
+                    colors=[[_C_CP, _C_COP][k]],
+                    names=[f"{side} contact"],
+                    interpolation_mode=rr.components.InterpolationMode.StepAfter,
+                )
+        if _has(ts, "push_x"):
+            for a in _XYZ:
+                force = np.nan_to_num(_column(ts, f"push_{a}", 0.0))
+                w.scalars(
+                    f"plots/push/{a}",
+                    np.union1d(prows, _changes(force)),
+                    force,
+                    names=[f"push {a} (N)"],
+                    interpolation_mode=rr.components.InterpolationMode.StepAfter,
+                )
+        for angle in ("roll", "pitch"):
+            for kind, color in (("est", _C_ACTUAL), ("true", _C_DESIRED)):
+                if _has(ts, f"{kind}_{angle}"):
+                    w.scalars(
+                        f"plots/estimator/{angle}_deg/{kind}",
+                        prows,
+                        np.degrees(_column(ts, f"{kind}_{angle}")),
+                        colors=[color],
+                        names=[f"{angle} {kind} (deg)"],
+                    )
+
+        rec.flush()
+        rec.disconnect()
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(Exception):
+            rec.disconnect()
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise
+    return path
+
+
+def _changes(values: np.ndarray) -> np.ndarray:
+    """Rows whose value differs from the previous row's (and the first row)."""
+    if len(values) == 0:
+        return np.zeros(0, dtype=np.int64)
+    change = np.ones(len(values), dtype=bool)
+    change[1:] = values[1:] != values[:-1]
+    return np.flatnonzero(change)
+
+
+def _log_pushes(
+    rec: rr.RecordingStream,
+    ts: pd.DataFrame,
+    t: np.ndarray,
+    push_rows: np.ndarray,
+    fk_rows: np.ndarray,
+    poses: Mapping[str, np.ndarray],
+    fk_com: np.ndarray,
+    scale: float,
+) -> None:
+    """``world/push``: an arrow whose tip is at the pushed body (the mean of the bodies'
+    origins when several are pushed at once; the CoM for an unknown body), pointing along
+    the total push force, at every row in ``push_rows``; no arrow while nothing pushes."""
+    force = np.nan_to_num(np.column_stack([_column(ts, f"push_{a}", 0.0) for a in _XYZ]))
+    names = (
+        ts["push_body"].fillna("").astype(str).to_numpy()
+        if "push_body" in ts.columns
+        else np.full(len(ts), "")
+    )
+    origins, vectors, labels, lengths = [], [], [], []
+    for row in push_rows:
+        f = force[row]
+        if not np.any(f != 0.0):
+            lengths.append(0)
+            continue
+        k = int(np.searchsorted(fk_rows, row))
+        bodies = [b for b in str(names[row]).split(",") if b in poses]
+        tip = (
+            np.mean([poses[b][k, :3] for b in bodies], axis=0)
+            if bodies
+            else np.asarray(fk_com[k], dtype=float)
+        )
+        vec = f * scale
+        origins.append(tip - vec)
+        vectors.append(vec)
+        labels.append(f"{names[row] or 'push'} {np.linalg.norm(f):.1f} N")
+        lengths.append(1)
+    rec.log(
+        "world/push",
+        rr.Arrows3D.from_fields(colors=[_C_PUSH], radii=[0.006], show_labels=True),
+        static=True,
+    )
+    rec.send_columns(
+        "world/push",
+        indexes=_time_index(t[push_rows]),
+        columns=rr.Arrows3D.columns(
+            origins=np.reshape(origins, (-1, 3)),
+            vectors=np.reshape(vectors, (-1, 3)),
+            labels=labels,
+        ).partition(np.asarray(lengths, dtype=np.int64)),
+    )
