@@ -6,9 +6,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 import pinocchio as pin
-import pytest
 
-from naowbc.errors import ModelError
 from naowbc.model import FOOT_FRAMES, FSR_FRAMES, load_model
 from tests.conftest import URDF
 
@@ -59,20 +57,13 @@ def test_reduced_model_locks_joints_and_keeps_mass(nao, nao_full):
     assert nao.na == nao_full.na - 2
     assert "LWristYaw" not in nao.joint_names
     assert abs(nao.total_mass_kg - nao_full.total_mass_kg) < 1e-12
-    paper = load_model(
-        URDF,
-        (
-            "LWristYaw",
-            "RWristYaw",
-            "HeadYaw",
-            "HeadPitch",
-            "LElbowYaw",
-            "LElbowRoll",
-            "RElbowYaw",
-            "RElbowRoll",
-        ),
-    )
+    paper_lock = ("LWristYaw", "RWristYaw", "HeadYaw", "HeadPitch", "LElbowYaw", "LElbowRoll",
+                  "RElbowYaw", "RElbowRoll")  # fmt: skip
+    elbows = {"LElbowRoll": -0.5, "RElbowRoll": 0.5}  # 0 rad is outside the elbow-roll range
+    paper = load_model(URDF, paper_lock, elbows)
     assert paper.na == 16  # legs 12 + shoulders 4, as the paper's virtual model (Sec. VII-C)
+    with pytest.raises(ModelError, match="LElbowRoll"):
+        load_model(URDF, paper_lock)
 
 
 def test_limits_are_the_published_ones(nao_full):
