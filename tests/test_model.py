@@ -6,7 +6,9 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 import pinocchio as pin
+import pytest
 
+from naowbc.errors import ModelError
 from naowbc.model import FOOT_FRAMES, FSR_FRAMES, load_model
 from tests.conftest import URDF
 
