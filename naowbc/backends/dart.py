@@ -333,7 +333,10 @@ class DartBackend(Backend):
                 for side in FOOT_SIDES
             ]
         )
-        sides, points, forces = [], [], []
+        # Per foot: total force and its moment about the world origin, summed in plain
+        # floats (a handful of contacts; numpy per contact would cost more than the step).
+        totals = [[0.0] * 6 for _ in FOOT_SIDES]
+        touching = [False] * len(FOOT_SIDES)
         others: set[str] = set()
         for contact in contacts:
             owner1 = self._owner(contact.collisionObject1.getShapeFrame())
@@ -350,22 +353,29 @@ class DartBackend(Backend):
             if side is None:
                 others.add(body)
                 continue
-            sides.append(side)
-            points.append(contact.point)
-            forces.append(sign * contact.force if with_forces else np.zeros(3))
-        wrenches = np.zeros((len(FOOT_SIDES), 6))
-        if sides:
-            sides_arr = np.array(sides)
-            f = np.array(forces)
-            moments = _cross_rows(np.array(points) - sole_origins[sides_arr], f)
-            np.add.at(wrenches, sides_arr, np.hstack([f, moments]))
+            touching[side] = True
+            if not with_forces:
+                continue
+            px, py, pz = contact.point.tolist()
+            fx, fy, fz = (sign * contact.force).tolist()
+            acc = totals[side]
+            acc[0] += fx
+            acc[1] += fy
+            acc[2] += fz
+            acc[3] += py * fz - pz * fy
+            acc[4] += pz * fx - px * fz
+            acc[5] += px * fy - py * fx
+        origin_wrenches = np.array(totals)  # [f, m about the world origin] per foot
+        wrenches = origin_wrenches.copy()
+        for k in range(len(FOOT_SIDES)):  # moment about the sole origin o: m_o = m_0 − o × f
+            wrenches[k, 3:] -= pin.skew(sole_origins[k]) @ origin_wrenches[k, :3]
         return Observation(
             time_s=self.time_s,
             q=q,
             v=v,
-            foot_contact={side: i in sides for i, side in enumerate(FOOT_SIDES)},
+            foot_contact=dict(zip(FOOT_SIDES, touching, strict=True)),
             foot_wrench_world=dict(zip(FOOT_SIDES, wrenches, strict=True)),
-            cop_world=_cop(wrenches, sole_origins),
+            cop_world=_cop(origin_wrenches.sum(axis=0)),
             non_foot_ground_contact=tuple(sorted(others)),
             ball_position=None
             if self.ball is None
@@ -377,27 +387,11 @@ class DartBackend(Backend):
         return owner if owner is not None else self._owner_by_name.get(shape_frame.getName())
 
 
-def _cop(wrenches: np.ndarray, sole_origins: np.ndarray) -> np.ndarray:
-    """CoP on the ground plane z = 0 from the feet's wrenches (rows ``[f, m]`` about the
-    sole origins, world axes).
-
-    With the total force ``F`` and moment ``M`` about the world origin, the point
-    ``p = (-M_y / F_z, M_x / F_z, 0)`` is where the moment has no x, y components.
-    """
-    force = wrenches[:, :3].sum(axis=0)
-    if force[2] < MIN_COP_FORCE_N:
+def _cop(wrench_origin: np.ndarray) -> np.ndarray:
+    """CoP on the ground plane z = 0 from the total contact wrench ``[F, M]`` about the
+    world origin (world axes): ``p = (-M_y / F_z, M_x / F_z, 0)`` is where the moment has
+    no x, y components. NaN when the feet carry (almost) no vertical force."""
+    fz = wrench_origin[2]
+    if fz < MIN_COP_FORCE_N:
         return np.full(3, np.nan)
-    moment = (wrenches[:, 3:] + _cross_rows(sole_origins, wrenches[:, :3])).sum(axis=0)
-    return np.array([-moment[1] / force[2], moment[0] / force[2], 0.0])
-
-
-def _cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross product of (n, 3) arrays; ~10x faster than ``np.cross`` for small n."""
-    return np.stack(
-        [
-            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
-            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
-        ],
-        axis=1,
-    )
+    return np.array([-wrench_origin[4] / fz, wrench_origin[3] / fz, 0.0])

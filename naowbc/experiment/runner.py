@@ -116,37 +116,42 @@ def torso_tilt_deg(rotation_world: np.ndarray) -> float:
 
 
 class _Log:
-    """Preallocated per-tick columns (a dict of arrays), turned into a DataFrame at the end."""
+    """Preallocated per-tick blocks of columns, turned into a DataFrame at the end.
+
+    A block is a 2-D array with named columns, filled one row per tick with a single
+    slice assignment (per-column writes cost more than the physics step).
+    """
 
     def __init__(self, n: int):
         self.n = n
         self.rows = 0
-        self.columns: dict[str, np.ndarray] = {}
+        self.blocks: dict[str, tuple[tuple[str, ...], np.ndarray]] = {}
         self.text: dict[str, list[str]] = {}
         self.flags: set[str] = set()
 
-    def put_flag(self, name: str, value: bool) -> None:
-        self.flags.add(name)
-        self.put(name, float(value))
+    def put(self, name: str, values, columns: tuple[str, ...] | None = None) -> None:
+        """Row values of block ``name`` (columns default to ``(name,)``, a scalar)."""
+        block = self.blocks.get(name)
+        if block is None:
+            block = self.blocks[name] = (
+                columns or (name,),
+                np.full((self.n, len(columns or (name,))), np.nan),
+            )
+        block[1][self.rows] = values
 
-    def put(self, name: str, value) -> None:
-        col = self.columns.get(name)
-        if col is None:
-            col = self.columns[name] = np.full(self.n, np.nan)
-        col[self.rows] = value
-
-    def put_vector(self, prefix: str, values: np.ndarray, names) -> None:
-        for name, value in zip(names, values, strict=True):
-            self.put(f"{prefix}{name}", value)
+    def put_flags(self, name: str, values, columns: tuple[str, ...]) -> None:
+        self.flags.update(columns)
+        self.put(name, values, columns)
 
     def put_text(self, name: str, value: str) -> None:
         self.text.setdefault(name, []).append(value)
 
     def frame(self) -> pd.DataFrame:
-        data = {
-            k: (v[: self.rows] > 0.5 if k in self.flags else v[: self.rows])
-            for k, v in self.columns.items()
-        }
+        data: dict[str, np.ndarray | list[str]] = {}
+        for columns, values in self.blocks.values():
+            for k, col in enumerate(columns):
+                v = values[: self.rows, k]
+                data[col] = v > 0.5 if col in self.flags else v
         data.update({k: v[: self.rows] for k, v in self.text.items()})
         return pd.DataFrame(data)
 
@@ -238,39 +243,53 @@ def _fall_reason(obs: Observation, state, com_start_z: float) -> str | None:
 
 _XYZ = ("x", "y", "z")
 _QUAT = ("qx", "qy", "qz", "qw")
+_SIDES = ("left", "right")
+
+
+def _names(prefix: str, names) -> tuple[str, ...]:
+    return tuple(f"{prefix}{n}" for n in names)
 
 
 def _record(log, t, obs, tick, tau, joints, forces, phase, tick_ms, torque_limit) -> None:
     s = tick.state
+    if not log.blocks:  # first row: fix the column names once
+        log.names = {
+            "base": _names("base_", _XYZ + _QUAT), "q": _names("q_", joints),
+            "v": _names("v_", joints), "tau": _names("tau_", joints),
+            "com": _names("com_", _XYZ) + _names("com_v", _XYZ), "cam": _names("cam_", _XYZ),
+            "cop": _names("cop_", _XYZ[:2]), "contact": _names("contact_", _SIDES),
+            "feet": _names("left_foot_", _XYZ) + _names("right_foot_", _XYZ),
+            "push": _names("push_", _XYZ), "ball": _names("ball_", _XYZ),
+        }  # fmt: skip
+    n = log.names
     log.put("time_s", t)
-    log.put_vector("base_", obs.q[:3], _XYZ)
-    log.put_vector("base_", obs.q[3:7], _QUAT)
-    log.put_vector("q_", obs.q[7:], joints)
-    log.put_vector("v_", obs.v[6:], joints)
-    log.put_vector("tau_", tau, joints)  # as applied (saturated)
-    log.put("saturated_joints", int(np.count_nonzero(np.abs(tick.torque) > torque_limit)))
-    log.put_vector("com_", s.com_world, _XYZ)
-    log.put_vector("com_v", s.com_velocity_world, _XYZ)
-    log.put_vector("cam_", s.centroidal_momentum[3:], _XYZ)
+    log.put("base", obs.q[:7], n["base"])
+    log.put("q", obs.q[7:], n["q"])
+    log.put("v", obs.v[6:], n["v"])
+    log.put("tau", tau, n["tau"])  # as applied (saturated)
+    log.put("saturated_joints", np.count_nonzero(np.abs(tick.torque) > torque_limit))
+    log.put("com", np.concatenate((s.com_world, s.com_velocity_world)), n["com"])
+    log.put("cam", s.centroidal_momentum[3:], n["cam"])
     log.put("torso_tilt_deg", torso_tilt_deg(s.torso_rotation_world))
-    log.put_vector("cop_", obs.cop_world[:2], _XYZ[:2])
-    for side in ("left", "right"):
-        log.put_flag(f"contact_{side}", obs.foot_contact[side])
-        log.put_vector(f"{side}_foot_", s.feet[side].position_world, _XYZ)
-    log.put_flag("non_foot_contact", bool(obs.non_foot_ground_contact))
-    force = sum(forces.values()) if forces else np.zeros(3)
-    log.put_vector("push_", force, _XYZ)
+    log.put("cop", obs.cop_world[:2], n["cop"])
+    log.put_flags("contact", [obs.foot_contact[side] for side in _SIDES], n["contact"])
+    log.put("feet", np.concatenate([s.feet[side].position_world for side in _SIDES]), n["feet"])
+    log.put_flags("non_foot_contact", bool(obs.non_foot_ground_contact), ("non_foot_contact",))
+    log.put("push", sum(forces.values()) if forces else (0.0, 0.0, 0.0), n["push"])
     log.put_text("push_body", ",".join(forces))
     for terms in tick.terms:
         if terms.joint_space:
             continue
         if terms.name == "capture_point":
-            log.put_vector("cp_", terms.actual, _XYZ[:2])
-            log.put_vector("cp_target_", terms.desired, _XYZ[:2])
-        for i, (a, d) in enumerate(zip(terms.actual, terms.desired, strict=True)):
-            log.put(f"task_{terms.name}_actual_{i}", a)
-            log.put(f"task_{terms.name}_desired_{i}", d)
+            log.put("cp", np.concatenate((terms.actual, terms.desired)),
+                    ("cp_x", "cp_y", "cp_target_x", "cp_target_y"))  # fmt: skip
+        key = f"task_{terms.name}"
+        cols = n.get(key)
+        if cols is None:
+            cols = n[key] = tuple(f"{key}_{kind}_{i}" for kind in ("actual", "desired")
+                                  for i in range(terms.dim))  # fmt: skip
+        log.put(key, np.concatenate((terms.actual, terms.desired)), cols)
     if obs.ball_position is not None:
-        log.put_vector("ball_", obs.ball_position, _XYZ)
+        log.put("ball", obs.ball_position, n["ball"])
     log.put_text("phase", phase)
     log.put("tick_ms", tick_ms)
