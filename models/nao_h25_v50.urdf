@@ -79,8 +79,8 @@
   </link>
   <link name="l_ankle">
     <inertial><origin xyz="0.02542 0.0033 -0.03239" rpy="0 0 0"/><mass value="0.17184"/><inertia ixx="8.7291e-05" iyy="0.00035302" izz="0.00041285" ixy="8.719e-06" ixz="-2.106e-06" iyz="3.735e-07"/></inertial>
-    <visual><origin xyz="0.03 0.00562 -0.03511" rpy="0 0 0"/><geometry><box size="0.16 0.0888 0.02"/></geometry><material name="shell"/></visual>
-    <collision><origin xyz="0.03 0.00562 -0.03511" rpy="0 0 0"/><geometry><box size="0.16 0.0888 0.02"/></geometry></collision>
+    <visual><origin xyz="0.03 0.00562 -0.02511" rpy="0 0 0"/><geometry><box size="0.16 0.0888 0.04"/></geometry><material name="shell"/></visual>
+    <collision><origin xyz="0.03 0.00562 -0.02511" rpy="0 0 0"/><geometry><box size="0.16 0.0888 0.04"/></geometry></collision>
   </link>
   <link name="RPelvis">
     <inertial><origin xyz="-0.00781 0.01114 0.02661" rpy="0 0 0"/><mass value="0.06981"/><inertia ixx="3.1877e-05" iyy="5.1836e-05" izz="5.3966e-05" ixy="-1.072e-06" ixz="-1.773e-06" iyz="-7.007e-06"/></inertial>
@@ -103,8 +103,8 @@
   </link>
   <link name="r_ankle">
     <inertial><origin xyz="0.02542 -0.0033 -0.03239" rpy="0 0 0"/><mass value="0.17184"/><inertia ixx="8.7151e-05" iyy="0.00035216" izz="0.00041213" ixy="-8.54e-06" ixz="-2.352e-06" iyz="-4.817e-07"/></inertial>
-    <visual><origin xyz="0.03 -0.00562 -0.03511" rpy="0 0 0"/><geometry><box size="0.16 0.0888 0.02"/></geometry><material name="shell"/></visual>
-    <collision><origin xyz="0.03 -0.00562 -0.03511" rpy="0 0 0"/><geometry><box size="0.16 0.0888 0.02"/></geometry></collision>
+    <visual><origin xyz="0.03 -0.00562 -0.02511" rpy="0 0 0"/><geometry><box size="0.16 0.0888 0.04"/></geometry><material name="shell"/></visual>
+    <collision><origin xyz="0.03 -0.00562 -0.02511" rpy="0 0 0"/><geometry><box size="0.16 0.0888 0.04"/></geometry></collision>
   </link>
   <joint name="HeadYaw" type="revolute"><parent link="torso"/><child link="Neck"/><origin xyz="0 0 0.1265" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-2.08567" upper="2.08567" effort="1.547" velocity="8.26797"/></joint>
   <joint name="HeadPitch" type="revolute"><parent link="Neck"/><child link="Head"/><origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/><limit lower="-0.67195" upper="0.51487" effort="1.532" velocity="7.19407"/></joint>

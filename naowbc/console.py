@@ -22,7 +22,8 @@ UNITS = {
 
 
 def stdout() -> Console:
-    return Console(soft_wrap=True)
+    # wide enough for side-by-side tables when stdout is a file or a CI log
+    return Console(soft_wrap=True, width=None if sys.stdout.isatty() else 160)
 
 
 @contextlib.contextmanager

@@ -377,11 +377,16 @@ def test_several_errors_listed_first_line_complete(folder: Path) -> None:
     assert sum("duration = -1.0" in line for line in lines) == 1
 
 
-def test_kick_is_not_supported_yet(folder: Path) -> None:
+def test_kick_section_is_checked_key_by_key(folder: Path) -> None:
     path = write(folder, GOOD + "kick: {foot: right}\n")
     result = validate(path)
     assert result.exit_code == 2
-    assert f"{path}: kick = " in result.output
+    assert f"{path}: kick.foot = " in result.output and "stance" in result.output
+    bad = write(folder, GOOD + "kick: {swing_duration: -0.1}\n")
+    result = validate(bad)
+    assert result.exit_code == 2 and "kick.swing_duration = -0.1" in result.output
+    good = write(folder, GOOD + "kick: {stance: left, swing_distance: 0.27}\n")
+    assert validate(good).exit_code == 0
 
 
 def test_variant_named_base_is_rejected(folder: Path) -> None:

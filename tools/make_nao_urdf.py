@@ -322,7 +322,7 @@ FRAMES = {  # name: (parent, xyz)
 
 # -------------------------------------------------------------- primitive collision shapes
 # Sole: 160 x 88.8 mm (facts §6.5), centre 30 mm ahead of and 5.62 mm outward from the ankle.
-SOLE_THICKNESS_M = 0.02
+SOLE_THICKNESS_M = 0.04  # foot shell from the sole up to just below the ankle axis (45 mm)
 HALF_PI = math.pi / 2
 SHAPES: dict[str, list[tuple[str, tuple, tuple, tuple]]] = {
     # link: [(kind, size, xyz, rpy)]; box size = (x, y, z); cylinder = (radius, length)

@@ -67,6 +67,8 @@ class DartBackend(Backend):
         ground_friction: Coulomb friction coefficient of every contact pair.
         ball: optional ``(mass_kg, radius_m, (x, y))``; a free solid sphere resting on the
             ground at ``(x, y)``.
+        ball_damping: ``(linear, angular)`` fractions of the ball's velocity lost per second,
+            its rolling resistance (DART contacts have none): F = −c_lin m v, τ = −c_ang I ω.
         collision_detector: one of :data:`COLLISION_DETECTORS`.
     """
 
@@ -77,6 +79,7 @@ class DartBackend(Backend):
         ground_friction: float = 0.7,
         ball: tuple[float, float, Sequence[float]] | None = None,
         collision_detector: str = "bullet",
+        ball_damping: tuple[float, float] = (0.0, 0.0),
     ):
         if not (np.isfinite(physics_dt) and physics_dt > 0):
             raise NaowbcError(f"physics_dt = {physics_dt!r}: must be a positive number of seconds")
@@ -107,6 +110,9 @@ class DartBackend(Backend):
 
         self.ball = None
         self._ball_start = None
+        self._ball_damping = tuple(float(c) for c in ball_damping)
+        if not all(np.isfinite(c) and c >= 0 for c in self._ball_damping):
+            raise NaowbcError(f"ball_damping = {ball_damping!r}: two finite numbers >= 0")
         if ball is not None:
             mass, radius, position_xy = ball
             self.ball = self._make_ball(float(mass), float(radius))
@@ -287,13 +293,21 @@ class DartBackend(Backend):
     # --- hooks ---------------------------------------------------------------------------
 
     def _apply_ball_rolling_resistance(self) -> None:
-        """Hook called before every physics step to resist the ball's rolling.
+        """Damp the ball before every physics step (its rolling resistance).
 
-        DART's contacts have no rolling resistance, so a ball on flat ground rolls forever.
-        A model (e.g. a torque ``-c_rr m g r ω̂`` about the contact point, or a damping of
-        the ball's angular velocity) belongs here, added with ``BodyNode.setExtTorque`` /
-        ``addExtTorque``; it is left unimplemented (a later issue) rather than guessed.
+        F = −c_lin m v at the centre and τ = −c_ang I ω (world frame): with the Webots SPL
+        ball values (0.17, 0.7 per second) a rolling solid sphere slows at
+        (c_lin + c_ang · 2/5) / (1 + 2/5) ≈ 0.32 /s, exponentially.
         """
+        if self.ball is None or not any(self._ball_damping):
+            return
+        body = self.ball.getBodyNode(0)
+        c_lin, c_ang = self._ball_damping
+        mass = body.getMass()
+        inertia = body.getInertia().getMoment()[0, 0]  # a sphere: isotropic
+        body.addExtForce(-c_lin * mass * np.asarray(body.getLinearVelocity()), np.zeros(3),
+                         False, True)  # fmt: skip
+        body.addExtTorque(-c_ang * inertia * np.asarray(body.getAngularVelocity()), False)
 
     # --- internals -----------------------------------------------------------------------
 

@@ -6,7 +6,7 @@ state is a Pinocchio workspace (``pin.Data``), reused across ticks to avoid allo
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,10 +50,19 @@ class WboscController:
         v: np.ndarray,
         feet: tuple[str, ...],
         targets: Mapping[str, object],
+        active: Collection[str] | None = None,
+        state: RobotState | None = None,
     ) -> ControlTick:
-        """Torque for state ``(q, v)`` with ``feet`` in contact; ``targets`` by task name."""
-        state = compute_robot_state(self.nao, self._data, q, v, self.include_bias)
+        """Torque for state ``(q, v)`` with ``feet`` in contact; ``targets`` by task name.
+
+        ``active``: the names of the tasks to use (default all), in their priority order.
+        ``state``: reuse rigid-body quantities already computed at ``(q, v)`` (e.g. for a
+        second contact set during a contact switch).
+        """
+        if state is None:
+            state = compute_robot_state(self.nao, self._data, q, v, self.include_bias)
         contact = contact_dynamics(state, feet)
-        terms = tuple(task.evaluate(state, targets.get(task.name)) for task in self.tasks)
+        tasks = self.tasks if active is None else [t for t in self.tasks if t.name in active]
+        terms = tuple(task.evaluate(state, targets.get(task.name)) for task in tasks)
         solution = wbosc_torque(contact, terms)
         return ControlTick(solution.torque, state, contact, terms, solution)

@@ -1,12 +1,13 @@
-"""What the controller is asked to do at each tick: contact set, task targets, phase.
+"""What the controller is asked to do at each tick: contact set, active tasks, targets.
 
-A behaviour maps (time, measured state) to references. :class:`Balance` holds the initial
-stance: CP over the support centre (or a given target), CoM height at its initial value,
-posture at the initial joint angles, any foot-pose task holding its initial foot pose.
+A behaviour maps time to :class:`References`. :class:`Balance` holds the initial stance;
+:class:`Kick` is the paper's dynamic kick (Sec. VI-B, VII-D) as explicit phases.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,32 +21,56 @@ from naowbc.control.tasks import (
     PostureTarget,
 )
 
+OTHER = {"left": "right", "right": "left"}
+
 
 @dataclass(frozen=True, eq=False)
 class References:
+    """One tick's references. ``active`` names the tasks in use (None: all); ``blend``
+    asks for ``(1 − α) τ(blend.refs) + α τ(self)`` during a contact switch."""
+
     feet: tuple[str, ...]
     targets: dict[str, object]
     phase: str
+    active: frozenset[str] | None = None
+    blend: tuple[References, float] | None = None
 
 
-class Balance:
-    """Stand still on the initial support."""
+@dataclass(frozen=True, eq=False)
+class Segment:
+    """A sinusoidal (1 − cos) move from ``start`` to ``end`` over ``[t0, t0 + duration]``:
+    position and velocity are continuous, velocity is zero at both ends."""
 
-    phase = "balance"
+    t0: float
+    duration: float
+    start: np.ndarray
+    end: np.ndarray
 
-    def __init__(
-        self,
-        initial: RobotState,
-        support: str,
-        com_height_m: float | None = None,
-        cp_target_xy: np.ndarray | None = None,
-    ):
-        self.feet = support_feet(support)
-        feet_pos = {k: f.position_world.copy() for k, f in initial.feet.items()}
-        feet_rot = {k: f.rotation_world.copy() for k, f in initial.feet.items()}
-        centre = support_centre_world(feet_pos, feet_rot, self.feet)
-        ground = float(np.mean([feet_pos[f][2] for f in self.feet]))
-        self.targets: dict[str, object] = {
+    @property
+    def t1(self) -> float:
+        return self.t0 + self.duration
+
+    def at(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(position, velocity, acceleration) at ``t`` (clamped to the segment)."""
+        s = min(max((t - self.t0) / self.duration, 0.0), 1.0)
+        delta = self.end - self.start
+        w = math.pi / self.duration
+        pos = self.start + delta * 0.5 * (1.0 - math.cos(math.pi * s))
+        inside = 0.0 < s < 1.0
+        vel = delta * 0.5 * w * math.sin(math.pi * s) if inside else np.zeros_like(delta)
+        acc = delta * 0.5 * w * w * math.cos(math.pi * s) if inside else np.zeros_like(delta)
+        return pos, vel, acc
+
+
+def _initial_targets(initial: RobotState, feet: tuple[str, ...], com_height_m, cp_target_xy):
+    feet_pos = {k: f.position_world.copy() for k, f in initial.feet.items()}
+    feet_rot = {k: f.rotation_world.copy() for k, f in initial.feet.items()}
+    centre = support_centre_world(feet_pos, feet_rot, feet)
+    ground = float(np.mean([feet_pos[f][2] for f in feet]))
+    return (
+        feet_pos,
+        feet_rot,
+        {
             "com_height": ComHeightTarget(
                 float(initial.com_world[2]) if com_height_m is None else com_height_m
             ),
@@ -57,8 +82,134 @@ class Balance:
                 f"foot_pose_{side}": FootPoseTarget(feet_pos[side], feet_rot[side])
                 for side in ("left", "right")
             },
-        }
-        self._refs = References(self.feet, self.targets, self.phase)
+        },
+    )
 
-    def references(self, time_s: float, state: RobotState | None = None) -> References:
+
+class Balance:
+    """Stand still on the initial support; a foot-pose task holds its foot's initial pose."""
+
+    def __init__(
+        self,
+        initial: RobotState,
+        support: str,
+        com_height_m: float | None = None,
+        cp_target_xy: np.ndarray | None = None,
+    ):
+        feet = support_feet(support)
+        _, _, targets = _initial_targets(initial, feet, com_height_m, cp_target_xy)
+        self._refs = References(feet, targets, "balance")
+
+    @property
+    def phases(self) -> tuple[tuple[str, float], ...]:
+        return (("balance", 0.0),)
+
+    def references(self, time_s: float) -> References:
         return self._refs
+
+
+@dataclass(frozen=True)
+class KickTiming:
+    """Phase start times (s), derived from a kick spec."""
+
+    shift: float
+    settle: float
+    switch: float
+    lift: float
+    windup: float
+    swing: float
+    recover: float
+    hold: float
+
+
+class Kick:
+    """The dynamic kick: double support → CP shift → settle → contact switch → lift → wind-up →
+    swing → recover → hold (see :class:`naowbc.experiment.scenario.KickSpec`).
+
+    Tasks: the swing foot's ``foot_pose_<side>`` task is active from the switch on; before,
+    that foot is a contact. During the switch the torque blends from the double-support
+    solution to the single-support one with a sinusoidal weight, so the torque is
+    continuous across the change of contact set.
+    """
+
+    def __init__(self, initial: RobotState, spec, task_names, com_height_m=None):
+        self.spec = spec
+        self.stance = spec.stance
+        self.swing_side = OTHER[self.stance]
+        self.swing_task = f"foot_pose_{self.swing_side}"
+        both = ("left", "right")
+        feet_pos, feet_rot, targets = _initial_targets(initial, both, com_height_m, None)
+        t = spec.shift_start
+        t_settle = t + spec.shift_duration
+        t_switch = t_settle + spec.settle_duration
+        t_lift = t_switch + spec.switch_duration
+        t_windup = t_lift + spec.lift_duration
+        t_swing = t_windup + spec.windup_duration
+        t_recover = t_swing + spec.swing_duration
+        t_hold = t_recover + spec.recover_duration
+        self.timing = KickTiming(
+            t, t_settle, t_switch, t_lift, t_windup, t_swing, t_recover, t_hold
+        )
+        stance_centre = support_centre_world(feet_pos, feet_rot, (self.stance,))
+        self.cp_shift = Segment(t, spec.shift_duration, targets["capture_point"].position_xy,
+                                stance_centre)  # fmt: skip
+        self.ground = float(feet_pos[self.stance][2])
+        p0 = feet_pos[self.swing_side]
+        lifted = p0 + np.array([0.0, 0.0, spec.lift_height])
+        back = lifted - np.array([spec.windup_back, 0.0, 0.0])
+        front = back + np.array([spec.swing_distance, 0.0, 0.0])
+        self.foot_segments = (
+            ("lift", Segment(t_lift, spec.lift_duration, p0, lifted)),
+            ("windup", Segment(t_windup, spec.windup_duration, lifted, back)),
+            ("swing", Segment(t_swing, spec.swing_duration, back, front)),
+            ("recover", Segment(t_recover, spec.recover_duration, front, lifted)),
+        )
+        self.foot_rotation = feet_rot[self.swing_side]
+        self.base_targets = targets
+        self.all_tasks = frozenset(task_names)
+        if self.swing_task not in self.all_tasks:
+            raise ValueError(f"a kick needs a {self.swing_task} task in the task list")
+
+    @property
+    def phases(self) -> tuple[tuple[str, float], ...]:
+        t = self.timing
+        return (("balance", 0.0), ("shift", t.shift), ("settle", t.settle),
+                ("switch", t.switch), ("lift", t.lift),
+                ("windup", t.windup), ("swing", t.swing), ("recover", t.recover),
+                ("hold", t.hold))  # fmt: skip
+
+    def phase(self, time_s: float) -> str:
+        name = "balance"
+        for phase, start in self.phases:
+            if time_s >= start - 1e-12:
+                name = phase
+        return name
+
+    def swing_foot_target(self, time_s: float) -> FootPoseTarget:
+        segment = self.foot_segments[0][1]
+        for _, seg in self.foot_segments:
+            if time_s >= seg.t0 - 1e-12:
+                segment = seg
+        pos, vel, acc = segment.at(time_s)
+        return FootPoseTarget(pos, self.foot_rotation, np.concatenate((vel, np.zeros(3))),
+                              np.concatenate((acc, np.zeros(3))))  # fmt: skip
+
+    def _cp_target(self, time_s: float) -> CapturePointTarget:
+        return CapturePointTarget(self.cp_shift.at(time_s)[0], self.ground)
+
+    def references(self, time_s: float) -> References:
+        phase = self.phase(time_s)
+        targets = dict(self.base_targets)
+        targets["capture_point"] = self._cp_target(time_s)
+        without_swing = frozenset(n for n in self.all_tasks if n != self.swing_task)
+        double = References(("left", "right"), targets, phase, without_swing)
+        if phase in ("balance", "shift", "settle"):
+            return double
+        single_targets = dict(targets)
+        single_targets[self.swing_task] = self.swing_foot_target(time_s)
+        single = References((self.stance,), single_targets, phase, frozenset(self.all_tasks))
+        if phase == "switch":
+            s = (time_s - self.timing.switch) / self.spec.switch_duration
+            alpha = 0.5 * (1.0 - math.cos(math.pi * min(max(s, 0.0), 1.0)))
+            return dataclasses.replace(single, blend=(double, alpha))
+        return single

@@ -16,8 +16,10 @@ METRIC_COLUMNS = (
     "max_cp_error_m", "rms_cp_error_m", "max_com_height_error_m", "max_torso_tilt_deg",
     "rms_cam", "peak_cam", "swing_foot_rms_m", "ball_distance_m", "ball_speed_mps",
     "tick_ms_p50", "tick_ms_p99", "realtime_factor", "orientation_rms_deg",
-    "joint_tracking_rms_rad",
+    "joint_tracking_rms_rad", "switch_torque_jump_nm",
 )  # fmt: skip
+SWING_PHASES = ("lift", "windup", "swing", "recover")
+BALL_REST_MPS = 0.02  # at rest below this speed (with the Webots damping, 6 cm of roll remain)
 NAN = float("nan")
 
 
@@ -50,6 +52,7 @@ def compute_metrics(outcome) -> dict[str, object]:
         cam = _norm_rows(until, ["cam_x", "cam_y", "cam_z"])
         m["rms_cam"] = float(np.sqrt(np.mean(cam**2)))
         m["peak_cam"] = float(cam.max())
+        m.update(_kick_metrics(until, ts))
     if len(ts):
         m["tick_ms_p50"] = float(np.median(ts["tick_ms"]))
         m["tick_ms_p99"] = float(np.percentile(ts["tick_ms"], 99))
@@ -68,3 +71,36 @@ def format_value(value: object) -> str:
             return "—"
         return f"{value:.4g}"
     return str(value)
+
+
+def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, float]:
+    """Swing-foot tracking (until a fall), the ball's launch speed and travel (whole run:
+    a ball keeps rolling after a fall), the largest torque step across the contact switch."""
+    out: dict[str, float] = {}
+    phase = until["phase"] if "phase" in until else None
+    foot_cols = [c for c in until if c.startswith("task_foot_pose_") and "_actual_" in c]
+    if phase is not None and foot_cols:
+        swinging = until[phase.isin(SWING_PHASES)]
+        side = foot_cols[0].split("_")[3]
+        if len(swinging):
+            err = np.sqrt(sum(
+                (swinging[f"task_foot_pose_{side}_desired_{i}"]
+                 - swinging[f"task_foot_pose_{side}_actual_{i}"]) ** 2
+                for i in range(3)
+            ))  # fmt: skip
+            out["swing_foot_rms_m"] = float(np.sqrt(np.mean(err**2)))
+    if "ball_x" in ts and len(ts) > 1:
+        xy = ts[["ball_x", "ball_y"]].to_numpy()
+        dt = float(ts["time_s"].iloc[1] - ts["time_s"].iloc[0])
+        speed = np.hypot(*np.diff(xy, axis=0).T) / dt
+        launch = int(np.argmax(speed))
+        out["ball_speed_mps"] = float(speed[launch])
+        rest = np.flatnonzero(speed[launch:] < BALL_REST_MPS)
+        end = launch + int(rest[0]) if len(rest) else len(xy) - 1
+        out["ball_distance_m"] = float(np.hypot(*(xy[end] - xy[0])))
+    if phase is not None and (phase == "switch").any():
+        tau = until[[c for c in until if c.startswith("tau_")]].to_numpy()
+        idx = np.flatnonzero(phase.to_numpy() == "switch")
+        window = slice(max(idx[0] - 1, 0), min(idx[-1] + 2, len(tau)))
+        out["switch_torque_jump_nm"] = float(np.abs(np.diff(tau[window], axis=0)).max())
+    return out

@@ -19,7 +19,7 @@ import pandas as pd
 
 from naowbc.backends.base import Backend, Observation
 from naowbc.control.controller import WboscController
-from naowbc.control.robot_state import compute_robot_state
+from naowbc.control.robot_state import RobotState, compute_robot_state
 from naowbc.control.stance import NOMINAL_POSTURE_RAD, standing_configuration
 from naowbc.control.tasks import (
     CamTask,
@@ -30,7 +30,7 @@ from naowbc.control.tasks import (
     Task,
 )
 from naowbc.errors import DivergenceError, NaowbcError
-from naowbc.experiment.behaviour import Balance
+from naowbc.experiment.behaviour import Balance, Kick
 from naowbc.experiment.scenario import Scenario
 from naowbc.model import NaoModel, load_model
 
@@ -97,9 +97,24 @@ def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
             physics_dt=scenario.backend.physics_dt,
             ground_friction=scenario.backend.ground_friction,
             ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
+            ball_damping=(0.0, 0.0)
+            if ball is None
+            else (ball.linear_damping, ball.angular_damping),
         )
     raise NaowbcError(
         f"backend {kind!r} is not available yet in this version; use backend.type: dart"
+    )
+
+
+def make_behaviour(scenario: Scenario, initial: RobotState, controller: WboscController):
+    com_height = _task_param(scenario, "com_height", "height")
+    if scenario.kick is not None:
+        return Kick(initial, scenario.kick, [t.name for t in controller.tasks], com_height)
+    return Balance(
+        initial,
+        scenario.initial.support,
+        com_height_m=com_height,
+        cp_target_xy=_task_param(scenario, "capture_point", "target"),
     )
 
 
@@ -164,12 +179,7 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
     include_bias = scenario.controller.gravity_compensation
     controller = WboscController(nao, build_tasks(scenario), include_bias=include_bias)
     initial_state = compute_robot_state(nao, nao.create_data(), q0, v0)
-    behaviour = Balance(
-        initial_state,
-        scenario.initial.support,
-        com_height_m=_task_param(scenario, "com_height", "height"),
-        cp_target_xy=_task_param(scenario, "capture_point", "target"),
-    )
+    behaviour = make_behaviour(scenario, initial_state, controller)
     dt = scenario.controller.dt
     n_ticks = round(scenario.duration / dt)
     log = _Log(n_ticks + 1)
@@ -185,11 +195,18 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
                 t = k * dt
                 refs = behaviour.references(t)
                 t0 = time.perf_counter()
-                tick = controller.tick(obs.q, obs.v, refs.feet, refs.targets)
+                tick = controller.tick(obs.q, obs.v, refs.feet, refs.targets, refs.active)
+                torque = tick.torque
+                if refs.blend is not None:  # a contact switch: blend from the old contact set
+                    old, alpha = refs.blend
+                    before = controller.tick(
+                        obs.q, obs.v, old.feet, old.targets, old.active, state=tick.state
+                    )
+                    torque = (1.0 - alpha) * before.torque + alpha * torque
                 tick_ms = (time.perf_counter() - t0) * 1e3
-                if not np.all(np.isfinite(tick.torque)):
+                if not np.all(np.isfinite(torque)):
                     raise DivergenceError(f"non-finite controller torque at t = {t:.3f} s")
-                tau = np.clip(tick.torque, -torque_limit, torque_limit)
+                tau = np.clip(torque, -torque_limit, torque_limit)
                 forces = _active_pushes(scenario, t)
                 _record(log, t, obs, tick, tau, joints, forces, refs.phase, tick_ms, torque_limit)
                 log.rows += 1
@@ -267,7 +284,7 @@ def _record(log, t, obs, tick, tau, joints, forces, phase, tick_ms, torque_limit
     log.put("q", obs.q[7:], n["q"])
     log.put("v", obs.v[6:], n["v"])
     log.put("tau", tau, n["tau"])  # as applied (saturated)
-    log.put("saturated_joints", np.count_nonzero(np.abs(tick.torque) > torque_limit))
+    log.put("saturated_joints", np.count_nonzero(np.abs(tau) >= torque_limit))
     log.put("com", np.concatenate((s.com_world, s.com_velocity_world)), n["com"])
     log.put("cam", s.centroidal_momentum[3:], n["cam"])
     log.put("torso_tilt_deg", torso_tilt_deg(s.torso_rotation_world))
@@ -287,7 +304,7 @@ def _record(log, t, obs, tick, tau, joints, forces, phase, tick_ms, torque_limit
         cols = n.get(key)
         if cols is None:
             cols = n[key] = tuple(f"{key}_{kind}_{i}" for kind in ("actual", "desired")
-                                  for i in range(terms.dim))  # fmt: skip
+                                  for i in range(len(terms.actual)))  # fmt: skip
         log.put(key, np.concatenate((terms.actual, terms.desired)), cols)
     if obs.ball_position is not None:
         log.put("ball", obs.ball_position, n["ball"])

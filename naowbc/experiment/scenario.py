@@ -517,12 +517,63 @@ class PushSpec(_Spec):
 
 
 class BallSpec(_Spec):
-    """A ball on the ground (for kicks)."""
+    """A ball on the ground (for kicks).
+
+    Rolling resistance: DART contacts have none, so the ball is damped like Webots' SPLBall
+    PROTO (R2022b: linearDamping 0.17, angularDamping 0.7, the fractions of linear and
+    angular velocity lost per second; nao-facts §10): F = −c_lin m v, τ = −c_ang I ω.
+    """
 
     mass: _number(gt=0, unit="kg") = Field(description="mass in kg, > 0")
     radius: _number(gt=0, unit="m") = Field(description="radius in m, > 0")
     position: _vector(2, "x, y in m, world frame") = Field(
         description="initial position [x, y] in m, world frame (it rests on the ground)"
+    )
+    linear_damping: _number(ge=0, unit="1/s") = Field(
+        0.17, description="fraction of linear velocity lost per second (Webots SPLBall: 0.17)"
+    )
+    angular_damping: _number(ge=0, unit="1/s") = Field(
+        0.7, description="fraction of angular velocity lost per second (Webots SPLBall: 0.7)"
+    )
+
+
+class KickSpec(_Spec):
+    """The dynamic kick (paper Sec. VI-B, VII-D): phases run one after the other.
+
+    balance (double support) → shift (CP target moves to the stance-foot centre along a
+    sinusoid) → settle (still double support, CP target held, so the CP catches up: the
+    paper's law has no feed-forward) → switch (torques blend from the double- to the
+    single-support controller) →
+    lift (swing sole up) → windup (swing sole back) → swing (forward by swing_distance in
+    swing_duration) → recover (back above its start) → hold. Every swing-foot segment is a
+    sinusoidal (1 − cos) profile: position and velocity are continuous at each boundary.
+    """
+
+    stance: _choice("left", "right") = Field(
+        "left", description="stance foot; the other foot kicks"
+    )
+    shift_start: _number(ge=0, unit="s") = Field(0.5, description="start of the CP shift, s")
+    shift_duration: _number(gt=0, unit="s") = Field(1.0, description="CP shift duration, s")
+    settle_duration: _number(ge=0, unit="s") = Field(
+        0.5, description="double support with the CP target on the stance foot, s"
+    )
+    switch_duration: _number(gt=0, unit="s") = Field(
+        0.05, description="torque blend from double to single support, s"
+    )
+    lift_duration: _number(gt=0, unit="s") = Field(0.4, description="swing-foot lift, s")
+    lift_height: _number(gt=0, unit="m") = Field(0.03, description="swing-sole lift, m")
+    windup_duration: _number(gt=0, unit="s") = Field(0.4, description="wind-up duration, s")
+    windup_back: _number(ge=0, unit="m") = Field(
+        0.10, description="how far the swing sole moves back (−x) to wind up, m"
+    )
+    swing_distance: _number(gt=0, unit="m") = Field(
+        0.27, description="forward swing of the sole, m (paper: 27 cm)"
+    )
+    swing_duration: _number(gt=0, unit="s") = Field(
+        0.1, description="duration of the forward swing, s (paper: 0.1 s)"
+    )
+    recover_duration: _number(gt=0, unit="s") = Field(
+        0.6, description="swing sole back above its start, s"
     )
 
 
@@ -553,6 +604,9 @@ class Scenario(_Spec):
         (), description="external pushes: a list of {body, force, start, duration}"
     )
     ball: BallSpec | None = Field(None, description="optional ball: {mass, radius, position}")
+    kick: KickSpec | None = Field(
+        None, description="optional dynamic kick: phase timings and swing-foot geometry"
+    )
 
     @field_validator("model")
     @classmethod
@@ -578,6 +632,21 @@ class Scenario(_Spec):
                 at=("controller", "dt"),
                 value=dt,
             )
+        if self.kick is not None:
+            if self.initial.support != "double":
+                raise _err(
+                    "double: a kick starts in double support and shifts onto kick.stance",
+                    at=("initial", "support"),
+                    value=self.initial.support,
+                )
+            swing = "right" if self.kick.stance == "left" else "left"
+            if not any(t.type == "foot_pose" and t.foot == swing for t in self.controller.tasks):
+                raise _err(
+                    f"a task list with a foot_pose task for the swing foot ({swing}), e.g. "
+                    f"{{type: foot_pose, foot: {swing}, kp: 400, kd: 40}}",
+                    at=("controller", "tasks"),
+                    value=[t.type for t in self.controller.tasks],
+                )
         for i, push in enumerate(self.pushes):
             if push.start >= self.duration:
                 raise _err(
@@ -854,8 +923,6 @@ def _convert(exc: ValidationError, file: str, prefix: str) -> list[ScenarioError
             keys = _keys_of(cls)
             key = str(loc[-1])
             allowed = "not a known key" + _did_you_mean(key, tuple(keys))
-            if key == "kick" and cls is Scenario:
-                allowed += " (kicks are not supported yet)"
             allowed += f"; {_label(cls)} has: {', '.join(keys)}"
         elif kind in ("union_tag_invalid", "union_tag_not_found"):
             loc += ("type",)

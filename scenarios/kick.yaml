@@ -1,0 +1,46 @@
+# Paper Sec. VI-B / Fig. 5: the dynamic kick in simulation. The NAO starts in double
+# support, moves its CP target onto the left foot, switches to single support, winds up and
+# swings the right foot forward 27 cm in 0.1 s into a 70 g ball (the paper's simulated
+# ball), then recovers and holds. Variant spl_ball: the real 45 g SPL ball.
+# Run it:  naowbc run scenarios/kick.yaml      then: rerun results/kick/<run>/recording.rrd
+#
+# Priorities (paper Sec. VII-D, with the CAM task of the complete balance controller of
+# Sec. VI-B): CoM height > CP > swing-foot pose > CAM > posture. Balance gains as in the
+# push scenarios; the swing foot is critically damped at 20 rad/s (kp 400, kd 40) and
+# follows the trajectory's own velocity and acceleration.
+name: kick
+description: "Fig. 5: dynamic kick of a 70 g ball, CP + CAM balance on the left foot"
+duration: 20.0            # s: the ball rolls to rest (< 2 cm/s) well before the end
+backend: {type: dart, physics_dt: 0.001, ground_friction: 0.7}
+controller:
+  dt: 0.001
+  tasks:
+    - {type: com_height, kp: 100.0, kd: 20.0}
+    - {type: capture_point, k: 0.5}
+    - {type: foot_pose, foot: right, kp: 400.0, kd: 40.0}
+    - {type: cam, kd: 20.0}
+    - {type: posture, kp: 50.0, kd: 10.0}
+initial:
+  support: double
+ball:
+  mass: 0.07          # kg, the paper's simulated ball
+  radius: 0.05        # m, the SPL ball (B-Human and Webots models, nao-facts §10)
+  position: [0.17, -0.056]   # 1 cm ahead of the right toe, on the right sole's centre line
+  linear_damping: 0.17       # Webots SPLBall rolling resistance (fraction lost per second)
+  angular_damping: 0.7
+kick:
+  stance: left
+  shift_start: 0.5      # s
+  shift_duration: 1.0   # s, CP target: support centre -> left-sole centre (sinusoid)
+  settle_duration: 0.5  # s, CP target held on the left sole, still in double support
+  switch_duration: 0.05 # s, torque blend double -> single support
+  lift_duration: 0.4    # s
+  lift_height: 0.04     # m, sole height during wind-up and swing (ball centre at 5 cm)
+  windup_duration: 0.4  # s
+  windup_back: 0.10     # m
+  swing_distance: 0.27  # m (paper: 27 cm)
+  swing_duration: 0.1   # s (paper: 0.1 s)
+  recover_duration: 0.6 # s
+variants:
+  spl_ball:
+    ball: {mass: 0.045}   # the real 2016 SPL ball (B-Human: 45 g; Webots: 44 g)
