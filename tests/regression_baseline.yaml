@@ -11,6 +11,11 @@ suite:
 - scenario: ../scenarios/push_15N_20N.yaml
   variant: cp+cam
   duration: 3.0
+- scenario: ../scenarios/kick.yaml
+  duration: 4.0
+- scenario: ../scenarios/kick.yaml
+  variant: spl_ball
+  duration: 4.0
 tolerances:
   default:
     abs: 0.0001
@@ -27,58 +32,94 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 7.50515021082283e-06
-    rms_cp_error_m: 1.4703636900872841e-06
+    rms_cp_error_m: 1.47036369008551e-06
     max_com_height_error_m: 9.80336334199805e-06
     max_torso_tilt_deg: 0.009091605465985485
-    rms_cam: 4.999854915536098e-06
-    peak_cam: 4.2928835125398454e-05
+    rms_cam: 4.999854915529327e-06
+    peak_cam: 4.292883512540231e-05
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
+    switch_torque_jump_nm: null
   push_cp_20n:base:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.06396739634727473
-    rms_cp_error_m: 0.01744240134131554
-    max_com_height_error_m: 0.00581490674721713
-    max_torso_tilt_deg: 11.526503720082601
-    rms_cam: 0.048464814604621216
-    peak_cam: 0.18527982215349553
+    max_cp_error_m: 0.06396739634739532
+    rms_cp_error_m: 0.01744240134135372
+    max_com_height_error_m: 0.005814906746850812
+    max_torso_tilt_deg: 11.526503719055446
+    rms_cam: 0.04846481460333067
+    peak_cam: 0.18527982215032415
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
+    switch_torque_jump_nm: null
   push_15n_20n:cp:
     status: fell
     fell: true
-    fall_time_s: 1.698
-    max_cp_error_m: 0.2799236802805244
-    rms_cp_error_m: 0.08709493411330595
-    max_com_height_error_m: 0.06185120695940097
-    max_torso_tilt_deg: 45.16011440534436
-    rms_cam: 0.14106609870457387
-    peak_cam: 0.41833807247780064
+    fall_time_s: 1.686
+    max_cp_error_m: 0.27183001669428747
+    rms_cp_error_m: 0.08418630167844482
+    max_com_height_error_m: 0.057633120296375545
+    max_torso_tilt_deg: 45.01148758952949
+    rms_cam: 0.14154455471924604
+    peak_cam: 0.45188553475121374
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
+    switch_torque_jump_nm: null
   push_15n_20n:cp+cam:
     status: fell
     fell: true
-    fall_time_s: 2.467
-    max_cp_error_m: 0.2026952586036536
-    rms_cp_error_m: 0.0776229410513699
-    max_com_height_error_m: 0.09617944960770056
-    max_torso_tilt_deg: 36.54733996700358
-    rms_cam: 0.07734501709182366
-    peak_cam: 0.3951274561360386
+    fall_time_s: 2.497
+    max_cp_error_m: 0.21673141827494116
+    rms_cp_error_m: 0.07950785366680584
+    max_com_height_error_m: 0.09063429603245943
+    max_torso_tilt_deg: 37.85139027363939
+    rms_cam: 0.055435429673639666
+    peak_cam: 0.23403718487280026
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
+    switch_torque_jump_nm: null
+  kick:base:
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.02218269748102877
+    rms_cp_error_m: 0.010734908566949867
+    max_com_height_error_m: 0.004545394917313317
+    max_torso_tilt_deg: 21.915694287738212
+    rms_cam: 0.01297568968723163
+    peak_cam: 0.09102722449987331
+    swing_foot_rms_m: 0.02140457951851829
+    ball_distance_m: 2.1396001611828117
+    ball_speed_mps: 3.3646931344253135
+    orientation_rms_deg: null
+    joint_tracking_rms_rad: null
+    switch_torque_jump_nm: 0.08198832076117535
+  kick:spl_ball:
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.02218269748102877
+    rms_cp_error_m: 0.010850268390707051
+    max_com_height_error_m: 0.004178609691037949
+    max_torso_tilt_deg: 21.751512286748113
+    rms_cam: 0.012806390305598306
+    peak_cam: 0.09102722449987331
+    swing_foot_rms_m: 0.02063028474955288
+    ball_distance_m: 2.246664138505917
+    ball_speed_mps: 3.487363200665195
+    orientation_rms_deg: null
+    joint_tracking_rms_rad: null
+    switch_torque_jump_nm: 0.08198832076117535

@@ -8,6 +8,7 @@
   ``world/robot/<link>/shapes``, the link's world pose (forward kinematics of the *full*
   model) on the ``sim_time`` timeline at ``robot_hz``;
 - ``world/com``, ``world/com_ground``, ``world/cp``, ``world/cp_target``, ``world/cop``,
+  ``world/foot_target_<side>`` (a foot-pose task's target sole position while it runs),
   ``world/push`` (an arrow ending at the pushed body, length = force × ``push_scale_m_per_n``,
   present only while a push acts), ``world/ball``, ``world/phase``;
 - ``plots/<task>/<i>/desired|actual`` for every task in the series, ``plots/cp/x|y/...``,
@@ -477,6 +478,12 @@ def write_recording(
                         [_column(ts, f"{name}_x"), _column(ts, f"{name}_y"), np.full(n, _GROUND_Z)]
                     )
                     w.points(f"world/{name}", robot_rows, xy, color=color, radius=0.012)
+            for side in ("left", "right"):  # a foot-pose task's target, while it is active
+                cols = [f"task_foot_pose_{side}_desired_{i}" for i in range(3)]
+                if _has(ts, *cols):
+                    target = np.column_stack([_column(ts, c) for c in cols])
+                    w.points(f"world/foot_target_{side}", robot_rows, target,
+                             color=_C_CP_TARGET, radius=0.01)  # fmt: skip
             if _has(ts, "ball_x", "ball_y", "ball_z"):
                 ball = np.column_stack([_column(ts, f"ball_{a}") for a in _XYZ])
                 radius = ball_radius_m
