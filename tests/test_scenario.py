@@ -385,8 +385,20 @@ def test_kick_section_is_checked_key_by_key(folder: Path) -> None:
     bad = write(folder, GOOD + "kick: {swing_duration: -0.1}\n")
     result = validate(bad)
     assert result.exit_code == 2 and "kick.swing_duration = -0.1" in result.output
-    good = write(folder, GOOD + "kick: {stance: left, swing_distance: 0.27}\n")
-    assert validate(good).exit_code == 0
+    # the base stands on its left foot and has no swing-foot task: both are named
+    single = write(folder, GOOD + "kick: {stance: left, swing_distance: 0.27}\n")
+    result = validate(single)
+    assert result.exit_code == 2 and "initial.support = 'left'" in result.output
+    # (without GOOD's variants, whose task lists have no swing-foot task either)
+    no_swing_task = GOOD.split("variants:")[0].replace("support: left", "support: double")
+    result = validate(write(folder, no_swing_task + "kick: {stance: left}\n"))
+    assert result.exit_code == 2 and "controller.tasks" in result.output
+    assert "foot_pose" in result.output and "right" in result.output
+    good = no_swing_task.replace(
+        "    - {type: cam, kd: 20.0}\n",
+        "    - {type: cam, kd: 20.0}\n    - {type: foot_pose, foot: right, kp: 400, kd: 40}\n",
+    )
+    assert validate(write(folder, good + "kick: {stance: left}\n")).exit_code == 0
 
 
 def test_variant_named_base_is_rejected(folder: Path) -> None:

@@ -147,11 +147,18 @@ def log(q: np.ndarray) -> np.ndarray:
     return k * vec
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a × b`` for two 3-vectors (``np.cross`` is ~10× slower on single vectors)."""
+    return np.array(
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    )
+
+
 def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """``R[q] v`` = vector part of ``q ⊗ [0, v] ⊗ q*`` (unit ``q``)."""
-    u = np.asarray(q[1:4], dtype=float)
-    t = 2.0 * np.cross(u, v)
-    return v + q[0] * t + np.cross(u, t)
+    u = q[1:4]
+    t = 2.0 * cross(u, v)
+    return v + q[0] * t + cross(u, t)
 
 
 def skew(v: np.ndarray) -> np.ndarray:
