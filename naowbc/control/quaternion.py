@@ -32,6 +32,8 @@ _SMALL_ANGLE = 1e-4
 
 IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
 IDENTITY.setflags(write=False)
+_I3 = np.eye(3)
+_I3.setflags(write=False)
 
 
 def multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -181,7 +183,7 @@ def left_jacobian(v: np.ndarray) -> np.ndarray:
         a = (1.0 - math.cos(theta)) / theta2
         b = (theta - math.sin(theta)) / (theta2 * theta)
     k = skew(v)
-    return np.eye(3) + a * k + b * (k @ k)
+    return _I3 + a * k + b * (k @ k)
 
 
 def roll_pitch_yaw(q: np.ndarray) -> np.ndarray:
