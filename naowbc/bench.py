@@ -83,12 +83,75 @@ def bench_tick(support: str, repeats: int = 2000, warmup: int = 200) -> dict[str
     return {name: _timed(fn, repeats) for name, fn in parts.items()}
 
 
+LOOP_COMPONENTS = ("ekf", "wbosc_tick", "virtual_model", "loop_tick")
+
+
+def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dict[str, np.ndarray]:
+    """The position-controlled loop of Sec. VII on the paper's virtual model: EKF predict +
+    update, WBOSC tick (bias off) and 70 virtual-model substeps, one 10 ms V5 cycle."""
+    from naowbc.control.ekf import OrientationEkf
+    from naowbc.control.nao_loop import LoopConfig, PositionControlLoop
+    from naowbc.control.virtual_model import VirtualModelConfig, VirtualRobot
+
+    nao = load_model(models_dir() / "nao_h25_v50.urdf", REDUCED_LOCK)
+    q = standing_configuration(nao, "left")
+    tasks = [ComHeightTask(100.0, 20.0), CapturePointTask(0.5), CamTask(20.0),
+             PostureTask(50.0, 10.0)]  # fmt: skip
+    controller = WboscController(nao, tasks, include_bias=False)
+    s = compute_robot_state(nao, nao.create_data(), q, np.zeros(nao.nv))
+    centre = support_centre_world(
+        {k: f.position_world for k, f in s.feet.items()},
+        {k: f.rotation_world for k, f in s.feet.items()},
+        ("left",),
+    )
+    targets = {
+        "com_height": ComHeightTarget(float(s.com_world[2])),
+        "capture_point": CapturePointTarget(centre),
+        "posture": PostureTarget(q[7:].copy()),
+    }
+    config = LoopConfig(virtual=VirtualModelConfig(substeps=70, frozen_dynamics=frozen))
+    loop = PositionControlLoop(nao, controller, config, q, 0.01)
+    joints = q[7:].copy()
+    gyro = np.array([0.001, -0.002, 0.0005])
+    fsr = {"left": np.full(4, 1.3), "right": np.zeros(4)}
+    angles = np.zeros(2)
+    loop.tick(joints, gyro, fsr, angles, ("left",), targets)
+    ekf = OrientationEkf.from_kinematics(config.ekf, np.array([1.0, 0, 0, 0]),
+                                         np.array([1.0, 0, 0, 0]))  # fmt: skip
+    robot = VirtualRobot(nao, config.virtual, q)
+    tick = controller.tick(q, np.zeros(nao.nv), ("left",), targets)
+
+    def ekf_step():
+        ekf.predict(gyro, 0.01)
+        ekf.update(np.array([1.0, 0, 0, 0]), fsr["left"], 0.01)
+
+    def vm_step():
+        robot.q, robot.v = q.copy(), np.zeros(nao.nv)
+        robot.integrate(tick.torque, ("left",), 0.01, contact=tick.contact if frozen else None)
+
+    parts = {
+        "ekf": ekf_step,
+        "wbosc_tick": lambda: controller.tick(q, np.zeros(nao.nv), ("left",), targets),
+        "virtual_model": vm_step,
+        "loop_tick": lambda: loop.tick(joints, gyro, fsr, angles, ("left",), targets),
+    }
+    for fn in parts.values():
+        _timed(fn, warmup)
+    return {name: _timed(fn, repeats) for name, fn in parts.items()}
+
+
 def run_bench(repeats: int = 2000) -> dict[str, float]:
     """Flat figures: ``<component>_<single|double>_us_p50/p99`` and the contract keys
     ``tick_single_us_p50``, ``tick_single_us_p99``, ``tick_double_us_p50``, ... ."""
     figures: dict[str, float] = {}
     for support, label in (("left", "single"), ("double", "double")):
         samples = bench_tick(support, repeats)
+        for name, us in samples.items():
+            figures[f"{name}_{label}_us_p50"] = float(np.median(us))
+            figures[f"{name}_{label}_us_p99"] = float(np.percentile(us, 99))
+    for frozen, label in ((True, "frozen"), (False, "full")):
+        samples = bench_loop(max(repeats // 4, 50) if frozen else max(repeats // 40, 20),
+                             frozen=frozen)  # fmt: skip
         for name, us in samples.items():
             figures[f"{name}_{label}_us_p50"] = float(np.median(us))
             figures[f"{name}_{label}_us_p99"] = float(np.percentile(us, 99))

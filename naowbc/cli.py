@@ -301,36 +301,25 @@ def bench(repeats: int, as_json: bool) -> None:
     """Benchmark one WBOSC tick (com_height > capture_point > cam > posture) on the reduced
     model in single and double support: median and p99 in microseconds per component
     (robot_state = Pinocchio quantities, contact = constrained dynamics and Φ,
-    tasks = task terms, wbosc = prioritized torque recursion, tick = all of it).
+    tasks = task terms, wbosc = prioritized torque recursion, tick = all of it); then one
+    10 ms cycle of the position-controlled loop (EKF + WBOSC + 70 virtual-model substeps),
+    with the mass matrix and contact Jacobians frozen over the cycle or re-evaluated at
+    every substep.
 
     \b
     Examples:
       naowbc bench
       naowbc bench --json | jq .tick_single_us_p50
     """
-    from naowbc.bench import COMPONENTS, run_bench
+    from naowbc.bench import run_bench
+    from naowbc.console import bench_tables, stdout
 
     figures = run_bench(repeats)
     if as_json:
         click.echo(json.dumps(figures))
         return
-    from rich.console import Console
-    from rich.table import Table
-
-    table = Table(title=f"WBOSC tick, reduced NAO (na = 22), {repeats} ticks per case, µs")
-    table.add_column("component")
-    for col in ("single p50", "single p99", "double p50", "double p99"):
-        table.add_column(col, justify="right")
-    for name in COMPONENTS:
-        table.add_row(
-            name,
-            *(
-                f"{figures[f'{name}_{sup}_us_{p}']:.1f}"
-                for sup in ("single", "double")
-                for p in ("p50", "p99")
-            ),
-        )
-    Console().print(table)
+    for table in bench_tables(figures, repeats):
+        stdout().print(table)
 
 
 if __name__ == "__main__":  # pragma: no cover

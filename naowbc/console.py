@@ -68,3 +68,22 @@ def moved_table(moved) -> Table:
     for m in moved:
         table.add_row(m.entry, m.metric, format_value(m.baseline), format_value(m.new), m.allowed)
     return table
+
+
+def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
+    from naowbc.bench import COMPONENTS, LOOP_COMPONENTS
+
+    tick = Table(title=f"WBOSC tick, reduced NAO (na = 22), {repeats} ticks per case, µs",
+                 title_justify="left")  # fmt: skip
+    loop = Table(title="Position-controlled loop (Sec. VII), one 10 ms cycle in single support "
+                 "with 70 virtual-model substeps, µs", title_justify="left")  # fmt: skip
+    for table, rows, cases in ((tick, COMPONENTS, ("single", "double")),
+                               (loop, LOOP_COMPONENTS, ("frozen", "full"))):  # fmt: skip
+        table.add_column("component")
+        for case in cases:
+            for p in ("p50", "p99"):
+                table.add_column(f"{case} {p}", justify="right")
+        for name in rows:
+            table.add_row(name, *(f"{figures[f'{name}_{case}_us_{p}']:.1f}"
+                                  for case in cases for p in ("p50", "p99")))  # fmt: skip
+    return [tick, loop]

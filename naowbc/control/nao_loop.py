@@ -1,0 +1,166 @@
+"""The paper's closed loop on a position-controlled NAO (Sec. VII, Fig. 6), sensors in,
+joint-position commands out. Pure: arrays in, arrays out; no backend imports.
+
+Each control cycle:
+
+1. **Estimate** the torso orientation: the EKF (Sec. V) predicts with the gyro and updates
+   with the stance foot's orientation relative to the IMU from the encoders and the
+   flat-foot assumption, its covariance switched by the stance foot's FSRs — or, for the
+   ``onboard_angles`` ablation, the robot's own AngleX/AngleY.
+2. **Synchronize** the virtual robot: its base orientation is reset to the estimate and its
+   base re-anchored on the stance sole (``measured_state`` ablation: its joints are also
+   overwritten with the encoders and their finite-difference rates).
+3. **WBOSC** on the virtual robot's clean state.
+4. **Virtual model**: the torque drives the copy through the contact-constrained dynamics
+   in N substeps; its joint positions, checked against the limits, are the command.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+import pinocchio as pin
+
+from naowbc.control import quaternion as quat
+from naowbc.control.controller import ControlTick, WboscController
+from naowbc.control.ekf import EkfParams, OrientationEkf
+from naowbc.control.virtual_model import JointCommand, VirtualModelConfig, VirtualRobot
+from naowbc.model import FOOT_FRAMES, NaoModel
+
+ESTIMATORS = ("ekf", "onboard_angles")
+FEEDBACKS = ("virtual_model", "measured_state")
+
+
+@dataclass(frozen=True)
+class LoopConfig:
+    estimator: str = "ekf"
+    feedback: str = "virtual_model"
+    stiffness: float = 1.0
+    virtual: VirtualModelConfig = field(default_factory=VirtualModelConfig)
+    ekf: EkfParams = field(default_factory=EkfParams)
+
+    def __post_init__(self):
+        if self.estimator not in ESTIMATORS:
+            raise ValueError(f"estimator {self.estimator!r}: one of {ESTIMATORS}")
+        if self.feedback not in FEEDBACKS:
+            raise ValueError(f"feedback {self.feedback!r}: one of {FEEDBACKS}")
+        if not 0.0 <= self.stiffness <= 1.0:
+            raise ValueError(f"stiffness {self.stiffness!r}: in [0, 1]")
+
+
+@dataclass(frozen=True, eq=False)
+class LoopTick:
+    command: JointCommand  # joint positions for the servos (and the copy's rates)
+    stiffness: np.ndarray
+    control: ControlTick  # the WBOSC tick on the virtual robot
+    torso_rotation_estimate: np.ndarray  # world ← torso, what the loop believed
+
+
+def _rotation_from_roll_pitch(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    return quat.to_rotation_matrix(quat.from_roll_pitch_yaw(roll, pitch, yaw))
+
+
+class PositionControlLoop:
+    """Sensors → joint-position commands through estimator, virtual model and WBOSC."""
+
+    def __init__(
+        self,
+        nao: NaoModel,
+        controller: WboscController,
+        config: LoopConfig,
+        q0: np.ndarray,
+        dt_s: float,
+    ):
+        self.nao = nao
+        self.controller = controller
+        self.config = config
+        self.dt_s = dt_s
+        self.virtual = VirtualRobot(nao, config.virtual, q0)
+        self._data = nao.create_data()
+        self._stance: str | None = None
+        self._anchor: pin.SE3 | None = None
+        self._ekf: OrientationEkf | None = None
+        self._previous_joints: np.ndarray | None = None
+        self._stiffness = np.full(nao.na, config.stiffness)
+
+    # --- estimation -----------------------------------------------------------------------
+    def _foot_imu_rotation(self, joints: np.ndarray, stance: str) -> np.ndarray:
+        """m = (stance foot ← IMU) from the encoders: the IMU is parallel to the torso, so
+        it is the inverse of the sole's orientation in the torso frame."""
+        q = self.nao.neutral()
+        q[7:] = joints
+        pin.framesForwardKinematics(self.nao.model, self._data, q)
+        sole = self._data.oMf[self.nao.frame_id(FOOT_FRAMES[stance])].rotation
+        return quat.from_rotation_matrix(sole.T)
+
+    def _kinematic_yaw_rate(self, joints: np.ndarray, rates: np.ndarray, stance: str) -> float:
+        """Torso yaw rate in the world if the stance sole does not turn (for robots without
+        a yaw gyro): the base twist that keeps the sole still, rotated to the world."""
+        q = self.virtual.q.copy()
+        q[7:] = joints
+        model, data = self.nao.model, self._data
+        pin.computeJointJacobians(model, data, q)
+        pin.updateFramePlacements(model, data)
+        jac = pin.getFrameJacobian(model, data, self.nao.frame_id(FOOT_FRAMES[stance]), pin.LOCAL)
+        base_twist = -np.linalg.solve(jac[:, :6], jac[:, 6:] @ rates)
+        return float((data.oMi[1].rotation @ base_twist[3:])[2])
+
+    def _estimate(self, joints, rates, gyro, fsr, angle_xy, stance) -> np.ndarray:
+        if self.config.estimator == "onboard_angles":
+            yaw = quat.roll_pitch_yaw(quat.from_xyzw(self.virtual.q[3:7]))[2]
+            return _rotation_from_roll_pitch(float(angle_xy[0]), float(angle_xy[1]), yaw)
+        m = self._foot_imu_rotation(joints, stance)
+        if self._ekf is None:  # start from the on-board tilt and the kinematic foot
+            start = quat.from_roll_pitch_yaw(float(angle_xy[0]), float(angle_xy[1]), 0.0)
+            self._ekf = OrientationEkf.from_kinematics(self.config.ekf, start, m)
+        else:
+            if stance != self._stance:
+                self._ekf.switch_stance(quat.multiply(self._ekf.imu_orientation, quat.conjugate(m)))
+            yaw_rate = None
+            if not self.config.ekf.has_yaw_gyro:
+                yaw_rate = self._kinematic_yaw_rate(joints, rates, stance)
+            self._ekf.predict(gyro, self.dt_s, yaw_rate)
+        self._ekf.update(m, fsr[stance], self.dt_s)
+        return quat.to_rotation_matrix(self._ekf.imu_orientation)
+
+    # --- one control cycle ----------------------------------------------------------------
+    def tick(
+        self,
+        joint_positions: np.ndarray,
+        gyro_rad_s: np.ndarray,
+        fsr_kg: Mapping[str, np.ndarray],
+        angle_xy_rad: np.ndarray,
+        feet: tuple[str, ...],
+        targets: Mapping[str, object],
+        active: Collection[str] | None = None,
+        blend: tuple[object, float] | None = None,
+    ) -> LoopTick:
+        stance = feet[0]
+        rates = (
+            np.zeros(self.nao.na)
+            if self._previous_joints is None
+            else (joint_positions - self._previous_joints) / self.dt_s
+        )
+        self._previous_joints = joint_positions.copy()
+        rotation = self._estimate(joint_positions, rates, gyro_rad_s, fsr_kg, angle_xy_rad,
+                                  stance)  # fmt: skip
+        vm = self.virtual
+        if self.config.feedback == "measured_state":
+            vm.set_joints(joint_positions, rates)
+        if stance != self._stance:  # put the stance sole down where the copy has it
+            pin.framesForwardKinematics(self.nao.model, self._data, vm.q)
+            self._anchor = self._data.oMf[self.nao.frame_id(FOOT_FRAMES[stance])].copy()
+            self._stance = stance
+        vm.sync(rotation, stance, self._anchor)
+        tick = self.controller.tick(vm.q, vm.v, feet, targets, active)
+        torque = tick.torque
+        if blend is not None:
+            old, alpha = blend
+            before = self.controller.tick(vm.q, vm.v, old.feet, old.targets, old.active,
+                                          state=tick.state)  # fmt: skip
+            torque = (1.0 - alpha) * before.torque + alpha * torque
+        contact = tick.contact if blend is None else None
+        command = vm.integrate(torque, feet, self.dt_s, contact=contact)
+        return LoopTick(command, self._stiffness.copy(), tick, rotation)
