@@ -18,7 +18,7 @@ import numpy as np
 import pandas as pd
 
 from naowbc.backends.base import Backend, Observation
-from naowbc.control.controller import WboscController
+from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.robot_state import RobotState, compute_robot_state
 from naowbc.control.stance import NOMINAL_POSTURE_RAD, standing_configuration
 from naowbc.control.tasks import (
@@ -37,6 +37,7 @@ from naowbc.model import NaoModel, load_model
 FALL_TILT_DEG = 45.0  # DESIGN §3 fall criteria
 FALL_COM_HEIGHT_FRACTION = 0.6
 AFTER_FALL_S = 0.5  # keep simulating this long after a fall, for the recording
+GROUND_Z_M = 0.0  # every backend's floor is the plane z = 0
 
 
 @dataclass(frozen=True, eq=False)
@@ -171,6 +172,109 @@ class _Log:
         return pd.DataFrame(data)
 
 
+@dataclass(frozen=True, eq=False)
+class DriverStep:
+    """One control tick's output: the WBOSC tick, the torque it asked for, the command the
+    backend gets, and extra logged columns."""
+
+    tick: ControlTick
+    torque: np.ndarray
+    command: object
+    extra: dict[str, tuple[tuple[str, ...], np.ndarray]]
+
+
+class TorqueDriver:
+    """DART's fully torque-controlled NAO (the paper's Sec. VI): the WBOSC sees the true
+    state and its torque, saturated at the stall torques, is applied for one tick."""
+
+    def __init__(self, nao: NaoModel, controller: WboscController):
+        self.controller = controller
+        self.limit = nao.stall_torques
+
+    def compute(self, obs: Observation, refs) -> DriverStep:
+        tick = self.controller.tick(obs.q, obs.v, refs.feet, refs.targets, refs.active)
+        torque = tick.torque
+        if refs.blend is not None:  # a contact switch: blend from the old contact set
+            old, alpha = refs.blend
+            before = self.controller.tick(
+                obs.q, obs.v, old.feet, old.targets, old.active, state=tick.state
+            )
+            torque = (1.0 - alpha) * before.torque + alpha * torque
+        if not np.all(np.isfinite(torque)):
+            raise DivergenceError(f"non-finite controller torque at t = {obs.time_s:.3f} s")
+        applied = np.clip(torque, -self.limit, self.limit)
+        saturated = np.array([np.count_nonzero(applied != torque)], dtype=float)
+        return DriverStep(tick, torque, applied, {"saturated_joints": (("saturated_joints",),
+                                                                       saturated)})  # fmt: skip
+
+    def truth(self, obs: Observation, step: DriverStep) -> RobotState:
+        return step.tick.state  # the controller saw the true state
+
+    def apply(self, backend, step: DriverStep, dt: float, forces) -> Observation:
+        return backend.step(step.command, dt, forces)
+
+
+class PositionDriver:
+    """A position-controlled NAO (the paper's Sec. VII): sensors → estimator → virtual
+    model → WBOSC → joint positions. Ground truth is used for metrics only."""
+
+    def __init__(self, nao, controller, scenario: Scenario, q0):
+        from naowbc.control.ekf import EkfParams
+        from naowbc.control.nao_loop import LoopConfig, PositionControlLoop
+        from naowbc.control.virtual_model import VirtualModelConfig
+
+        c = scenario.controller
+        profile = _emulated_profile(scenario)
+        config = LoopConfig(
+            estimator=c.estimator,
+            feedback=c.feedback,
+            stiffness=c.stiffness,
+            virtual=VirtualModelConfig(
+                c.virtual_model.substeps, c.virtual_model.frozen_dynamics, c.gravity_compensation
+            ),  # fmt: skip
+            ekf=EkfParams(has_yaw_gyro=profile.has_yaw_gyro),
+        )
+        self.nao = nao
+        self.loop = PositionControlLoop(nao, controller, config, q0, c.dt)
+        self._data = nao.create_data()
+        self._names = {
+            "vm": tuple(f"vm_q_{j}" for j in nao.joint_names),
+            "meas": tuple(f"meas_q_{j}" for j in nao.joint_names),
+            "est": ("est_roll", "est_pitch", "true_roll", "true_pitch"),
+        }
+
+    def compute(self, obs, refs) -> DriverStep:
+        from naowbc.control import quaternion as quat
+
+        sensors = obs.sensors
+        out = self.loop.tick(sensors.joint_positions, sensors.gyro_rad_s, sensors.fsr_kg,
+                             sensors.angle_xy_rad, refs.feet, refs.targets, refs.active,
+                             refs.blend)  # fmt: skip
+        from naowbc.backends.base import PositionCommand
+
+        est = quat.roll_pitch_yaw(quat.from_rotation_matrix(out.torso_rotation_estimate))
+        true = quat.roll_pitch_yaw(quat.from_xyzw(obs.q[3:7]))
+        extra = {
+            "vm": (self._names["vm"], out.command.positions),
+            "meas": (self._names["meas"], sensors.joint_positions),
+            "est": (self._names["est"], np.array([est[0], est[1], true[0], true[1]])),
+        }
+        command = PositionCommand(out.command.positions, out.stiffness)
+        return DriverStep(out.control, out.control.torque, command, extra)
+
+    def truth(self, obs: Observation, step: DriverStep) -> RobotState:
+        return compute_robot_state(self.nao, self._data, obs.q, obs.v)
+
+    def apply(self, backend, step: DriverStep, dt: float, forces) -> Observation:
+        return backend.step_command(step.command, forces)
+
+
+def _emulated_profile(scenario: Scenario):
+    from naowbc.backends.nao_profiles import profile_with_overrides
+
+    return profile_with_overrides(scenario.backend.profile, scenario.backend.profile_overrides)
+
+
 def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None) -> RunOutcome:
     """Run ``scenario`` to the end (or a fall, divergence or Ctrl-C) and return the log."""
     nao = build_model(scenario)
@@ -180,13 +284,18 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
     controller = WboscController(nao, build_tasks(scenario), include_bias=include_bias)
     initial_state = compute_robot_state(nao, nao.create_data(), q0, v0)
     behaviour = make_behaviour(scenario, initial_state, controller)
+    position_controlled = scenario.backend.type == "emulated"
+    driver = (
+        PositionDriver(nao, controller, scenario, q0)
+        if position_controlled
+        else TorqueDriver(nao, controller)
+    )
     dt = scenario.controller.dt
     n_ticks = round(scenario.duration / dt)
     log = _Log(n_ticks + 1)
     joints = nao.joint_names
     com_start_z = float(initial_state.com_world[2])
     status, fall_time, fall_reason, divergence = "ok", None, None, None
-    torque_limit = nao.stall_torques
     wall_start = time.perf_counter()
     with make_backend(scenario, nao) as backend:
         obs = backend.reset(q0, v0)
@@ -195,27 +304,18 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
                 t = k * dt
                 refs = behaviour.references(t)
                 t0 = time.perf_counter()
-                tick = controller.tick(obs.q, obs.v, refs.feet, refs.targets, refs.active)
-                torque = tick.torque
-                if refs.blend is not None:  # a contact switch: blend from the old contact set
-                    old, alpha = refs.blend
-                    before = controller.tick(
-                        obs.q, obs.v, old.feet, old.targets, old.active, state=tick.state
-                    )
-                    torque = (1.0 - alpha) * before.torque + alpha * torque
+                step = driver.compute(obs, refs)
                 tick_ms = (time.perf_counter() - t0) * 1e3
-                if not np.all(np.isfinite(torque)):
-                    raise DivergenceError(f"non-finite controller torque at t = {t:.3f} s")
-                tau = np.clip(torque, -torque_limit, torque_limit)
+                truth = driver.truth(obs, step)
                 forces = _active_pushes(scenario, t)
-                _record(log, t, obs, tick, tau, joints, forces, refs.phase, tick_ms, torque_limit)
+                _record(log, t, obs, truth, step, joints, forces, refs.phase, tick_ms)
                 log.rows += 1
-                reason = _fall_reason(obs, tick.state, com_start_z)
+                reason = _fall_reason(obs, truth, com_start_z)
                 if reason and fall_time is None:
                     status, fall_time, fall_reason = "fell", t, reason
                 if fall_time is not None and t - fall_time >= AFTER_FALL_S:
                     break
-                obs = backend.step(tau, dt, forces)
+                obs = driver.apply(backend, step, dt, forces)
                 if progress is not None:
                     progress(obs.time_s)
         except DivergenceError as exc:
@@ -267,8 +367,11 @@ def _names(prefix: str, names) -> tuple[str, ...]:
     return tuple(f"{prefix}{n}" for n in names)
 
 
-def _record(log, t, obs, tick, tau, joints, forces, phase, tick_ms, torque_limit) -> None:
-    s = tick.state
+def _record(log, t, obs, truth, step, joints, forces, phase, tick_ms) -> None:
+    """One row: ground truth (``truth``, ``obs``) for metrics; the controller's task terms
+    (its own view: the true state on DART, the virtual model's on a position robot)."""
+    s = truth
+    tick = step.tick
     if not log.blocks:  # first row: fix the column names once
         log.names = {
             "base": _names("base_", _XYZ + _QUAT), "q": _names("q_", joints),
@@ -283,8 +386,7 @@ def _record(log, t, obs, tick, tau, joints, forces, phase, tick_ms, torque_limit
     log.put("base", obs.q[:7], n["base"])
     log.put("q", obs.q[7:], n["q"])
     log.put("v", obs.v[6:], n["v"])
-    log.put("tau", tau, n["tau"])  # as applied (saturated)
-    log.put("saturated_joints", np.count_nonzero(np.abs(tau) >= torque_limit))
+    log.put("tau", step.torque, n["tau"])  # the WBOSC torque (before any saturation)
     log.put("com", np.concatenate((s.com_world, s.com_velocity_world)), n["com"])
     log.put("cam", s.centroidal_momentum[3:], n["cam"])
     log.put("torso_tilt_deg", torso_tilt_deg(s.torso_rotation_world))
@@ -297,8 +399,9 @@ def _record(log, t, obs, tick, tau, joints, forces, phase, tick_ms, torque_limit
     for terms in tick.terms:
         if terms.joint_space:
             continue
-        if terms.name == "capture_point":
-            log.put("cp", np.concatenate((terms.actual, terms.desired)),
+        if terms.name == "capture_point":  # the true CP against the controller's target
+            cp = CapturePointTask(1.0).capture_point(s, GROUND_Z_M)
+            log.put("cp", np.concatenate((cp, terms.desired)),
                     ("cp_x", "cp_y", "cp_target_x", "cp_target_y"))  # fmt: skip
         key = f"task_{terms.name}"
         cols = n.get(key)
@@ -308,5 +411,7 @@ def _record(log, t, obs, tick, tau, joints, forces, phase, tick_ms, torque_limit
         log.put(key, np.concatenate((terms.actual, terms.desired)), cols)
     if obs.ball_position is not None:
         log.put("ball", obs.ball_position, n["ball"])
+    for name, (columns, values) in step.extra.items():
+        log.put(name, values, columns)
     log.put_text("phase", phase)
     log.put("tick_ms", tick_ms)

@@ -429,6 +429,27 @@ class BackendSpec(_Spec):
     ground_friction: _number(gt=0) = Field(
         0.7, description="Coulomb friction coefficient of the ground; a finite number > 0"
     )
+    profile: _choice("v4", "v5", "v6") = Field(
+        "v5", description="emulated NAO version: v4 | v5 (10 ms cycle) | v6 (12 ms cycle)"
+    )
+    profile_overrides: dict[str, Any] = Field(
+        default_factory=dict,
+        description="emulated backend: profile parameters to override, e.g. "
+        "{gyro_noise: 0.004, latency_cycles: 2} (see naowbc.backends.nao_profiles)",
+    )
+
+
+class VirtualModelSpec(_Spec):
+    """The virtual robot model between WBOSC and NAO's position servos (Sec. VII-B/C)."""
+
+    substeps: Annotated[int, Field(ge=1, le=10000), BeforeValidator(_check_int)] = Field(
+        70, description="integration substeps per control tick (paper: 70 per 10 ms)"
+    )
+    frozen_dynamics: Bool = Field(
+        True,
+        description="hold the mass matrix and contact Jacobians over a tick (true) or "
+        "re-evaluate them at every substep (false, ~30x slower)",
+    )
 
 
 class ControllerSpec(_Spec):
@@ -438,7 +459,25 @@ class ControllerSpec(_Spec):
         0.001, description="control period in s (> 0), an integer multiple of backend.physics_dt"
     )
     gravity_compensation: Bool = Field(
-        True, description="include h = b + g in the WBOSC (true) or drop it (false)"
+        True,
+        description="include h = b + g in the WBOSC (true) or drop it (false; with a virtual "
+        "model it is dropped from both, as in the paper, Sec. VII-C)",
+    )
+    estimator: _choice("ekf", "onboard_angles") = Field(
+        "ekf",
+        description="position-controlled robots: torso orientation from the EKF (Sec. V) or "
+        "the robot's own AngleX/AngleY",
+    )
+    feedback: _choice("virtual_model", "measured_state") = Field(
+        "virtual_model",
+        description="position-controlled robots: WBOSC fed by the virtual model's clean "
+        "state or by the measured joints and their finite-difference rates",
+    )
+    stiffness: _number(ge=0, le=1) = Field(
+        1.0, description="servo stiffness sent with every joint command, in [0, 1]"
+    )
+    virtual_model: VirtualModelSpec = Field(
+        default_factory=VirtualModelSpec, description="virtual robot model settings"
     )
     locked_joints: tuple[JointName, ...] = Field(
         DEFAULT_LOCKED_JOINTS,
@@ -623,6 +662,25 @@ class Scenario(_Spec):
     @model_validator(mode="after")
     def _consistent(self) -> Scenario:
         dt, physics_dt = self.controller.dt, self.backend.physics_dt
+        if self.backend.type == "emulated":
+            from naowbc.backends.nao_profiles import ProfileError, profile_with_overrides
+
+            try:
+                profile = profile_with_overrides(
+                    self.backend.profile, self.backend.profile_overrides
+                )
+            except ProfileError as exc:
+                raise _err(
+                    exc.allowed, at=("backend", "profile_overrides", *exc.key_path.split(".")),
+                    value=exc.value,
+                ) from None  # fmt: skip
+            if abs(dt - profile.cycle_s) > 1e-9:
+                raise _err(
+                    f"the {self.backend.profile} cycle, {_fmt(profile.cycle_s)} s: an "
+                    "emulated NAO takes one command per low-level cycle",
+                    at=("controller", "dt"),
+                    value=dt,
+                )
         ratio = dt / physics_dt
         n = round(ratio)
         if n < 1 or abs(ratio - n) > _DT_MULTIPLE_RTOL * ratio:
