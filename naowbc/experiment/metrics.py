@@ -53,6 +53,7 @@ def compute_metrics(outcome) -> dict[str, object]:
         m["rms_cam"] = float(np.sqrt(np.mean(cam**2)))
         m["peak_cam"] = float(cam.max())
         m.update(_kick_metrics(until, ts))
+        m.update(_estimation_metrics(until))
     if len(ts):
         m["tick_ms_p50"] = float(np.median(ts["tick_ms"]))
         m["tick_ms_p99"] = float(np.percentile(ts["tick_ms"], 99))
@@ -103,4 +104,21 @@ def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, float]:
         idx = np.flatnonzero(phase.to_numpy() == "switch")
         window = slice(max(idx[0] - 1, 0), min(idx[-1] + 2, len(tau)))
         out["switch_torque_jump_nm"] = float(np.abs(np.diff(tau[window], axis=0)).max())
+    return out
+
+
+def _estimation_metrics(until: pd.DataFrame) -> dict[str, float]:
+    """Position-controlled runs: the torso tilt estimate against the truth (roll and pitch;
+    yaw is unobservable from a flat foot and not used), and the virtual model's joints
+    against the measured ones (the paper's Fig. 7(d)), RMS over joints and ticks."""
+    out: dict[str, float] = {}
+    if "est_roll" in until:
+        err = np.hypot(until["est_roll"] - until["true_roll"],
+                       until["est_pitch"] - until["true_pitch"])  # fmt: skip
+        out["orientation_rms_deg"] = float(np.degrees(np.sqrt(np.mean(err**2))))
+    vm = [c for c in until if c.startswith("vm_q_")]
+    if vm:
+        meas = ["meas_q_" + c[len("vm_q_") :] for c in vm]
+        diff = until[vm].to_numpy() - until[meas].to_numpy()
+        out["joint_tracking_rms_rad"] = float(np.sqrt(np.mean(diff**2)))
     return out

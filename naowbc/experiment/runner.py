@@ -102,8 +102,21 @@ def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
             if ball is None
             else (ball.linear_damping, ball.angular_damping),
         )
+    if kind == "emulated":
+        from naowbc.backends.emulated import EmulatedBackend
+
+        ball = scenario.ball
+        return EmulatedBackend(
+            nao,
+            profile=_emulated_profile(scenario),
+            seed=scenario.seed,
+            physics_dt=scenario.backend.physics_dt,
+            ground_friction=scenario.backend.ground_friction,
+            ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
+        )
     raise NaowbcError(
-        f"backend {kind!r} is not available yet in this version; use backend.type: dart"
+        f"backend {kind!r} (a real robot) is not available yet in this version; "
+        "use backend.type: dart or emulated"
     )
 
 
