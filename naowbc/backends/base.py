@@ -92,3 +92,54 @@ class Backend(abc.ABC):
 
     def __exit__(self, *exc_info) -> None:
         self.close()
+
+
+# --- a position-controlled NAO as a controller meets it (DESIGN §6, ``emulated``) -------
+
+
+@dataclass(frozen=True, eq=False)
+class NaoSensors:
+    """What a real NAO reports each low-level cycle (DCM on V4/V5, LoLA on NAO6).
+
+    - ``time_s``: robot time of the reading (the end of the cycle).
+    - ``joint_positions``: (na,) rad, encoder readings in :attr:`NaoModel.joint_names`
+      order. RHipYawPitch is a copy of LHipYawPitch (one motor, one sensor, as on the
+      robot).
+    - ``gyro_rad_s``: (3,) angular velocity of the torso in the IMU frame (x forward, y
+      left, z up on an upright robot). ``z`` is NaN on a V4 (no yaw gyro).
+    - ``accel_mps2``: (3,) specific force ``Rᵀ (a − g)`` of the accelerometer point in the
+      IMU frame, with ``g = (0, 0, −9.81)`` in the world: an upright robot at rest reads
+      about ``(0, 0, +9.81)``, a robot in free fall ``(0, 0, 0)``. (LoLA's raw sign is
+      disputed, nao-facts §2; hardware backends convert to this convention.)
+    - ``fsr_kg``: ``{"left": (4,), "right": (4,)}`` foot force sensors in kg, cells in the
+      order front-left, front-right, rear-left, rear-right.
+    - ``angle_xy_rad``: (2,) the on-board torso tilt estimate (AngleX = roll about x,
+      AngleY = pitch about y, positive when leaning forward).
+    - ``stiffness``: (na,) the stiffness the servos currently apply, in [0, 1].
+    """
+
+    time_s: float
+    joint_positions: np.ndarray
+    gyro_rad_s: np.ndarray
+    accel_mps2: np.ndarray
+    fsr_kg: Mapping[str, np.ndarray]
+    angle_xy_rad: np.ndarray
+    stiffness: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class PositionCommand:
+    """A low-level joint command: target ``positions`` (na,) in rad and ``stiffness`` (na,)
+    in [0, 1], in :attr:`NaoModel.joint_names` order (the RHipYawPitch entries are ignored
+    by a NAO: the hip yaw-pitch motor follows LHipYawPitch)."""
+
+    positions: np.ndarray
+    stiffness: np.ndarray
+
+
+@dataclass(frozen=True, eq=False, kw_only=True)
+class EmulatedObservation(Observation):
+    """An :class:`Observation` whose base fields are ground truth (for metrics) plus
+    ``sensors``: what the robot itself reports (the only thing a controller may use)."""
+
+    sensors: NaoSensors

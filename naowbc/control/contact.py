@@ -28,6 +28,9 @@ from naowbc.control.robot_state import RobotState
 # Eigenvalues of Φ below this fraction of the largest are its structural null space in
 # double support (exact zeros up to round-off, ~1e-16 relative); real ones are > 1e-6.
 PHI_RANK_RTOL = 1e-9
+# The same test for redundant contact rows in J_c A⁻¹ J_cᵀ (a pivot² that small is a
+# dependent row, not a stiff direction: real pivots are > 1e-4 of the trace).
+CONTACT_RANK_RTOL = 1e-9
 
 
 @dataclass(frozen=True, eq=False)
@@ -74,14 +77,24 @@ def contact_dynamics(state: RobotState, feet: tuple[str, ...]) -> ContactDynamic
     jc_minv = jc @ minv
     # Λ_c⁻¹ = J_c A⁻¹ J_cᵀ = Uᵀ U (Cholesky); with Y = U⁻ᵀ J_c A⁻¹:
     # P = A⁻¹ − Yᵀ Y and J̄_c = Yᵀ U⁻ᵀ.
-    upper, info = dpotrf(jc_minv @ jc.T, lower=0, clean=1)
-    if info != 0:
-        raise np.linalg.LinAlgError("the contact Jacobian has lost rank (J_c A⁻¹ J_cᵀ singular)")
-    u_inv = dtrtri(upper, lower=0)[0]
-    y = u_inv.T @ jc_minv
+    gram = jc_minv @ jc.T
+    upper, info = dpotrf(gram, lower=0, clean=1)
+    if info == 0 and upper.diagonal().min() ** 2 > CONTACT_RANK_RTOL * gram.trace():
+        u_inv = dtrtri(upper, lower=0)[0]
+        y = u_inv.T @ jc_minv
+        jbar = y.T @ u_inv.T
+        lam = u_inv @ u_inv.T
+    else:
+        # Redundant contact rows (two flat feet whose legs cannot turn relative to each
+        # other, e.g. with the hip yaw-pitch joints locked): Λ_c = (J_c A⁻¹ J_cᵀ)⁺ over
+        # its range, the same projector N_c, the redundant reaction left undetermined.
+        eigval, eigvec = np.linalg.eigh(gram)
+        keep = eigval > CONTACT_RANK_RTOL * eigval[-1]
+        w = eigvec[:, keep] / np.sqrt(eigval[keep])
+        y = w.T @ jc_minv
+        jbar = y.T @ w.T
+        lam = w @ w.T
     p = minv - y.T @ y
-    jbar = y.T @ u_inv.T
-    lam = u_inv @ u_inv.T
     phi = p[6:, 6:]  # symmetric; LAPACK reads one triangle
     if len(feet) == 1:
         factor, info = dpotrf(phi, lower=1, clean=1)

@@ -87,6 +87,10 @@ def build_model(scenario: Scenario) -> NaoModel:
     )
 
 
+def _ball_damping(ball) -> tuple[float, float]:
+    return (0.0, 0.0) if ball is None else (ball.linear_damping, ball.angular_damping)
+
+
 def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
     kind = scenario.backend.type
     if kind == "dart":
@@ -98,9 +102,7 @@ def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
             physics_dt=scenario.backend.physics_dt,
             ground_friction=scenario.backend.ground_friction,
             ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
-            ball_damping=(0.0, 0.0)
-            if ball is None
-            else (ball.linear_damping, ball.angular_damping),
+            ball_damping=_ball_damping(ball),
         )
     if kind == "emulated":
         from naowbc.backends.emulated import EmulatedBackend
@@ -113,6 +115,7 @@ def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
             physics_dt=scenario.backend.physics_dt,
             ground_friction=scenario.backend.ground_friction,
             ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
+            ball_damping=_ball_damping(ball),
         )
     raise NaowbcError(
         f"backend {kind!r} (a real robot) is not available yet in this version; "

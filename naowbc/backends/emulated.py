@@ -1,0 +1,758 @@
+"""The ``emulated`` backend: the DART world of :mod:`naowbc.backends.dart`, but the robot is
+a NAO as a controller meets it (DESIGN §6). Numbers come from a :class:`NaoProfile`
+(:mod:`naowbc.backends.nao_profiles`, every value with its source).
+
+The controller sends one :class:`PositionCommand` (joint angles and stiffness) per low-level
+cycle (10 ms V4/V5, 12 ms NAO6) with :meth:`EmulatedBackend.step_command` and gets back an
+:class:`EmulatedObservation`: ground truth in the base fields (for metrics only) and
+``sensors``, the :class:`NaoSensors` a real NAO reports. Torque control (:meth:`step`) is
+refused: this robot takes positions only.
+
+What happens in one cycle, and the assumptions behind it:
+
+- **Latency.** The command given at cycle k is latched and acts from cycle k + 1
+  (``latency_cycles``); within a cycle it is held. Positions are clipped to the joint
+  limits as the DCM does (nao-facts §1.2).
+- **Hip yaw-pitch.** One motor: the RHipYawPitch servo is driven by the LHipYawPitch
+  command and stiffness (its own are ignored), and its encoder reports the left one.
+- **Servos**, one per actuated joint, at the physics rate (``physics_dt``, 1 ms), with the
+  stiffness ``s`` as a torque limit (facts §1.3: stiffness "is equivalent to a torque
+  limitation"; the clamp is our assumption):
+  ``τ = clamp(Kp (y − q) + Kd (ẏ − q̇) + I_ff ÿ, ±s τ_stall)``, ``τ_stall`` =
+  ``nao.stall_torques``. Two laws (profile ``servo_law``):
+
+  ``"reference"`` (default): ``(y, ẏ, ÿ)`` is a PT2 reference driven by the latched
+  command ``u``, ``T² ÿ + 2 D T ẏ + y = K u`` with ``|ẏ| <= V`` (B-Human's measured fits,
+  facts §1.4), stepped exactly at the physics rate; ``I_ff = I``, the joint's inertia with
+  the torso welded and the other joints held (:func:`effective_joint_inertia`: the
+  diagonal of the joint-space mass matrix at a standing posture). An unloaded joint thus
+  follows the PT2 response, while ``Kp = τ_stall / servo_holding_error_rad`` holds it
+  under load (1-2° of sag standing) and ``Kd = max(2 ζ √(Kp I), τ_stall / ω_0)``:
+  critical tracking (ζ = ``servo_tracking_damping``) but at least the motor's
+  torque-speed slope (ω_0 its no-load speed, facts §7.1; at the ankles this floor is what
+  damps the body swaying on its feet, a ~2 Hz mode with a damping ratio near 0.1). A
+  saturated (or free) joint's reference restarts from the joint's state, its velocity
+  clipped to V (anti-windup), so after saturation it approaches the target with the PT2
+  dynamics. Above the torque limit a joint can exceed V for a physics step or two.
+
+  ``"pd"``: the plain PD, ``y = u``, ``ẏ = ÿ = 0``, ``Kp = I / T²``, ``Kd = 2 D I / T``
+  (:func:`pd_gains`), whose unloaded step response is the PT2 itself (no velocity cap).
+  It is kept to show why it is not the default: that stiffness is the link inertia over
+  T², 1.3 N·m/rad at an ankle pitch where standing needs ~5 N·m/rad per ankle (the real
+  joint's reflected rotor inertia, which DART does not model, is missing), so a NAO on
+  ``"pd"`` servos falls (see the tests).
+- **Servo integration.** Explicit PD torques are unstable at 1 ms at these gains: with the
+  other joints free, a joint can see 20x less inertia than ``I``. So ``Kp`` is DART's
+  implicit joint spring (rest position 0, with the explicit force ``Kp y``), and ``Kd`` is
+  split: ``Kd / 1.8`` as DART's implicit joint damper, ``0.8 Kd / 1.8`` explicit. The
+  implicit damper alone keeps every step stable (an explicit damper no larger than 0.8 of
+  the implicit one cannot destabilise it); the explicit part is needed because DART's
+  contact impulses do not see the implicit damper, which on a foot in contact damps the
+  light foot instead of the body above it. The torque is evaluated accordingly (implicit
+  terms at the end of the step, explicit ones at its start; checked against DART in the
+  tests). When the torque predicted at a step's start reaches ``s τ_stall``, that joint's
+  spring and damper are switched off for the step and the clamped torque is applied
+  explicitly, so a saturated joint gets exactly ``±s τ_stall`` and a joint at stiffness 0
+  is free.
+- **Encoders.** The true angle rounded to ``2π / 2**encoder_bits``.
+- **Gyro.** Torso angular velocity in the IMU frame (at the end of the cycle) + a bias
+  (drawn at reset, then a random walk) + white noise, clipped to the range; NaN z on V4.
+- **Accelerometer.** Specific force ``Rᵀ (a − g)`` of the accelerometer point, IMU frame
+  (``(0, 0, +9.81)`` upright at rest): ``a`` from the difference of the point's DART
+  velocity over each physics step (it includes the contact impulses; DART's stored
+  accelerations do not), averaged over the cycle (a boxcar anti-alias filter); + noise,
+  clipped to the range. At reset ``a = 0`` is assumed.
+- **AngleX/AngleY.** Aldebaran's on-board fusion is unpublished (facts §4.1 describes it
+  qualitatively: accelerometer reference at rest, gyro integration in motion). Our
+  assumption: a complementary filter of the noisy gyro (Euler-angle rates; the yaw rate
+  taken as 0 on V4) and the accelerometer tilt with time constant
+  ``angle_filter_time_constant_s``, started at the true tilt. A constant gyro bias ``b``
+  gives a steady tilt error ``τ b``.
+- **FSRs.** From the contacts of the last physics step, each foot's normal force and CoP
+  in the sole frame, distributed on the 4 cells (facts §4.3) as the minimum-norm
+  non-negative forces with that total and CoP (a CoP outside the cells' quadrilateral is
+  first moved to its nearest point), in kg (÷ 9.81), + noise, clipped to
+  ``[0, fsr_range_kg]``; below ``fsr_zero_threshold`` a cell reads 0. At reset no contact
+  force is known yet: the cells read 0 (plus noise).
+- **Determinism.** All noise comes from ``numpy.random.default_rng(seed)``, re-created at
+  every reset, and every reset starts a fresh collision detector (Bullet caches contacts
+  between steps): the same seed and inputs give bit-identical runs and sensor streams.
+
+``fixed_base=True`` welds the torso where :meth:`reset` puts it (DART ``LOCKED`` root): a
+robot on a test stand.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections import deque
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from itertools import combinations
+
+import dartpy as dart
+import numpy as np
+import pinocchio as pin
+from scipy.linalg import expm
+
+from naowbc.backends.base import (
+    FOOT_SIDES,
+    EmulatedObservation,
+    NaoSensors,
+    Observation,
+    PositionCommand,
+)
+from naowbc.backends.dart import COLLISION_DETECTORS, MAX_SPEED, DartBackend
+from naowbc.backends.nao_profiles import PROFILES, NaoProfile, PT2Target, profile_with_overrides
+from naowbc.control.stance import standing_configuration
+from naowbc.errors import ModelError, NaowbcError
+from naowbc.model import FOOT_BODIES, FOOT_FRAMES, FSR_FRAMES, GRAVITY_MPS2, NaoModel
+
+__all__ = [
+    "CycleTrace",
+    "EmulatedBackend",
+    "FsrCells",
+    "JointServos",
+    "effective_joint_inertia",
+    "fsr_cell_positions",
+    "pt2_step_metrics",
+    "pt2_step_response",
+    "pt2_transition",
+    "joint_servos",
+    "pd_gains",
+    "quantize_angle",
+    "step_response_metrics",
+]
+
+IMU_FRAME = "imu"
+ACCELEROMETER_FRAME = "accelerometer"
+HIP_YAW_PITCH = ("LHipYawPitch", "RHipYawPitch")
+# Explicit share of the servo damping, relative to the implicit (DART) damper; < 1 keeps
+# the split unconditionally stable (module docstring).
+EXPLICIT_DAMPING_FRACTION = 0.8
+# Normal force (N) below which a foot's CoP is undefined (its cells get no force).
+MIN_FOOT_FORCE_N = 1e-6
+
+
+# --- servo gains -----------------------------------------------------------------------
+
+
+def effective_joint_inertia(nao: NaoModel, q: np.ndarray) -> np.ndarray:
+    """(na,) kg·m²: the inertia each joint drives with the torso welded and every other
+    joint held, i.e. the diagonal of the joint-space mass matrix at ``q``."""
+    mass_matrix = pin.crba(nao.model, nao.create_data(), np.asarray(q, dtype=float))
+    return np.diag(mass_matrix)[6:].copy()
+
+
+def pd_gains(inertia: np.ndarray, T: np.ndarray, D: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(Kp, Kd)`` making ``I q̈ = Kp (u − q) − Kd q̇`` the PT2 ``T² q̈ + 2 D T q̇ + q = u``:
+    ``Kp = I / T²``, ``Kd = 2 D I / T`` (the ``"pd"`` servo law)."""
+    inertia, T, D = (np.asarray(x, dtype=float) for x in (inertia, T, D))
+    return inertia / T**2, 2.0 * D * inertia / T
+
+
+@dataclass(frozen=True, eq=False)
+class JointServos:
+    """Per-joint servo parameters in ``nao.joint_names`` order: the PT2 targets ``T`` s,
+    ``D``, ``K``, ``V`` rad/s; ``stall`` N·m; ``inertia`` kg·m² (the design inertia); the
+    gains ``kp`` N·m/rad and ``kd`` N·m·s/rad; ``feedforward_inertia`` kg·m² (``inertia``
+    for the ``"reference"`` law, 0 for ``"pd"``)."""
+
+    law: str
+    T: np.ndarray
+    D: np.ndarray
+    K: np.ndarray
+    V: np.ndarray
+    stall: np.ndarray
+    inertia: np.ndarray
+    kp: np.ndarray
+    kd: np.ndarray
+    feedforward_inertia: np.ndarray
+
+
+def joint_servos(
+    nao: NaoModel, profile: NaoProfile, q_ref: np.ndarray | None = None
+) -> JointServos:
+    """The servo parameters of every actuated joint of ``nao`` under ``profile`` (module
+    docstring). ``q_ref``: the configuration whose inertias the gains are designed at, by
+    default :func:`~naowbc.control.stance.standing_configuration` in double support."""
+    for table, what in ((profile.pt2, "PT2 fit"), (profile.motor_no_load_speed, "speed")):
+        missing = [name for name in nao.joint_names if name not in table]
+        if missing:
+            raise ModelError(
+                f"NAO profile {profile.name!r} has no {what} for {', '.join(missing)}; it has "
+                + ", ".join(table)
+            )
+    fits = [profile.pt2[name] for name in nao.joint_names]
+    T, D, K, V = (np.array([getattr(fit, key) for fit in fits]) for key in "TDKV")
+    if q_ref is None:
+        q_ref = standing_configuration(nao, "double")
+    inertia = effective_joint_inertia(nao, q_ref)
+    stall = nao.stall_torques
+    if profile.servo_law == "pd":
+        kp, kd = pd_gains(inertia, T, D)
+        feedforward = np.zeros(nao.na)
+    else:
+        kp = stall / profile.servo_holding_error_rad
+        motor = stall / np.array([profile.motor_no_load_speed[n] for n in nao.joint_names])
+        kd = np.maximum(2.0 * profile.servo_tracking_damping * np.sqrt(kp * inertia), motor)
+        feedforward = inertia.copy()
+    return JointServos(profile.servo_law, T, D, K, V, stall, inertia, kp, kd, feedforward)
+
+
+def pt2_transition(T: np.ndarray, D: np.ndarray, dt: float) -> np.ndarray:
+    """(2, 2, n): the exact one-step map of ``[y − K u, ẏ]`` for ``T² ÿ + 2 D T ẏ + y = K u``
+    with ``u`` held over ``dt``, per joint (``expm`` of the 2x2 system matrix)."""
+    T, D = np.atleast_1d(np.asarray(T, dtype=float)), np.atleast_1d(np.asarray(D, dtype=float))
+    maps = [
+        expm(np.array([[0.0, 1.0], [-1.0 / t**2, -2.0 * d / t]]) * dt)
+        for t, d in zip(T, D, strict=True)
+    ]
+    return np.stack(maps, axis=-1)
+
+
+def pt2_step_response(target: PT2Target, t: np.ndarray) -> np.ndarray:
+    """Unit-step response of ``T² ÿ + 2 D T ẏ + y = K u`` from rest (no velocity cap)."""
+    t = np.asarray(t, dtype=float)
+    T, D, K = target.T, target.D, target.K
+    if D < 1.0:
+        wd = math.sqrt(1.0 - D * D) / T
+        shape = np.cos(wd * t) + D / math.sqrt(1.0 - D * D) * np.sin(wd * t)
+        return K * (1.0 - np.exp(-D * t / T) * shape)
+    if D == 1.0:
+        return K * (1.0 - np.exp(-t / T) * (1.0 + t / T))
+    root = math.sqrt(D * D - 1.0)
+    p1, p2 = (D - root) / T, (D + root) / T  # both poles, -p
+    return K * (1.0 - (p2 * np.exp(-p1 * t) - p1 * np.exp(-p2 * t)) / (p2 - p1))
+
+
+def pt2_step_metrics(target: PT2Target) -> tuple[float, float]:
+    """``(t63, overshoot)`` of the PT2 unit step: the first time the response reaches
+    1 − 1/e (63.2 %) of its final value ``K``, and the peak's excess over ``K`` as a
+    fraction (``exp(−π D / √(1 − D²))`` for ``D < 1``, else 0)."""
+    level = 1.0 - math.exp(-1.0)
+    lo, hi = 0.0, target.T
+    while pt2_step_response(target, hi) / target.K < level:
+        lo, hi = hi, 2.0 * hi
+    for _ in range(60):  # bisection; the response rises monotonically before its peak
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if pt2_step_response(target, mid) / target.K < level else (lo, mid)
+    overshoot = 0.0
+    if target.D < 1.0:
+        overshoot = math.exp(-math.pi * target.D / math.sqrt(1.0 - target.D**2))
+    return 0.5 * (lo + hi), overshoot
+
+
+def step_response_metrics(
+    t: np.ndarray, y: np.ndarray, start: float, final: float
+) -> tuple[float, float]:
+    """``(t63, overshoot)`` of a sampled step response from ``start`` to ``final``: the
+    first time (linear interpolation between samples) ``y`` covers 63.2 % of the step, and
+    the largest excess beyond ``final`` as a fraction of the step (0 if none)."""
+    t = np.asarray(t, dtype=float)
+    s = (np.asarray(y, dtype=float) - start) / (final - start)
+    level = 1.0 - math.exp(-1.0)
+    above = np.flatnonzero(s >= level)
+    if above.size == 0:
+        raise NaowbcError(f"the response never reaches 63 % of the step (max {s.max():.3f})")
+    k = int(above[0])
+    t63 = t[0] if k == 0 else t[k - 1] + (level - s[k - 1]) / (s[k] - s[k - 1]) * (t[k] - t[k - 1])
+    return float(t63), float(max(0.0, s.max() - 1.0))
+
+
+def quantize_angle(q: np.ndarray, bits: int) -> np.ndarray:
+    """Round angles to the nearest multiple of ``2π / 2**bits`` (an absolute encoder)."""
+    resolution = 2.0 * math.pi / 2**bits
+    return np.round(np.asarray(q, dtype=float) / resolution) * resolution
+
+
+# --- foot force sensors -----------------------------------------------------------------
+
+
+def fsr_cell_positions(nao: NaoModel) -> dict[str, np.ndarray]:
+    """Per foot, (4, 2) FSR cell positions (x, y) in m in the sole frame, cells in
+    :data:`naowbc.model.FSR_FRAMES` order (FL, FR, RL, RR; facts §4.3)."""
+    data = nao.create_data()
+    pin.framesForwardKinematics(nao.model, data, nao.neutral())
+    cells = {}
+    for side in FOOT_SIDES:
+        sole = data.oMf[nao.frame_id(FOOT_FRAMES[side])]
+        local = [sole.actInv(data.oMf[nao.frame_id(f)]).translation for f in FSR_FRAMES[side]]
+        local = np.array(local)
+        if np.abs(local[:, 2]).max() > 1e-9:
+            raise ModelError(f"the FSR frames of the {side} foot are not on the sole plane")
+        cells[side] = local[:, :2].copy()
+    return cells
+
+
+class FsrCells:
+    """The four cells of one foot: distribute a normal force with a CoP onto them.
+
+    :meth:`forces` returns the minimum-norm non-negative cell forces with the given total
+    and CoP. The unconstrained minimum-norm solution (a fixed 4x3 pseudo-inverse) is used
+    when it is non-negative; otherwise the optimum has a zero cell and is the cheapest
+    non-negative solution on three cells (unique: three equations). A CoP outside the
+    cells' quadrilateral has no non-negative solution: it is moved to the nearest point
+    of the quadrilateral first (total force kept, CoP as close as possible).
+    """
+
+    def __init__(self, positions: np.ndarray):
+        self.positions = np.asarray(positions, dtype=float)
+        if self.positions.shape != (4, 2):
+            raise ModelError(f"FSR positions must be (4, 2), got {self.positions.shape}")
+        rows = np.vstack([np.ones(4), self.positions.T])  # total, x moment, y moment
+        self._pinv = rows.T @ np.linalg.inv(rows @ rows.T)
+        self._triangles = [
+            (list(idx), np.linalg.inv(rows[:, idx]))
+            for idx in combinations(range(4), 3)
+            if abs(np.linalg.det(rows[:, idx])) > 1e-12
+        ]
+        # Quadrilateral boundary: FL, FR, RR, RL.
+        ring = self.positions[[0, 1, 3, 2]]
+        self._edges = list(zip(ring, np.roll(ring, -1, axis=0), strict=True))
+
+    def forces(self, normal_force: float, cop: np.ndarray) -> np.ndarray:
+        """(4,) cell forces (same unit as ``normal_force``) for a CoP (x, y) in m."""
+        if not normal_force > 0.0:
+            return np.zeros(4)
+        weights = self._weights(np.asarray(cop, dtype=float))
+        if weights is None:
+            weights = self._weights(self._nearest_on_boundary(np.asarray(cop, dtype=float)))
+        return normal_force * weights
+
+    def cop(self, forces: np.ndarray) -> np.ndarray:
+        """The CoP (x, y) of cell forces (NaN without force)."""
+        total = float(np.sum(forces))
+        if total <= 0.0:
+            return np.full(2, np.nan)
+        return np.asarray(forces) @ self.positions / total
+
+    def _weights(self, cop: np.ndarray, tol: float = 1e-12) -> np.ndarray | None:
+        b = np.array([1.0, cop[0], cop[1]])
+        weights = self._pinv @ b
+        if weights.min() >= -tol:
+            return np.maximum(weights, 0.0)
+        best = None
+        for idx, inverse in self._triangles:
+            w = inverse @ b
+            if w.min() >= -tol and (best is None or w @ w < best[1] @ best[1]):
+                best = (idx, w)
+        if best is None:
+            return None
+        weights = np.zeros(4)
+        weights[best[0]] = np.maximum(best[1], 0.0)
+        return weights
+
+    def _nearest_on_boundary(self, p: np.ndarray) -> np.ndarray:
+        best, best_d = None, math.inf
+        for a, b in self._edges:
+            ab = b - a
+            s = min(1.0, max(0.0, float((p - a) @ ab) / float(ab @ ab)))
+            c = a + s * ab
+            d = float((p - c) @ (p - c))
+            if d < best_d:
+                best, best_d = c, d
+        return best
+
+
+# --- the backend ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class CycleTrace:
+    """The physics steps of the last cycle (ground truth, for tests and plots).
+
+    ``time_s`` (n,) at the end of each physics step; ``joint_positions``,
+    ``joint_velocities``, ``torques`` (applied servo torques, N·m) and ``targets`` (the
+    servo's position target: the PT2 reference, or the command for ``"pd"``), each (n, na).
+    """
+
+    time_s: np.ndarray
+    joint_positions: np.ndarray
+    joint_velocities: np.ndarray
+    torques: np.ndarray
+    targets: np.ndarray
+
+
+class EmulatedBackend(DartBackend):
+    """A position-controlled NAO in the DART world (see the module docstring).
+
+    Args:
+        nao: the controller's model (possibly reduced: its locked joints stay locked).
+        profile: a :class:`NaoProfile` or a name in :data:`PROFILES` ("v4", "v5", "v6").
+        seed: seeds every noise source; re-applied at each :meth:`reset`.
+        physics_dt, ground_friction, ball, collision_detector, ball_damping: as
+            :class:`DartBackend`;
+            the cycle must be a whole number of physics steps.
+        fixed_base: weld the torso where :meth:`reset` puts it (a test stand).
+        servo_reference_configuration: the ``q`` the ``"pd"`` law's gains are designed
+            at (:func:`joint_servos`; default: standing in double support).
+    """
+
+    def __init__(
+        self,
+        nao: NaoModel,
+        profile: NaoProfile | str = "v5",
+        seed: int = 0,
+        physics_dt: float = 0.001,
+        ground_friction: float = 0.7,
+        ball: tuple[float, float, Sequence[float]] | None = None,
+        collision_detector: str = "bullet",
+        ball_damping: tuple[float, float] = (0.0, 0.0),
+        fixed_base: bool = False,
+        servo_reference_configuration: np.ndarray | None = None,
+    ):
+        if isinstance(profile, str):
+            profile = profile_with_overrides(profile)
+        if not isinstance(profile, NaoProfile):
+            raise NaowbcError(
+                f"profile = {profile!r}: a NaoProfile or one of " + ", ".join(PROFILES)
+            )
+        if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+            raise NaowbcError(f"seed = {seed!r}: must be an integer")
+        super().__init__(
+            nao, physics_dt, ground_friction, ball, collision_detector, ball_damping=ball_damping
+        )
+        self._collision_detector = collision_detector
+        self.profile = profile
+        self.seed = int(seed)
+        n = round(profile.cycle_s / self.physics_dt)
+        if n < 1 or abs(n * self.physics_dt - profile.cycle_s) > 1e-9:
+            raise NaowbcError(
+                f"the {profile.name} cycle of {profile.cycle_s} s is not a whole number of "
+                f"physics steps of {self.physics_dt} s"
+            )
+        self._substeps = n
+        self.servos = joint_servos(nao, profile, servo_reference_configuration)
+        self._pt2_transition = pt2_transition(self.servos.T, self.servos.D, self.physics_dt)
+        self._clamped = np.zeros(nao.na)
+        self._hyp = self._hip_yaw_pitch_indices()
+        self._lower, self._upper = nao.position_limits
+        self._dofs = [self.skeleton.getDof(int(i)) for i in self.state_map.dart_joint_indices]
+        self._joints = [self.skeleton.getJoint(name) for name in nao.joint_names]
+        self._zero_dofs = np.zeros(self.skeleton.getNumDofs())
+        # Kd split (module docstring): implicit damper and explicit part, explicit <= 0.8
+        # implicit.
+        self._kd_implicit = self.servos.kd / (1.0 + EXPLICIT_DAMPING_FRACTION)
+        self._kd_explicit = self.servos.kd - self._kd_implicit
+        self._linear = np.zeros(nao.na, dtype=bool)  # spring-damper on (not saturated)
+        for joint, dof in zip(self._joints, self._dofs, strict=True):
+            joint.setActuatorType(dart.dynamics.ActuatorType.FORCE)
+            dof.setRestPosition(0.0)
+        self._set_springs(np.zeros(nao.na, dtype=bool), force_all=True)
+
+        data = nao.create_data()
+        pin.framesForwardKinematics(nao.model, data, nao.neutral())
+        torso = data.oMi[1]
+        self._imu_rotation = torso.actInv(data.oMf[nao.frame_id(IMU_FRAME)]).rotation.copy()
+        self._accel_offset = torso.actInv(
+            data.oMf[nao.frame_id(ACCELEROMETER_FRAME)]
+        ).translation.copy()
+        self._torso = self.skeleton.getRootBodyNode()
+        self._fsr = {side: FsrCells(p) for side, p in fsr_cell_positions(nao).items()}
+
+        self.fixed_base = bool(fixed_base)
+        if self.fixed_base:
+            self.skeleton.getRootJoint().setActuatorType(dart.dynamics.ActuatorType.LOCKED)
+        self._rng: np.random.Generator | None = None
+        self._trace: CycleTrace | None = None
+
+    def _hip_yaw_pitch_indices(self) -> tuple[int, int] | None:
+        present = [name in self.nao.joint_names for name in HIP_YAW_PITCH]
+        if not any(present):
+            return None
+        if not all(present):
+            raise ModelError(
+                "LHipYawPitch and RHipYawPitch are one motor: lock both or neither "
+                f"(actuated here: {[n for n, p in zip(HIP_YAW_PITCH, present, strict=True) if p]})"
+            )
+        return self.nao.joint_index(HIP_YAW_PITCH[0]), self.nao.joint_index(HIP_YAW_PITCH[1])
+
+    # --- Backend interface -----------------------------------------------------------------
+
+    @property
+    def control_period_s(self) -> float:
+        return self.profile.cycle_s
+
+    @property
+    def last_cycle(self) -> CycleTrace | None:
+        """The physics steps of the last :meth:`step_command` (None after a reset)."""
+        return self._trace
+
+    @property
+    def gyro_bias(self) -> np.ndarray:
+        """The current gyro bias, rad/s (ground truth, for metrics and tests)."""
+        return self._gyro_bias.copy()
+
+    @property
+    def applied_command(self) -> PositionCommand:
+        """The command the servos follow now (after latency, limits and hip coupling)."""
+        u, s = self._applied
+        return PositionCommand(u.copy(), s.copy())
+
+    def step(self, tau, duration_s, external_forces=None) -> Observation:
+        raise NaowbcError(
+            "the emulated NAO is position controlled: it takes joint positions and "
+            "stiffness, not torques; use step_command(PositionCommand(positions, stiffness))"
+        )
+
+    def reset(
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        initial_command: PositionCommand | None = None,
+    ) -> EmulatedObservation:
+        """Put the robot in state ``(q, v)`` at time 0; return ground truth and sensors.
+
+        Until the first command takes effect (``latency_cycles``), the servos follow
+        ``initial_command``, by default the reset joint angles at stiffness 1 (a robot
+        already holding its posture). The noise generator is re-seeded.
+        """
+        v = np.asarray(v, dtype=float)
+        if self.fixed_base and v.shape == (self.nao.nv,) and np.any(v[:6] != 0.0):
+            raise NaowbcError("a fixed-base robot must be reset with zero torso velocity")
+        # A fresh collision detector: Bullet keeps contact caches across steps, and a run
+        # after a reset would differ from the first one in the last digits (then more).
+        self.world.setCollisionDetector(COLLISION_DETECTORS[self._collision_detector]())
+        obs = super().reset(q, v)
+        na = self.nao.na
+        if initial_command is None:
+            initial_command = PositionCommand(obs.q[7:].copy(), np.ones(na))
+        command = self._latch(initial_command)
+        self._applied = command
+        self._queue = deque([command] * self.profile.latency_cycles)
+        self._ref_y = obs.q[7:].copy()
+        self._ref_v = obs.v[6:].copy()
+        self._hold_hip_reference()
+        self._saturated = np.zeros(na, dtype=bool)
+        self._set_springs(np.zeros(na, dtype=bool), force_all=True)
+        self._positions = self.skeleton.getPositions()
+        self._velocities = self.skeleton.getVelocities()
+        self._accel_point_velocity = np.asarray(
+            self._torso.getLinearVelocity(self._accel_offset)
+        ).copy()
+        self._trace = None
+
+        self._rng = np.random.default_rng(self.seed)
+        self._gyro_bias = self._rng.normal(0.0, self.profile.gyro_bias_initial_sigma, 3)
+        imu_world = self._imu_world_rotation()
+        self._angles = np.array(
+            [math.atan2(imu_world[2, 1], imu_world[2, 2]), -math.asin(imu_world[2, 0])]
+        )
+        specific_force = imu_world.T @ np.array([0.0, 0.0, GRAVITY_MPS2])
+        return self._with_sensors(obs, specific_force, dt=0.0)
+
+    def step_command(
+        self,
+        command: PositionCommand,
+        external_forces: Mapping[str, np.ndarray] | None = None,
+    ) -> EmulatedObservation:
+        """Advance exactly one low-level cycle. ``command`` acts from the next cycle (after
+        ``latency_cycles``); this cycle runs the command latched earlier. ``external_forces``
+        (world-frame forces at body CoMs, as :meth:`DartBackend.step`) act for this cycle."""
+        if self._rng is None:
+            raise NaowbcError("reset the emulated backend before stepping it")
+        latched = self._latch(command)
+        if self.profile.latency_cycles == 0:
+            self._applied = latched
+        else:
+            self._applied = self._queue.popleft()
+            self._queue.append(latched)
+        u, s = self._applied
+        limit = s * self.servos.stall
+        pushes = self._resolve_pushes(external_forces or {})
+
+        h = self.physics_dt
+        idx = self.state_map.dart_joint_indices
+        n, na = self._substeps, self.nao.na
+        times = np.empty(n)
+        trace_q, trace_v = np.empty((n, na)), np.empty((n, na))
+        trace_tau, trace_target = np.empty((n, na)), np.empty((n, na))
+        gravity = np.array([0.0, 0.0, -GRAVITY_MPS2])
+        specific_force_sum = np.zeros(3)
+        for k in range(n):
+            q, qd = self._positions[idx], self._velocities[idx]
+            target, rate, feedforward = self._servo_targets(u, s, q, qd)
+            explicit = self._kd_explicit * (rate - qd) + feedforward
+            self.skeleton.setForces(self._servo_forces(target, rate, explicit, limit, q, qd))
+            for body, force, com in pushes:
+                body.addExtForce(force, com, False, True)
+            self._apply_ball_rolling_resistance()
+            self.world.step()
+            self._n_steps += 1
+            self._positions = self.skeleton.getPositions()
+            self._velocities = self.skeleton.getVelocities()
+            if not (
+                np.isfinite(self._positions).all() and np.abs(self._velocities).max() <= MAX_SPEED
+            ):
+                self._check_divergence()  # raises, naming the offending dof
+            q1, qd1 = self._positions[idx], self._velocities[idx]
+            tau = np.where(
+                self._linear,
+                self.servos.kp * (target - q1) + self._kd_implicit * (rate - qd1) + explicit,
+                self._clamped,
+            )
+            point_velocity = np.asarray(self._torso.getLinearVelocity(self._accel_offset))
+            rotation = np.asarray(self._torso.getTransform().rotation())
+            specific_force_sum += rotation.T @ (
+                (point_velocity - self._accel_point_velocity) / h - gravity
+            )
+            self._accel_point_velocity = point_velocity
+            times[k] = self.time_s
+            trace_q[k], trace_v[k], trace_tau[k], trace_target[k] = q1, qd1, tau, target
+        self._trace = CycleTrace(times, trace_q, trace_v, trace_tau, trace_target)
+        obs = self._observe(self.world.getLastCollisionResult().getContacts(), with_forces=True)
+        specific_force = self._imu_rotation.T @ (specific_force_sum / n)
+        return self._with_sensors(obs, specific_force, dt=self.profile.cycle_s)
+
+    # --- servos ----------------------------------------------------------------------------
+
+    def _latch(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
+        """Validate a command; return (positions clipped to the limits, stiffness), with the
+        right hip yaw-pitch following the left one."""
+        if not isinstance(command, PositionCommand):
+            raise NaowbcError(f"expected a PositionCommand, got {type(command).__name__}")
+        na = self.nao.na
+        positions = np.array(command.positions, dtype=float)
+        stiffness = np.array(command.stiffness, dtype=float)
+        if positions.shape != (na,) or stiffness.shape != (na,):
+            raise NaowbcError(
+                f"a PositionCommand needs positions and stiffness of shape ({na},), got "
+                f"{positions.shape} and {stiffness.shape}"
+            )
+        if not np.isfinite(positions).all():
+            bad = [self.nao.joint_names[i] for i in np.flatnonzero(~np.isfinite(positions))]
+            raise NaowbcError(f"non-finite position command on {', '.join(bad)}")
+        bad = np.flatnonzero(~((stiffness >= 0.0) & (stiffness <= 1.0)))
+        if bad.size:
+            names = ", ".join(f"{self.nao.joint_names[i]} = {float(stiffness[i])!r}" for i in bad)
+            raise NaowbcError(f"stiffness must be in [0, 1]: {names}")
+        if self._hyp is not None:
+            left, right = self._hyp
+            positions[right], stiffness[right] = positions[left], stiffness[left]
+        return np.clip(positions, self._lower, self._upper), stiffness
+
+    def _hold_hip_reference(self) -> None:
+        if self._hyp is not None:
+            left, right = self._hyp
+            self._ref_y[right], self._ref_v[right] = self._ref_y[left], self._ref_v[left]
+
+    def _servo_targets(self, u, s, q, qd):
+        """``(y, ẏ, I_ff ÿ)`` of every joint's servo for this physics step (at its end)."""
+        sv, h = self.servos, self.physics_dt
+        if sv.law == "pd":
+            return u, 0.0, 0.0
+        restart = self._saturated | (s <= 0.0)  # anti-windup; a free joint's reference
+        y, yd = self._ref_y, self._ref_v  # follows the joint
+        y[restart], yd[restart] = q[restart], np.clip(qd, -sv.V, sv.V)[restart]
+        self._hold_hip_reference()
+        # Exact step of the linear PT2 (u held), then the velocity cap; a capped step moves
+        # the position with the mean of the start and capped end velocities.
+        phi = self._pt2_transition
+        error = y - sv.K * u
+        y_new = sv.K * u + phi[0, 0] * error + phi[0, 1] * yd
+        yd_new = phi[1, 0] * error + phi[1, 1] * yd
+        capped = np.abs(yd_new) > sv.V
+        if capped.any():
+            yd_new = np.clip(yd_new, -sv.V, sv.V)
+            y_new = np.where(capped, y + 0.5 * h * (yd + yd_new), y_new)
+        acceleration = (yd_new - yd) / h
+        self._ref_y, self._ref_v = y_new, yd_new
+        self._hold_hip_reference()
+        return self._ref_y.copy(), self._ref_v.copy(), sv.feedforward_inertia * acceleration
+
+    def _set_springs(self, linear: np.ndarray, force_all: bool = False) -> None:
+        """Switch DART's implicit spring-damper on (linear servo) or off (saturated)."""
+        changed = np.arange(self.nao.na) if force_all else np.flatnonzero(linear != self._linear)
+        for i in changed:
+            on = bool(linear[i])
+            self._dofs[i].setSpringStiffness(float(self.servos.kp[i]) if on else 0.0)
+            self._dofs[i].setDampingCoefficient(float(self._kd_implicit[i]) if on else 0.0)
+        self._linear = linear.copy()
+
+    def _servo_forces(self, target, rate, explicit, limit, q, qd) -> np.ndarray:
+        """DART generalized forces for one physics step. With the implicit spring-damper
+        on, DART adds ``−Kp q⁺ − Kd_i q̇⁺``, so the explicit force is
+        ``Kp y + Kd_i ẏ + Kd_e (ẏ − q̇) + I_ff ÿ``."""
+        sv, h = self.servos, self.physics_dt
+        predicted = sv.kp * (target - q - h * qd) + self._kd_implicit * (rate - qd) + explicit
+        linear = np.abs(predicted) < limit
+        self._set_springs(linear)
+        self._clamped = np.clip(predicted, -limit, limit)
+        self._saturated = ~linear
+        forces = self._zero_dofs.copy()
+        forces[self.state_map.dart_joint_indices] = np.where(
+            linear, sv.kp * target + self._kd_implicit * rate + explicit, self._clamped
+        )
+        return forces
+
+    # --- sensors ---------------------------------------------------------------------------
+
+    def _imu_world_rotation(self) -> np.ndarray:
+        return np.asarray(self._torso.getTransform().rotation()) @ self._imu_rotation
+
+    def _with_sensors(
+        self, obs: Observation, specific_force: np.ndarray, dt: float
+    ) -> EmulatedObservation:
+        profile, rng = self.profile, self._rng
+        if dt > 0.0:
+            walk = profile.gyro_bias_walk * math.sqrt(dt) * rng.standard_normal(3)
+            self._gyro_bias = self._gyro_bias + walk
+        omega = self._imu_rotation.T @ obs.v[3:6]
+        gyro = omega + self._gyro_bias + profile.gyro_noise * rng.standard_normal(3)
+        gyro = np.clip(gyro, -profile.gyro_range, profile.gyro_range)
+        accel = specific_force + profile.accel_noise * rng.standard_normal(3)
+        accel = np.clip(accel, -profile.accel_range, profile.accel_range)
+        if not profile.has_yaw_gyro:
+            gyro[2] = np.nan
+        if dt > 0.0:
+            self._update_angles(gyro, accel, dt)
+
+        fsr = {}
+        for side in FOOT_SIDES:
+            wrench = obs.foot_wrench_world[side]
+            rotation = np.asarray(self._bodies[FOOT_BODIES[side]].getTransform().rotation())
+            force, moment = rotation.T @ wrench[:3], rotation.T @ wrench[3:]
+            normal = float(force[2])
+            cells = np.zeros(4)
+            if normal > MIN_FOOT_FORCE_N:
+                cop = np.array([-moment[1] / normal, moment[0] / normal])
+                cells = self._fsr[side].forces(normal, cop)
+            kg = cells / GRAVITY_MPS2 + profile.fsr_noise_kg * rng.standard_normal(4)
+            kg = np.clip(kg, 0.0, profile.fsr_range_kg)
+            kg[kg < profile.fsr_zero_threshold] = 0.0
+            fsr[side] = kg
+
+        joints = quantize_angle(obs.q[7:], profile.encoder_bits)
+        if self._hyp is not None:
+            left, right = self._hyp
+            joints[right] = joints[left]
+        sensors = NaoSensors(
+            time_s=obs.time_s,
+            joint_positions=joints,
+            gyro_rad_s=gyro,
+            accel_mps2=accel,
+            fsr_kg=fsr,
+            angle_xy_rad=self._angles.copy(),
+            stiffness=self._applied[1].copy(),
+        )
+        base = {f.name: getattr(obs, f.name) for f in dataclasses.fields(Observation)}
+        return EmulatedObservation(**base, sensors=sensors)
+
+    def _update_angles(self, gyro: np.ndarray, accel: np.ndarray, dt: float) -> None:
+        """Complementary filter (our stand-in for the on-board AngleX/AngleY fusion)."""
+        roll, pitch = self._angles
+        wx, wy = gyro[0], gyro[1]
+        wz = gyro[2] if self.profile.has_yaw_gyro else 0.0
+        sr, cr, tp = math.sin(roll), math.cos(roll), math.tan(pitch)
+        predicted = self._angles + dt * np.array(
+            [wx + sr * tp * wy + cr * tp * wz, cr * wy - sr * wz]
+        )
+        measured = np.array(
+            [math.atan2(accel[1], accel[2]), math.atan2(-accel[0], math.hypot(accel[1], accel[2]))]
+        )
+        tau = self.profile.angle_filter_time_constant_s
+        gain = dt / (tau + dt)  # 1 − α with α = τ / (τ + dt)
+        error = (measured - predicted + math.pi) % (2.0 * math.pi) - math.pi
+        self._angles = predicted + gain * error

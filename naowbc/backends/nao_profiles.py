@@ -1,0 +1,368 @@
+"""NAO robot profiles: the numbers of a V4, V5 or NAO6 as the ``emulated`` backend plays it.
+
+Every value names its source in ``../shared/reference/nao-facts.md`` (section and the fact
+sheet's tag: [V] read in the cited document, [S] secondary source or derived, [U] not
+verified: an estimate of ours, a placeholder to replace by a measurement). A profile is a
+frozen value; change one with :func:`profile_with_overrides`, which says what was wrong
+(the key path, the value, what is allowed) through :class:`ProfileError`.
+
+Not in a profile, because they come from the model (:class:`naowbc.model.NaoModel`): the
+masses and inertias (V5 URDF for every version, facts §6.2-§6.4: V4 differs by ~0.1 kg,
+NAO6 by its head) and the joint-side stall torques ``nao.stall_torques`` (facts §7.1).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Any
+
+from naowbc.errors import NaowbcError
+
+__all__ = [
+    "PROFILES",
+    "SERVO_LAWS",
+    "NaoProfile",
+    "PT2Target",
+    "ProfileError",
+    "profile_with_overrides",
+]
+
+SERVO_LAWS = ("reference", "pd")
+
+
+class ProfileError(NaowbcError):
+    """A bad profile name, key or value. ``key_path`` is relative to the overrides mapping
+    (``"pt2.LKneePitch.T"``), so a scenario loader can prefix its own path."""
+
+    def __init__(self, profile: str, key_path: str, value: object, allowed: str):
+        self.profile = profile
+        self.key_path = key_path
+        self.value = value
+        self.allowed = allowed
+        super().__init__(
+            f"NAO profile {profile!r}: {key_path or '<profile>'} = {value!r}: {allowed}"
+        )
+
+
+@dataclass(frozen=True)
+class PT2Target:
+    """A joint's measured position response (B-Human's PT2 model, facts §1.4):
+    ``T² ÿ + 2 D T ẏ + y = K u`` with ``|ẏ| <= V``; ``T`` in s, ``V`` in rad/s."""
+
+    T: float
+    D: float
+    K: float = 1.0
+    V: float = math.inf
+
+
+def _legs(**fits: tuple[float, float, float, float]) -> dict[str, PT2Target]:
+    return {name: PT2Target(*values) for name, values in fits.items()}
+
+
+# B-Human's fits (V5, dt = 0.01 s), facts §1.4 [V] `Config/Robots/Default/PT2RobotModel.cfg`:
+# (T s, D, K, V rad/s). RHipYawPitch is the same motor as LHipYawPitch (same fit).
+_B_HUMAN_LEG_FITS = _legs(
+    LHipYawPitch=(0.027061, 0.757535, 1.0, 4.080238),
+    LHipRoll=(0.019000, 0.938838, 1.0, 5.232352),
+    LHipPitch=(0.031250, 0.637515, 1.0, 6.601306),
+    LKneePitch=(0.020888, 0.785481, 1.0, 7.251227),
+    LAnklePitch=(0.023186, 0.817387, 0.999020, 8.420235),
+    LAnkleRoll=(0.019000, 0.972825, 1.0, 5.314440),
+    RHipYawPitch=(0.027061, 0.757535, 1.0, 4.080238),
+    RHipRoll=(0.019000, 0.942384, 1.0, 5.617104),
+    RHipPitch=(0.019000, 0.884693, 1.0, 7.182242),
+    RKneePitch=(0.019000, 0.807772, 1.0, 7.575865),
+    RAnklePitch=(0.019000, 0.928369, 1.0, 8.306587),
+    RAnkleRoll=(0.019000, 0.872457, 1.0, 5.520550),
+)
+# Head and arms: B-Human publishes no fit (T = 0, "invalid", in the same file) [U]: T and D
+# in the middle of the leg fits; V = the URDF velocity limit (no-load speed, facts §5.2 [S]).
+_UPPER_T, _UPPER_D = 0.025, 0.8
+_UPPER_V = {
+    "HeadYaw": 8.26797, "HeadPitch": 7.19407,
+    "ShoulderPitch": 8.26797, "ShoulderRoll": 7.19407,
+    "ElbowYaw": 8.26797, "ElbowRoll": 7.19407, "WristYaw": 24.6229,
+}  # fmt: skip
+
+
+def _pt2_table() -> Mapping[str, PT2Target]:
+    table = dict(_B_HUMAN_LEG_FITS)
+    for name, v in _UPPER_V.items():
+        sides = [name] if name.startswith("Head") else [f"L{name}", f"R{name}"]
+        for joint in sides:
+            table[joint] = PT2Target(_UPPER_T, _UPPER_D, 1.0, v)
+    return MappingProxyType(table)
+
+
+# Joint-side no-load speeds (rad/s), facts §7.1 [S]: NAO6 datasheet motor speed ÷ gear
+# ratio (V4/V5 leg motors of the same family, §7.2 [U]).
+_NO_LOAD_SPEED = {
+    "HeadYaw": 7.46, "HeadPitch": 6.47,
+    "ShoulderPitch": 7.94, "ShoulderRoll": 6.47, "ElbowYaw": 7.46, "ElbowRoll": 6.47,
+    "WristYaw": 17.38,
+    "HipYawPitch": 4.53, "HipRoll": 4.53, "HipPitch": 6.96, "KneePitch": 6.96,
+    "AnklePitch": 6.96, "AnkleRoll": 4.53,
+}  # fmt: skip
+
+
+def _no_load_speeds() -> Mapping[str, float]:
+    table = {}
+    for name, speed in _NO_LOAD_SPEED.items():
+        for joint in [name] if name.startswith("Head") else [f"L{name}", f"R{name}"]:
+            table[joint] = speed
+    return MappingProxyType(table)
+
+
+@dataclass(frozen=True, eq=False)
+class NaoProfile:
+    """One NAO version as a controller meets it. Units in brackets.
+
+    Timing
+      - ``cycle_s`` [s]: the low-level cycle (DCM / LoLA); one command in, one sensor
+        reading out per cycle.
+      - ``latency_cycles`` [cycles]: a command given at cycle k acts from cycle k + this.
+
+    Inertial unit (torso)
+      - ``has_yaw_gyro``: False on V4 (no z gyro; its reading is NaN).
+      - ``gyro_noise`` [rad/s]: white noise, standard deviation per sample.
+      - ``gyro_bias_initial_sigma`` [rad/s]: standard deviation of the bias drawn at reset.
+      - ``gyro_bias_walk`` [rad/s/√s]: random-walk intensity of the bias (its standard
+        deviation grows as ``gyro_bias_walk · √t``).
+      - ``gyro_range`` [rad/s]: readings saturate at ±this.
+      - ``accel_noise`` [m/s²]: white noise per sample; ``accel_range`` [m/s²] saturation.
+      - ``angle_filter_time_constant_s`` [s]: crossover of the complementary filter behind
+        AngleX/AngleY (our stand-in for Aldebaran's unpublished fusion).
+
+    Joints
+      - ``encoder_bits``: encoder resolution, ``2π / 2**bits`` rad per count.
+      - ``pt2`` {joint: :class:`PT2Target`}: the measured position response per joint.
+      - ``servo_law``: ``"reference"`` (default) or ``"pd"``, see
+        :mod:`naowbc.backends.emulated`.
+      - ``servo_holding_error_rad`` [rad]: ``"reference"`` law: the tracking error at which
+        the position term alone reaches the stall torque (holding stiffness
+        ``Kp = τ_stall / this``).
+      - ``servo_tracking_damping``: ``"reference"`` law: damping ratio of the tracking loop
+        for the unloaded joint (the motor's own damping is a floor, below).
+      - ``motor_no_load_speed`` {joint: rad/s}: joint-side no-load speed of the motor; its
+        torque-speed slope ``τ_stall / this`` is the least damping of the joint's servo.
+
+    Foot force sensors (4 per foot)
+      - ``fsr_range_kg`` [kg]: a cell saturates here; ``fsr_noise_kg`` [kg]: white noise;
+        ``fsr_zero_threshold`` [kg]: a cell reading less reads 0 (sensitivity).
+    """
+
+    name: str
+    cycle_s: float
+    latency_cycles: int
+    has_yaw_gyro: bool
+    gyro_noise: float
+    gyro_bias_initial_sigma: float
+    gyro_bias_walk: float
+    gyro_range: float
+    accel_noise: float
+    accel_range: float
+    angle_filter_time_constant_s: float
+    encoder_bits: int
+    pt2: Mapping[str, PT2Target]
+    servo_law: str
+    servo_holding_error_rad: float
+    servo_tracking_damping: float
+    motor_no_load_speed: Mapping[str, float]
+    fsr_range_kg: float
+    fsr_noise_kg: float
+    fsr_zero_threshold: float
+
+    def __post_init__(self) -> None:
+        for key, (kind, allowed) in _RULES.items():
+            _check(self.name, key, getattr(self, key), kind, allowed)
+        if not isinstance(self.pt2, Mapping):
+            raise ProfileError(self.name, "pt2", self.pt2, "a mapping joint name -> PT2 fit")
+        for joint, target in self.pt2.items():
+            if not isinstance(target, PT2Target):
+                raise ProfileError(self.name, f"pt2.{joint}", target, "a PT2Target")
+            for key, (kind, allowed) in _PT2_RULES.items():
+                _check(self.name, f"pt2.{joint}.{key}", getattr(target, key), kind, allowed)
+        if not isinstance(self.motor_no_load_speed, Mapping):
+            raise ProfileError(
+                self.name,
+                "motor_no_load_speed",
+                self.motor_no_load_speed,
+                "a mapping joint -> rad/s",
+            )
+        for joint, speed in self.motor_no_load_speed.items():
+            kind, allowed = _SPEED_RULE
+            _check(self.name, f"motor_no_load_speed.{joint}", speed, kind, allowed)
+        object.__setattr__(
+            self, "motor_no_load_speed", MappingProxyType(dict(self.motor_no_load_speed))
+        )
+        if self.pt2["RHipYawPitch"] != self.pt2["LHipYawPitch"]:
+            raise ProfileError(
+                self.name,
+                "pt2.RHipYawPitch",
+                self.pt2["RHipYawPitch"],
+                "the same fit as LHipYawPitch (one motor drives both hip yaw-pitch joints)",
+            )
+        object.__setattr__(self, "pt2", MappingProxyType(dict(self.pt2)))
+
+
+# Validation: (kind, message). Kinds: "pos" > 0 finite, "nonneg" >= 0 finite, "pos_or_inf".
+_RULES: dict[str, tuple[str, str]] = {
+    "cycle_s": ("pos", "a positive number of seconds"),
+    "latency_cycles": ("count", "an integer >= 0"),
+    "has_yaw_gyro": ("bool", "true or false"),
+    "gyro_noise": ("nonneg", "a number >= 0 (rad/s)"),
+    "gyro_bias_initial_sigma": ("nonneg", "a number >= 0 (rad/s)"),
+    "gyro_bias_walk": ("nonneg", "a number >= 0 (rad/s/sqrt(s))"),
+    "gyro_range": ("pos", "a positive number (rad/s)"),
+    "accel_noise": ("nonneg", "a number >= 0 (m/s^2)"),
+    "accel_range": ("pos", "a positive number (m/s^2)"),
+    "angle_filter_time_constant_s": ("pos", "a positive number of seconds"),
+    "encoder_bits": ("bits", "an integer from 1 to 32"),
+    "servo_law": ("choice", "one of " + ", ".join(SERVO_LAWS)),
+    "servo_holding_error_rad": ("pos", "a positive angle (rad)"),
+    "servo_tracking_damping": ("pos", "a positive damping ratio"),
+    "fsr_range_kg": ("pos", "a positive number (kg)"),
+    "fsr_noise_kg": ("nonneg", "a number >= 0 (kg)"),
+    "fsr_zero_threshold": ("nonneg", "a number >= 0 (kg)"),
+}
+_SPEED_RULE = ("pos_or_inf", "a positive speed (rad/s), or inf for no motor damping")
+_PT2_RULES: dict[str, tuple[str, str]] = {
+    "T": ("pos", "a positive time constant (s)"),
+    "D": ("pos", "a positive damping ratio"),
+    "K": ("pos", "a positive gain (1 = no steady-state error)"),
+    "V": ("pos_or_inf", "a positive velocity cap (rad/s), or inf for none"),
+}
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _check(profile: str, key: str, value: Any, kind: str, allowed: str) -> None:
+    if kind == "bool":
+        ok = isinstance(value, bool)
+    elif kind in ("count", "bits"):
+        ok = isinstance(value, int) and not isinstance(value, bool) and value >= 0
+        ok = ok and (kind == "count" or 1 <= value <= 32)
+    elif kind == "choice":
+        ok = value in SERVO_LAWS
+    elif kind == "pos_or_inf":
+        ok = _is_number(value) and (value == math.inf or (math.isfinite(value) and value > 0))
+    else:
+        ok = _is_number(value) and math.isfinite(value)
+        ok = ok and (value > 0 if kind == "pos" else value >= 0)
+    if not ok:
+        raise ProfileError(profile, key, value, allowed)
+
+
+_V5 = NaoProfile(
+    name="v5",
+    cycle_s=0.010,  # §0, §1.1 [V] DCM/TargetCycleTime "Currently, it is 10ms"
+    latency_cycles=1,  # §1.2, §1.4 [V] an order stamped now "is applied" at the next cycle
+    has_yaw_gyro=True,  # §4.1 [V] V5: 3-axis gyrometers
+    gyro_noise=0.00197,  # §4.1 [V] B-Human NAO6 filter tuning: variance 3.87e-6 (rad/s)²
+    gyro_bias_initial_sigma=0.005,  # [U] not published; ~0.3 °/s residual offset
+    gyro_bias_walk=1e-4,  # [U] not published
+    gyro_range=math.radians(500.0),  # §4.1 [V] "~500°/s"
+    accel_noise=0.149,  # §4.1 [V] B-Human filter tuning: variance 0.0222 (m/s²)²
+    accel_range=2.0 * 9.81,  # §4.1 [V] "~2g"
+    angle_filter_time_constant_s=1.0,  # §4.1 [V] exists, algorithm unpublished; τ is [U]
+    encoder_bits=12,  # §4.2 [S] NAO6 datasheet "12 bits / 0.1°"; V4/V5 same [U]
+    pt2=_pt2_table(),  # §1.4 [V] legs (B-Human V5 fits); head/arms [U], see above
+    servo_law="reference",  # our model, see naowbc/backends/emulated.py
+    servo_holding_error_rad=0.1,  # [U] stall torque at 0.1 rad: 1-2° sag standing
+    servo_tracking_damping=1.0,  # [U] critically damped tracking when unloaded
+    motor_no_load_speed=_no_load_speeds(),  # §7.1 [S] NAO6 datasheet ÷ gear ratio
+    fsr_range_kg=25.0 / 9.81,  # §4.3 [V] "working range from 0 N to 25 N", values in kg
+    fsr_noise_kg=0.01,  # [U] not published
+    fsr_zero_threshold=0.04,  # §4.3 [S] NAO6 datasheet "Sensitivity: 40 g approx."
+)
+
+PROFILES: Mapping[str, NaoProfile] = MappingProxyType(
+    {
+        # V4: 2-axis gyro, no yaw rate, §4.1 [V]; the rest as V5 (same DCM, §1.1 [V]; same
+        # encoders and FSRs assumed, §4.2 [U], §4.3 [V]; B-Human's fits are V5-era [U]).
+        "v4": dataclasses.replace(_V5, name="v4", has_yaw_gyro=False),
+        "v5": _V5,
+        # NAO6: 12 ms LoLA cycle, §0 / §1.1 [S] (B-Human motionCycleTime, railbot measured
+        # "mostly 12ms"); 3-axis gyro §4.1 [V]; no NAO6-specific joint fits (V5 ones) [U].
+        "v6": dataclasses.replace(_V5, name="v6", cycle_s=0.012),
+    }
+)
+
+_FIELDS = tuple(f.name for f in dataclasses.fields(NaoProfile) if f.name != "name")
+
+
+def profile_with_overrides(name: str, overrides: Mapping[str, Any] | None = None) -> NaoProfile:
+    """The profile ``name`` ("v4", "v5", "v6") with ``overrides`` applied.
+
+    ``overrides`` maps profile fields to values; ``pt2`` takes a mapping
+    ``{joint: {"T": ..., "D": ..., "K": ..., "V": ...}}`` (any subset of the four, any
+    subset of the joints). Raises :class:`ProfileError` naming the bad key path, its value
+    and what is allowed.
+    """
+    if name not in PROFILES:
+        raise ProfileError(str(name), "", name, "a profile name, one of " + ", ".join(PROFILES))
+    base = PROFILES[name]
+    overrides = {} if overrides is None else overrides
+    if not isinstance(overrides, Mapping):
+        raise ProfileError(name, "", overrides, "a mapping of profile keys to values")
+    changes: dict[str, Any] = {}
+    for key, value in overrides.items():
+        if key not in _FIELDS:
+            raise ProfileError(name, str(key), value, "unknown key; allowed: " + ", ".join(_FIELDS))
+        if key == "pt2":
+            changes[key] = _merge_pt2(name, base.pt2, value)
+        elif key == "motor_no_load_speed":
+            changes[key] = _merge_speeds(name, base.motor_no_load_speed, value)
+        else:
+            kind, allowed = _RULES[key]
+            _check(name, key, value, kind, allowed)
+            changes[key] = float(value) if kind in ("pos", "nonneg") else value
+    return dataclasses.replace(base, **changes)
+
+
+def _merge_pt2(profile: str, table: Mapping[str, PT2Target], value: Any) -> dict:
+    if not isinstance(value, Mapping):
+        raise ProfileError(profile, "pt2", value, "a mapping joint name -> {T, D, K, V}")
+    merged = dict(table)
+    for joint, fit in value.items():
+        if joint not in table:
+            raise ProfileError(
+                profile, f"pt2.{joint}", fit, "a joint; allowed: " + ", ".join(table)
+            )
+        if not isinstance(fit, Mapping):
+            raise ProfileError(profile, f"pt2.{joint}", fit, "a mapping with keys T, D, K, V")
+        fields = dataclasses.asdict(table[joint])
+        for key, number in fit.items():
+            if key not in fields:
+                raise ProfileError(
+                    profile, f"pt2.{joint}.{key}", number, "unknown key; allowed: T, D, K, V"
+                )
+            kind, allowed = _PT2_RULES[key]
+            _check(profile, f"pt2.{joint}.{key}", number, kind, allowed)
+            fields[key] = float(number)
+        merged[joint] = PT2Target(**fields)
+    # One motor: a fit given for one hip yaw-pitch joint is the fit of both.
+    for joint, other in (("LHipYawPitch", "RHipYawPitch"), ("RHipYawPitch", "LHipYawPitch")):
+        if joint in value and other not in value:
+            merged[other] = merged[joint]
+    return merged
+
+
+def _merge_speeds(profile: str, table: Mapping[str, float], value: Any) -> dict:
+    if not isinstance(value, Mapping):
+        raise ProfileError(profile, "motor_no_load_speed", value, "a mapping joint name -> rad/s")
+    merged = dict(table)
+    for joint, speed in value.items():
+        if joint not in table:
+            allowed = "a joint; allowed: " + ", ".join(table)
+            raise ProfileError(profile, f"motor_no_load_speed.{joint}", speed, allowed)
+        kind, allowed = _SPEED_RULE
+        _check(profile, f"motor_no_load_speed.{joint}", speed, kind, allowed)
+        merged[joint] = float(speed)
+    return merged

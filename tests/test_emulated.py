@@ -1,0 +1,723 @@
+"""The emulated NAO: a position-controlled robot with NAO timing, servos and sensors.
+
+Statistical tolerances are derived from the sample size: a mean of N readings with noise σ
+is off by more than 4 σ / √N with probability 6e-5, a sample standard deviation is off by
+more than 4 / √(2N) of σ with about the same probability. Physics tolerances say where they
+come from. Most tests use a "bench": the torso welded 0.5 m up (``fixed_base``), the joints
+at the standing posture, gravity optionally off (an unloaded joint).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from scipy.integrate import solve_ivp
+
+from naowbc.backends.base import EmulatedObservation, NaoSensors, PositionCommand
+from naowbc.backends.emulated import (
+    EmulatedBackend,
+    FsrCells,
+    effective_joint_inertia,
+    fsr_cell_positions,
+    pd_gains,
+    pt2_step_metrics,
+    pt2_step_response,
+    pt2_transition,
+    quantize_angle,
+    step_response_metrics,
+)
+from naowbc.backends.nao_profiles import (
+    PROFILES,
+    NaoProfile,
+    ProfileError,
+    PT2Target,
+    profile_with_overrides,
+)
+from naowbc.control.stance import standing_configuration
+from naowbc.errors import ModelError, NaowbcError
+from naowbc.model import FOOT_FRAMES, GRAVITY_MPS2, load_model
+from naowbc.paths import models_dir
+
+URDF = models_dir() / "nao_h25_v50.urdf"
+RESOLUTION = 2 * math.pi / 4096
+
+
+@pytest.fixture(scope="module")
+def q_stand(nao):
+    return standing_configuration(nao, "double")
+
+
+def make(nao, q_stand, profile="v5", seed=0, fixed_base=False, **overrides):
+    profile = profile_with_overrides(profile, overrides) if isinstance(profile, str) else profile
+    return EmulatedBackend(
+        nao, profile, seed=seed, fixed_base=fixed_base, servo_reference_configuration=q_stand
+    )
+
+
+def bench(nao, q_stand, gravity=True, torso_rpy=(0.0, 0.0, 0.0), **kwargs):
+    """A robot on a stand: torso welded 0.5 m above its standing height."""
+    backend = make(nao, q_stand, fixed_base=True, **kwargs)
+    if not gravity:
+        backend.world.setGravity(np.zeros(3))
+    q = q_stand.copy()
+    q[2] += 0.5
+    q[3:7] = pin.Quaternion(pin.rpy.rpyToMatrix(*torso_rpy)).coeffs()
+    obs = backend.reset(q, np.zeros(nao.nv))
+    return backend, q, obs
+
+
+def command(nao, q, stiffness=1.0, **angles):
+    positions = q[7:].copy()
+    for name, delta in angles.items():
+        positions[nao.joint_index(name)] += delta
+    return PositionCommand(positions, np.full(nao.na, float(stiffness)))
+
+
+def run(backend, cmd, cycles):
+    return [backend.step_command(cmd) for _ in range(cycles)]
+
+
+# --- profiles -------------------------------------------------------------------------
+
+
+def test_profiles_carry_the_fact_sheet_values():
+    assert set(PROFILES) == {"v4", "v5", "v6"}
+    assert PROFILES["v4"].cycle_s == PROFILES["v5"].cycle_s == 0.010
+    assert PROFILES["v6"].cycle_s == 0.012
+    assert not PROFILES["v4"].has_yaw_gyro and PROFILES["v5"].has_yaw_gyro
+    v5 = PROFILES["v5"]
+    assert v5.latency_cycles == 1 and v5.encoder_bits == 12
+    assert v5.pt2["LKneePitch"] == PT2Target(0.020888, 0.785481, 1.0, 7.251227)
+    assert v5.pt2["RHipYawPitch"] == v5.pt2["LHipYawPitch"]
+    assert v5.fsr_range_kg == pytest.approx(25.0 / 9.81)
+    assert v5.gyro_range == pytest.approx(math.radians(500))
+    assert v5.motor_no_load_speed["RAnkleRoll"] == 4.53
+
+
+def test_profile_overrides():
+    p = profile_with_overrides(
+        "v6", {"cycle_s": 0.01, "gyro_noise": 0, "pt2": {"LHipYawPitch": {"T": 0.03}}}
+    )
+    assert isinstance(p, NaoProfile) and p.name == "v6"
+    assert p.cycle_s == 0.01 and p.gyro_noise == 0.0 and isinstance(p.gyro_noise, float)
+    # One motor: the override of one hip yaw-pitch fit is the fit of both.
+    assert p.pt2["LHipYawPitch"].T == p.pt2["RHipYawPitch"].T == 0.03
+    assert p.pt2["LHipYawPitch"].D == PROFILES["v6"].pt2["LHipYawPitch"].D
+    assert PROFILES["v6"].pt2["LHipYawPitch"].T == 0.027061  # the table is untouched
+
+
+@pytest.mark.parametrize(
+    "name, overrides, key_path, allowed",
+    [
+        ("v7", {}, "", "one of v4, v5, v6"),
+        ("v5", {"cycle": 0.01}, "cycle", "allowed: cycle_s, latency_cycles"),
+        ("v5", {"cycle_s": -0.01}, "cycle_s", "positive number of seconds"),
+        ("v5", {"latency_cycles": 1.5}, "latency_cycles", "integer >= 0"),
+        ("v5", {"has_yaw_gyro": 1}, "has_yaw_gyro", "true or false"),
+        ("v5", {"servo_law": "pid"}, "servo_law", "one of reference, pd"),
+        ("v5", {"pt2": {"LKnee": {"T": 0.02}}}, "pt2.LKnee", "allowed: LHipYawPitch"),
+        ("v5", {"pt2": {"LKneePitch": {"tau": 0.02}}}, "pt2.LKneePitch.tau", "T, D, K, V"),
+        ("v5", {"pt2": {"LKneePitch": {"D": 0}}}, "pt2.LKneePitch.D", "positive"),
+        ("v5", {"motor_no_load_speed": {"LKneePitch": -1}}, "motor_no_load_speed.LKneePitch", ""),
+    ],
+)
+def test_profile_errors_name_the_key_and_what_is_allowed(name, overrides, key_path, allowed):
+    with pytest.raises(ProfileError) as err:
+        profile_with_overrides(name, overrides)
+    assert err.value.key_path == key_path
+    assert allowed in err.value.allowed
+    assert isinstance(err.value, NaowbcError) and allowed in str(err.value)
+
+
+# --- timing and latency ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name, cycle, steps", [("v5", 0.010, 10), ("v6", 0.012, 12)])
+def test_one_command_is_one_cycle(nao, q_stand, name, cycle, steps):
+    backend, q, obs0 = bench(nao, q_stand, profile=name)
+    assert backend.control_period_s == cycle
+    assert isinstance(obs0, EmulatedObservation) and isinstance(obs0.sensors, NaoSensors)
+    times = [obs.time_s for obs in run(backend, command(nao, q), 3)]
+    np.testing.assert_allclose(times, [cycle, 2 * cycle, 3 * cycle], atol=1e-12)
+    assert backend.last_cycle.time_s.shape == (steps,)
+    np.testing.assert_allclose(np.diff(backend.last_cycle.time_s), 0.001, atol=1e-12)
+    assert backend.last_cycle.time_s[-1] == pytest.approx(3 * cycle, abs=1e-12)
+
+
+def test_cycle_must_be_whole_physics_steps(nao, q_stand):
+    with pytest.raises(NaowbcError, match="whole number of physics steps"):
+        EmulatedBackend(nao, "v6", physics_dt=0.005, servo_reference_configuration=q_stand)
+
+
+@pytest.mark.parametrize("latency", [1, 2])
+def test_a_command_acts_after_the_latency(nao, q_stand, latency):
+    """Two identical robots; one gets a knee step at cycle k. Physics is deterministic, so
+    the two are bit-identical until the step acts, from cycle k + latency on."""
+    robots = [bench(nao, q_stand, gravity=False, latency_cycles=latency) for _ in range(2)]
+    hold = command(nao, robots[0][1])
+    step = command(nao, robots[0][1], LKneePitch=0.1)
+    knee = nao.joint_index("LKneePitch")
+    for _ in range(3):
+        for backend, _, _ in robots:
+            backend.step_command(hold)
+    traces = []
+    for k in range(latency + 1):
+        robots[0][0].step_command(hold)
+        robots[1][0].step_command(step if k == 0 else hold)
+        traces.append([b.last_cycle.joint_positions[:, knee] for b, _, _ in robots])
+    for k in range(latency):  # cycles k .. k + latency - 1: no difference at all
+        np.testing.assert_array_equal(traces[k][0], traces[k][1])
+    moved = np.abs(traces[latency][1] - traces[latency][0]).max()
+    assert moved > 1e-3, f"the step had not moved the knee in the cycle it acts: {moved}"
+    assert robots[1][0].applied_command.positions[knee] == pytest.approx(step.positions[knee])
+
+
+# --- servos ---------------------------------------------------------------------------
+
+
+def sampled_step(backend, q, joint, delta, cycles=20, stiffness=1.0):
+    """Command a step on ``joint`` and return (t since the step acts, angle) at 1 ms."""
+    index = backend.nao.joint_index(joint)
+    cmd = command(backend.nao, q, **{joint: delta})
+    if stiffness != 1.0:
+        cmd.stiffness[index] = stiffness
+    t0 = backend.step_command(cmd).time_s  # the step acts from the next cycle
+    t, y = [0.0], [q[7 + index]]
+    for _ in range(cycles):
+        backend.step_command(cmd)
+        t.extend(backend.last_cycle.time_s - t0)
+        y.extend(backend.last_cycle.joint_positions[:, index])
+    return np.array(t), np.array(y)
+
+
+@pytest.mark.parametrize("joint", ["LKneePitch", "RHipRoll", "LHipPitch", "HeadYaw"])
+def test_unloaded_joint_follows_its_pt2_fit(nao, q_stand, joint):
+    """A 0.05 rad step of an unloaded joint (torso welded, no gravity, other joints held)
+    against the continuous PT2 it was fitted with (facts §1.4). The reference is stepped
+    exactly; what remains is the tracking error from the coupling with the other held
+    joints (finite holding stiffness): 0.9 ms at most on t63, 0.3 points of overshoot."""
+    backend, q, _ = bench(nao, q_stand, gravity=False)
+    fit = backend.profile.pt2[joint]
+    t, y = sampled_step(backend, q, joint, 0.05)
+    start = q[7 + nao.joint_index(joint)]
+    t63, overshoot = step_response_metrics(t, y, start, start + 0.05)
+    t63_fit, overshoot_fit = pt2_step_metrics(fit)
+    assert abs(t63 - t63_fit) < 1.5e-3, (t63, t63_fit)
+    assert abs(overshoot - overshoot_fit) < 0.005, (overshoot, overshoot_fit)
+    expected = start + 0.05 * pt2_step_response(fit, t)
+    assert np.abs(y - expected).max() < 0.03 * 0.05
+
+
+@pytest.mark.parametrize("joint", ["LKneePitch", "RHipRoll"])
+def test_plain_pd_gains_reproduce_the_pt2(nao, q_stand, joint):
+    """The ``"pd"`` law with Kp = I/T², Kd = 2 D I/T (:func:`pd_gains`). Looser than the
+    reference law: the other joints are held only by their own soft PDs, so the inertia
+    the joint drives differs from the design I (the diagonal of M), and DART's implicit
+    spring-damper adds O(h) damping: 4 % on t63 and 2 points of overshoot seen."""
+    backend, q, _ = bench(nao, q_stand, gravity=False, servo_law="pd")
+    index = nao.joint_index(joint)
+    fit = backend.profile.pt2[joint]
+    inertia = effective_joint_inertia(nao, q_stand)[index]
+    kp, kd = pd_gains(inertia, fit.T, fit.D)
+    assert backend.servos.kp[index] == pytest.approx(inertia / fit.T**2)
+    assert backend.servos.kd[index] == pytest.approx(2 * fit.D * inertia / fit.T)
+    assert (kp, kd) == (backend.servos.kp[index], backend.servos.kd[index])
+    t, y = sampled_step(backend, q, joint, 0.05)
+    t63, overshoot = step_response_metrics(t, y, q[7 + index], q[7 + index] + 0.05)
+    t63_fit, overshoot_fit = pt2_step_metrics(fit)
+    assert abs(t63 / t63_fit - 1) < 0.06
+    assert abs(overshoot - overshoot_fit) < 0.03
+
+
+def test_effective_inertia_is_the_held_joint_inertia(nao, q_stand):
+    """With every other joint held (here: welded by locking them all in a reduced model),
+    a torque on one joint accelerates it by τ / I: the diagonal of the joint-space mass
+    matrix, checked against an independent reduced model."""
+    inertia = effective_joint_inertia(nao, q_stand)
+    for joint in ("LKneePitch", "RHipRoll", "HeadYaw"):
+        others = [n for n in nao.joint_names if n != joint]
+        angles = {n: float(q_stand[7 + nao.joint_index(n)]) for n in others}
+        angles.update({n: 0.0 for n in nao.locked_joints})
+        one = load_model(URDF, list(angles), angles)
+        q1 = np.concatenate([q_stand[:7], [q_stand[7 + nao.joint_index(joint)]]])
+        mass = pin.crba(one.model, one.create_data(), q1)
+        assert mass[6, 6] == pytest.approx(inertia[nao.joint_index(joint)], rel=1e-12)
+
+
+def test_pt2_helpers_against_numerical_integration():
+    for fit in [PT2Target(0.02, 0.64), PT2Target(0.025, 0.94), PT2Target(0.03, 1.0, 0.99)]:
+        sol = solve_ivp(
+            lambda _, x, f=fit: [x[1], (f.K - x[0] - 2 * f.D * f.T * x[1]) / f.T**2],
+            (0.0, 0.3),
+            [0.0, 0.0],
+            dense_output=True,
+            rtol=1e-11,
+            atol=1e-13,
+        )
+        t = np.linspace(0.0, 0.3, 30001)
+        y = sol.sol(t)[0]
+        np.testing.assert_allclose(pt2_step_response(fit, t), y, atol=1e-8)
+        t63, overshoot = pt2_step_metrics(fit)
+        measured = step_response_metrics(t, y, 0.0, fit.K)
+        assert t63 == pytest.approx(measured[0], abs=1e-7)
+        assert overshoot == pytest.approx(measured[1], abs=1e-6)
+        # The exact one-step map reproduces the response at every step.
+        phi = pt2_transition(fit.T, fit.D, 0.001)[..., 0]
+        x = np.array([-fit.K, 0.0])
+        for _ in range(50):
+            x = phi @ x
+        assert x[0] + fit.K == pytest.approx(sol.sol(0.05)[0], abs=1e-9)
+
+
+def test_velocity_cap(nao, q_stand):
+    """A 1.2 rad knee step: the PT2 alone would peak near 30 rad/s; its reference is capped
+    at B-Human's V (7.25 rad/s) and the joint cruises at V, 4 % over while its PD catches
+    up with the lag of the first, torque-saturated, milliseconds."""
+    backend, q, _ = bench(nao, q_stand, gravity=False)
+    index = nao.joint_index("LKneePitch")
+    cap = backend.profile.pt2["LKneePitch"].V
+    cmd = command(nao, q, LKneePitch=1.2)
+    backend.step_command(cmd)
+    speeds = []
+    for _ in range(30):
+        backend.step_command(cmd)
+        speeds.append(np.abs(backend.last_cycle.joint_velocities[:, index]))
+    cruise = np.concatenate(speeds[1:])
+    assert 0.97 * cap < cruise.max() < 1.05 * cap
+    final = backend.last_cycle.joint_positions[-1, index]
+    assert final == pytest.approx(q[7 + index] + 1.2, abs=1e-3)
+
+
+def test_stiffness_is_a_torque_limit(nao, q_stand):
+    """A 0.6 rad hip-roll step at stiffness 0.3: the torque saturates at exactly 0.3 τ_stall
+    (never more), and the joint gets there later than at stiffness 1."""
+    index = nao.joint_index("RHipRoll")
+    limit = 0.3 * nao.stall_torques[index]
+    times = {}
+    for stiffness in (0.3, 1.0):
+        backend, q, _ = bench(nao, q_stand, gravity=False)
+        cmd = command(nao, q, RHipRoll=-0.6)
+        cmd.stiffness[index] = stiffness
+        torques = []
+        backend.step_command(cmd)
+        t, y = [], []
+        for _ in range(30):
+            backend.step_command(cmd)
+            torques.extend(backend.last_cycle.torques[:, index])
+            t.extend(backend.last_cycle.time_s)
+            y.extend(backend.last_cycle.joint_positions[:, index])
+        times[stiffness] = step_response_metrics(t, y, q[7 + index], q[7 + index] - 0.6)[0]
+        torques = np.abs(torques)
+        if stiffness == 0.3:
+            assert torques.max() == pytest.approx(limit, rel=1e-12)
+            assert np.all(torques <= limit * (1 + 1e-12))
+        else:
+            assert torques.max() > 1.5 * limit
+    assert times[0.3] > times[1.0] + 0.005
+
+
+def test_recorded_torques_are_what_the_physics_applied(nao, q_stand):
+    """Inverse dynamics of the recorded motion (torso welded, gravity on) gives back the
+    recorded servo torques, in linear and saturated steps alike: DART's semi-implicit
+    Euler is ``M(q_k) (v_{k+1} − v_k) / h + b(q_k, v_k) = τ_k`` exactly (round-off only,
+    1e-7 of the largest torque)."""
+    backend, q, _ = bench(nao, q_stand)
+    cmd = command(nao, q, LKneePitch=0.4, RHipPitch=-0.3, LShoulderRoll=0.5, HeadYaw=0.8)
+    cmd.stiffness[nao.joint_index("RHipPitch")] = 0.1  # saturates
+    backend.step_command(cmd)
+    prev_q, prev_v = backend.last_cycle.joint_positions[-1], backend.last_cycle.joint_velocities[-1]
+    model, data = nao.model, nao.create_data()
+    saturated = 0
+    for _ in range(3):
+        backend.step_command(cmd)
+        trace = backend.last_cycle
+        for k in range(len(trace.time_s)):
+            qk = q.copy()
+            qk[7:] = prev_q
+            vk = np.zeros(nao.nv)
+            vk[6:] = prev_v
+            mass = pin.crba(model, data, qk)
+            mass = np.triu(mass) + np.triu(mass, 1).T
+            bias = pin.nonLinearEffects(model, data, qk, vk)
+            tau = mass[6:, 6:] @ (trace.joint_velocities[k] - prev_v) / 0.001 + bias[6:]
+            np.testing.assert_allclose(tau, trace.torques[k], atol=1e-7 * np.abs(tau).max())
+            saturated += abs(trace.torques[k][nao.joint_index("RHipPitch")]) == pytest.approx(
+                0.1 * nao.stall_torques[nao.joint_index("RHipPitch")]
+            )
+            prev_q, prev_v = trace.joint_positions[k], trace.joint_velocities[k]
+    assert saturated > 5
+
+
+def test_stiffness_zero_leaves_the_joint_free(nao, q_stand):
+    """The lower leg hangs from a bent knee: at stiffness 0 no servo torque at all and it
+    swings down under gravity; at stiffness 1 it holds (within the ~1° sag)."""
+    moved = {}
+    knee = nao.joint_index("LKneePitch")
+    for stiffness in (0.0, 1.0):
+        backend, q, _ = bench(nao, q_stand)
+        cmd = command(nao, q)
+        cmd.stiffness[knee] = stiffness
+        trace = []
+        for _ in range(20):
+            backend.step_command(cmd)
+            trace.append(backend.last_cycle.torques[:, knee])
+        if stiffness == 0.0:
+            assert np.all(np.concatenate(trace[1:]) == 0.0)
+        moved[stiffness] = abs(backend.last_cycle.joint_positions[-1, knee] - q[7 + knee])
+    assert moved[0.0] > 0.2 and moved[1.0] < 0.02
+
+
+def test_hip_yaw_pitch_is_one_motor(nao, q_stand):
+    """Only LHipYawPitch's command counts: two robots that differ only in their
+    RHipYawPitch command move identically; both joints follow the left command; the right
+    encoder reads the left one."""
+    left, right = nao.joint_index("LHipYawPitch"), nao.joint_index("RHipYawPitch")
+    finals = []
+    for r_delta in (-0.3, 0.5):
+        backend, q, _ = bench(nao, q_stand)
+        cmd = command(nao, q, LHipYawPitch=-0.25, RHipYawPitch=r_delta)
+        cmd.stiffness[right] = 0.0  # ignored as well
+        observations = run(backend, cmd, 40)
+        finals.append(np.array([o.q for o in observations]))
+        last = observations[-1]
+        assert last.q[7 + left] == pytest.approx(q[7 + left] - 0.25, abs=0.01)
+        assert last.q[7 + right] == pytest.approx(q[7 + left] - 0.25, abs=0.01)
+        assert last.sensors.joint_positions[right] == last.sensors.joint_positions[left]
+        assert last.sensors.stiffness[right] == last.sensors.stiffness[left] == 1.0
+    np.testing.assert_array_equal(finals[0], finals[1])
+    one = load_model(URDF, ["RHipYawPitch"])
+    with pytest.raises(ModelError, match="one motor"):
+        EmulatedBackend(
+            one, "v5", servo_reference_configuration=standing_configuration(one, "double")
+        )
+
+
+def test_position_commands_are_clipped_to_the_joint_limits(nao, q_stand):
+    backend, q, _ = bench(nao, q_stand, gravity=False)
+    elbow = nao.joint_index("LElbowRoll")
+    lower, upper = nao.position_limits
+    cmd = command(nao, q, LElbowRoll=+3.0)
+    obs = run(backend, cmd, 30)[-1]
+    assert backend.applied_command.positions[elbow] == upper[elbow]
+    assert obs.q[7 + elbow] <= upper[elbow] + 1e-3
+
+
+def test_bad_commands(nao, q_stand):
+    backend = make(nao, q_stand)
+    with pytest.raises(NaowbcError, match="reset"):
+        backend.step_command(command(nao, q_stand))
+    backend.reset(q_stand, np.zeros(nao.nv))
+    with pytest.raises(NaowbcError, match="position controlled"):
+        backend.step(np.zeros(nao.na), 0.01)
+    with pytest.raises(NaowbcError, match="shape"):
+        backend.step_command(PositionCommand(np.zeros(3), np.ones(3)))
+    bad = command(nao, q_stand, stiffness=1.0)
+    bad.stiffness[nao.joint_index("HeadYaw")] = 1.5
+    with pytest.raises(NaowbcError, match="HeadYaw = 1.5"):
+        backend.step_command(bad)
+    bad = command(nao, q_stand)
+    bad.positions[0] = np.nan
+    with pytest.raises(NaowbcError, match="non-finite position command on HeadYaw"):
+        backend.step_command(bad)
+
+
+# --- encoders -------------------------------------------------------------------------
+
+
+def test_encoders_are_quantized_truth(nao, q_stand):
+    backend, q, _ = bench(nao, q_stand)
+    cmd = command(nao, q, LKneePitch=0.3, RShoulderPitch=-0.4, HeadYaw=0.2)
+    left, right = nao.joint_index("LHipYawPitch"), nao.joint_index("RHipYawPitch")
+    for obs in run(backend, cmd, 15):
+        reading = obs.sensors.joint_positions
+        counts = reading / RESOLUTION
+        np.testing.assert_allclose(counts, np.round(counts), atol=1e-9)
+        truth = obs.q[7:].copy()
+        truth[right] = truth[left]
+        assert np.abs(reading - truth).max() <= RESOLUTION / 2 + 1e-12
+        assert reading[right] == reading[left]
+    np.testing.assert_array_equal(
+        quantize_angle([RESOLUTION * 0.49, -RESOLUTION * 0.51], 12), [0.0, -RESOLUTION]
+    )
+
+
+# --- inertial unit --------------------------------------------------------------------
+
+
+def test_gyro_at_rest_reads_bias_plus_noise(nao, q_stand):
+    n = 1000
+    backend, q, _ = bench(nao, q_stand, gyro_bias_walk=0.0, seed=3)
+    sigma = backend.profile.gyro_noise
+    bias = backend.gyro_bias
+    readings = np.array([o.sensors.gyro_rad_s for o in run(backend, command(nao, q), n)])
+    assert np.abs(bias).max() > 4 * sigma / math.sqrt(n)  # the bias is there to see
+    np.testing.assert_array_less(np.abs(readings.mean(axis=0) - bias), 4 * sigma / math.sqrt(n))
+    np.testing.assert_array_less(np.abs(readings.std(axis=0) / sigma - 1), 4 / math.sqrt(2 * n))
+
+
+def test_gyro_bias_random_walk(nao, q_stand):
+    """The bias increments per cycle have standard deviation walk · √cycle."""
+    n, walk = 400, 0.01
+    backend, q, _ = bench(nao, q_stand, gyro_bias_walk=walk)
+    biases = [backend.gyro_bias]
+    for _ in range(n):
+        backend.step_command(command(nao, q))
+        biases.append(backend.gyro_bias)
+    increments = np.diff(biases, axis=0).ravel()
+    expected = walk * math.sqrt(backend.profile.cycle_s)
+    assert abs(increments.std() / expected - 1) < 4 / math.sqrt(2 * increments.size)
+
+
+def test_v4_has_no_yaw_gyro(nao, q_stand):
+    for name, has_z in (("v4", False), ("v5", True), ("v6", True)):
+        backend, q, obs = bench(nao, q_stand, profile=name)
+        gyro = backend.step_command(command(nao, q)).sensors.gyro_rad_s
+        assert np.isfinite(gyro[:2]).all()
+        assert np.isfinite(gyro[2]) == has_z and np.isfinite(obs.sensors.gyro_rad_s[2]) == has_z
+
+
+def test_gyro_reads_the_body_rate_of_a_tumbling_robot(nao, q_stand):
+    """Free fall with an initial spin about a non-principal axis: the body rate changes
+    (Euler's equations), the gyro follows it within 5 σ (no bias here)."""
+    backend = make(nao, q_stand, gyro_bias_initial_sigma=0.0, gyro_bias_walk=0.0)
+    q = q_stand.copy()
+    q[2] = 1.5
+    v = np.zeros(nao.nv)
+    v[3:6] = [1.5, -1.0, 2.0]
+    backend.reset(q, v)
+    sigma = backend.profile.gyro_noise
+    rates = []
+    for obs in run(backend, command(nao, q), 25):
+        np.testing.assert_array_less(np.abs(obs.sensors.gyro_rad_s - obs.v[3:6]), 5 * sigma)
+        rates.append(obs.v[3:6])
+    assert np.abs(rates[-1] - rates[0]).max() > 0.05
+
+
+@pytest.mark.parametrize("rpy", [(0.0, 0.0, 0.0), (0.2, 0.3, 0.5)])
+def test_accelerometer_and_angles_at_rest(nao, q_stand, rpy):
+    """A welded torso, upright or tilted: the accelerometer's mean is Rᵀ (0, 0, +g) (the
+    specific force; +9.81 on z upright); AngleX/AngleY are the roll and pitch (within
+    0.005 rad: the filter averages the accelerometer noise over its 1 s)."""
+    n = 200
+    backend, q, _ = bench(nao, q_stand, torso_rpy=rpy, gyro_bias_initial_sigma=0.0)
+    sigma = backend.profile.accel_noise
+    observations = run(backend, command(nao, q), n)
+    readings = np.array([o.sensors.accel_mps2 for o in observations])
+    rotation = pin.rpy.rpyToMatrix(*rpy)
+    expected = rotation.T @ np.array([0.0, 0.0, GRAVITY_MPS2])
+    np.testing.assert_array_less(np.abs(readings.mean(axis=0) - expected), 4 * sigma / math.sqrt(n))
+    if rpy == (0.0, 0.0, 0.0):
+        assert readings.mean(axis=0)[2] == pytest.approx(9.81, abs=0.05)
+    np.testing.assert_allclose(observations[-1].sensors.angle_xy_rad, rpy[:2], atol=0.005)
+
+
+def test_accelerometer_in_free_fall_reads_zero(nao, q_stand):
+    backend = make(nao, q_stand)
+    q = q_stand.copy()
+    q[2] = 1.5
+    obs0 = backend.reset(q, np.zeros(nao.nv))
+    sigma = backend.profile.accel_noise
+    assert obs0.sensors.accel_mps2[2] == pytest.approx(9.81, abs=5 * sigma)  # reset: a = 0
+    for obs in run(backend, command(nao, q), 20):
+        assert not any(obs.foot_contact.values())
+        np.testing.assert_array_less(np.abs(obs.sensors.accel_mps2), 5 * sigma)
+
+
+def test_angle_filter_drifts_by_time_constant_times_bias(nao, q_stand):
+    """The complementary filter's steady error under a constant gyro bias b is exactly τ b
+    (e = α (e + dt b) → e = α dt b / (1 − α) = τ b); noise off to see it alone."""
+    tau = 0.2
+    backend, q, _ = bench(
+        nao,
+        q_stand,
+        gyro_noise=0.0,
+        accel_noise=0.0,
+        gyro_bias_initial_sigma=0.05,
+        gyro_bias_walk=0.0,
+        angle_filter_time_constant_s=tau,
+        seed=5,
+    )
+    bias = backend.gyro_bias
+    angles = run(backend, command(nao, q), 300)[-1].sensors.angle_xy_rad  # 15 τ
+    np.testing.assert_allclose(angles, tau * bias[:2], rtol=0.01)
+
+
+# --- foot force sensors ---------------------------------------------------------------
+
+
+def test_fsr_distribution_is_the_minimum_norm_non_negative_one(nao):
+    cells = FsrCells(fsr_cell_positions(nao)["left"])
+    rows = np.vstack([np.ones(4), cells.positions.T])
+    null = np.linalg.svd(rows)[2][-1]  # forces = min-norm + t · null, one free parameter
+    rng = np.random.default_rng(0)
+    x0, x1 = cells.positions[:, 0].min(), cells.positions[:, 0].max()
+    y0, y1 = cells.positions[:, 1].min(), cells.positions[:, 1].max()
+    inside = 0
+    for _ in range(300):
+        cop = rng.uniform([x0 - 0.02, y0 - 0.02], [x1 + 0.02, y1 + 0.02])
+        forces = cells.forces(30.0, cop)
+        assert np.all(forces >= 0.0) and forces.sum() == pytest.approx(30.0, rel=1e-12)
+        base = np.linalg.pinv(rows) @ (30.0 * np.array([1.0, *cop]))
+        # the feasible t-interval of base + t null (all forces >= 0)
+        with np.errstate(divide="ignore"):
+            bounds = -base / null
+        lo = bounds[null > 0].max() if np.any(null > 0) else -np.inf
+        hi = bounds[null < 0].min() if np.any(null < 0) else np.inf
+        if lo <= hi:  # CoP inside the cells' quadrilateral: reproduced, at minimum norm
+            inside += 1
+            np.testing.assert_allclose(cells.cop(forces), cop, atol=1e-12)
+            np.testing.assert_allclose(forces, base + np.clip(0.0, lo, hi) * null, atol=1e-9)
+        else:  # outside: the nearest boundary point instead
+            ring = cells.positions[[0, 1, 3, 2, 0]]
+            samples = np.concatenate(
+                [np.linspace(a, b, 200) for a, b in zip(ring[:-1], ring[1:], strict=True)]
+            )
+            nearest = np.linalg.norm(samples - cop, axis=1).min()
+            assert np.linalg.norm(cells.cop(forces) - cop) <= nearest + 1e-9
+    assert 50 < inside < 290
+    assert np.all(cells.forces(0.0, np.zeros(2)) == 0.0)
+
+
+def sole_frame_cop(nao, obs, side):
+    """The ground-truth CoP of one foot in its sole frame, from the observed wrench."""
+    data = nao.create_data()
+    pin.framesForwardKinematics(nao.model, data, obs.q)
+    rotation = data.oMf[nao.frame_id(FOOT_FRAMES[side])].rotation
+    wrench = obs.foot_wrench_world[side]
+    force, moment = rotation.T @ wrench[:3], rotation.T @ wrench[3:]
+    return np.array([-moment[1] / force[2], moment[0] / force[2]]), force[2]
+
+
+def test_fsr_of_a_standing_robot(nao, q_stand):
+    """Standing still on the servos: each foot's cells sum to its vertical load / g and
+    their CoP is the foot's CoP, within the noise of four cells (σ_total = 2 σ; CoP noise
+    about σ · 5 cm / 2.6 kg ≈ 0.2 mm)."""
+    backend = make(nao, q_stand, seed=2)
+    backend.reset(q_stand, np.zeros(nao.nv))
+    sigma = backend.profile.fsr_noise_kg
+    cells = fsr_cell_positions(nao)
+    observations = run(backend, command(nao, q_stand), 150)[-30:]
+    for obs in observations:
+        for side in ("left", "right"):
+            reading = obs.sensors.fsr_kg[side]
+            cop, fz = sole_frame_cop(nao, obs, side)
+            assert reading.min() > 2 * backend.profile.fsr_zero_threshold  # none cut to 0
+            assert reading.sum() == pytest.approx(fz / GRAVITY_MPS2, abs=5 * 2 * sigma)
+            np.testing.assert_allclose(FsrCells(cells[side]).cop(reading), cop, atol=0.002)
+        total = sum(r.sum() for r in obs.sensors.fsr_kg.values())
+        assert total == pytest.approx(nao.total_mass_kg, abs=0.15)
+
+
+def test_fsr_of_feet_in_the_air_read_zero(nao, q_stand):
+    backend, q, _ = bench(nao, q_stand)
+    profile = backend.profile
+    readings = np.array(
+        [
+            [o.sensors.fsr_kg[s] for s in ("left", "right")]
+            for o in run(backend, command(nao, q), 50)
+        ]
+    )
+    assert readings.mean() < 0.005
+    assert readings.max() < profile.fsr_zero_threshold + 5 * profile.fsr_noise_kg
+
+
+def test_fsr_saturate_at_their_range(nao, q_stand):
+    """Pressed down by 400 N the cells would carry ~10 kg each: they read their 25 N range."""
+    backend = make(nao, q_stand)
+    backend.reset(q_stand, np.zeros(nao.nv))
+    cmd = command(nao, q_stand)
+    run(backend, cmd, 20)
+    obs = backend.step_command(cmd, {"torso": np.array([0.0, 0.0, -400.0])})
+    obs = backend.step_command(cmd, {"torso": np.array([0.0, 0.0, -400.0])})
+    readings = np.concatenate([obs.sensors.fsr_kg[s] for s in ("left", "right")])
+    assert np.all(readings <= backend.profile.fsr_range_kg)
+    assert np.sum(readings == backend.profile.fsr_range_kg) >= 4
+
+
+# --- determinism and standing ---------------------------------------------------------
+
+
+def sensor_stream(backend, nao, q, cycles=50):
+    cmd = command(nao, q, LKneePitch=0.2, HeadYaw=0.3)
+    stream = []
+    for obs in run(backend, cmd, cycles):
+        s = obs.sensors
+        stream.append(
+            np.concatenate(
+                [
+                    s.joint_positions,
+                    s.gyro_rad_s,
+                    s.accel_mps2,
+                    s.angle_xy_rad,
+                    s.fsr_kg["left"],
+                    s.fsr_kg["right"],
+                ]
+            )
+        )
+    return np.array(stream)
+
+
+def test_same_seed_same_sensors(nao, q_stand):
+    backend = make(nao, q_stand, seed=7)
+    backend.reset(q_stand, np.zeros(nao.nv))
+    first = sensor_stream(backend, nao, q_stand)
+    twin = make(nao, q_stand, seed=7)
+    twin.reset(q_stand, np.zeros(nao.nv))
+    np.testing.assert_array_equal(sensor_stream(twin, nao, q_stand), first)
+    backend.reset(q_stand, np.zeros(nao.nv))  # a reset re-seeds
+    np.testing.assert_array_equal(sensor_stream(backend, nao, q_stand), first)
+    other = make(nao, q_stand, seed=8)
+    other.reset(q_stand, np.zeros(nao.nv))
+    different = sensor_stream(other, nao, q_stand)
+    assert not np.array_equal(different[:, nao.na : nao.na + 3], first[:, nao.na : nao.na + 3])
+
+
+@pytest.mark.parametrize("name", ["v5", "v6"])
+def test_servos_hold_a_standing_robot(nao, q_stand, name, capsys):
+    """The standing posture commanded at stiffness 1 for 2 s: the robot stays up, its
+    torso within 1 cm of its height and 3° of upright, the joints within their ~1.5° sag."""
+    backend = make(nao, q_stand, profile=name)
+    backend.reset(q_stand, np.zeros(nao.nv))
+    cmd = command(nao, q_stand)
+    cycles = math.ceil(2.0 / backend.profile.cycle_s - 1e-9)
+    start = time.perf_counter()
+    observations = run(backend, cmd, cycles)
+    wall = (time.perf_counter() - start) / cycles
+    assert not any(o.fell for o in observations)
+    last = observations[-1]
+    assert 2.0 <= last.time_s + 1e-9 < 2.0 + backend.profile.cycle_s
+    assert last.foot_contact == {"left": True, "right": True}
+    assert abs(last.q[2] - q_stand[2]) < 0.01
+    tilt = pin.log3(pin.Quaternion(last.q[3:7]).toRotationMatrix())
+    assert np.linalg.norm(tilt) < math.radians(3)
+    assert np.abs(last.q[7:] - q_stand[7:]).max() < math.radians(2)
+    with capsys.disabled():
+        print(
+            f"\nEmulatedBackend.step_command ({name}, standing, {backend.profile.cycle_s * 1e3:.0f}"
+            f" ms cycle): {wall * 1e3:.2f} ms wall per cycle"
+        )
+
+
+def test_plain_pd_servos_cannot_hold_a_standing_robot(nao, q_stand):
+    """Why ``"reference"`` is the default: Kp = I/T² is far too soft for the loads of
+    standing (module docstring); the same posture command makes the robot fall."""
+    backend = make(nao, q_stand, servo_law="pd")
+    backend.reset(q_stand, np.zeros(nao.nv))
+    observations = run(backend, command(nao, q_stand), 200)
+    assert any(o.fell for o in observations)
+
+
+def test_pushes_and_the_ball_reach_the_world(nao, q_stand):
+    backend = EmulatedBackend(
+        nao, "v5", ball=(0.05, 0.05, (1.0, 0.0)), servo_reference_configuration=q_stand
+    )
+    backend.reset(q_stand, np.zeros(nao.nv))
+    cmd = command(nao, q_stand)
+    quiet = run(backend, cmd, 30)[-1]
+    pushed = [backend.step_command(cmd, {"torso": np.array([4.0, 0.0, 0.0])}) for _ in range(30)]
+    assert pushed[-1].cop_world[0] > quiet.cop_world[0] + 0.01
+    np.testing.assert_allclose(pushed[-1].ball_position, [1.0, 0.0, 0.05], atol=1e-3)
