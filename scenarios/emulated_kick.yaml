@@ -21,7 +21,7 @@ controller:
   tasks:
     - {type: com_height, kp: 100.0, kd: 20.0}
     - {type: capture_point, k: 0.5}
-    - {type: foot_pose, foot: right, kp: 400.0, kd: 40.0}
+    - {type: foot_pose, foot: right, kp: 400.0, kd: 40.0, yaw: false}  # 5-joint legs
     - {type: posture, kp: 50.0, kd: 10.0}
 initial:
   support: double

@@ -161,6 +161,11 @@ class PositionControlLoop:
             before = self.controller.tick(vm.q, vm.v, old.feet, old.targets, old.active,
                                           state=tick.state)  # fmt: skip
             torque = (1.0 - alpha) * before.torque + alpha * torque
-        contact = tick.contact if blend is None else None
-        command = vm.integrate(torque, feet, self.dt_s, contact=contact)
+        if blend is None:
+            command = vm.integrate(torque, feet, self.dt_s, contact=tick.contact)
+        else:
+            # During a contact switch the leaving foot is still on the ground (it is only
+            # being unloaded): the copy keeps it as a contact until the blend ends, so the
+            # part of the torque meant for it is taken by the ground, not by the free leg.
+            command = vm.integrate(torque, blend[0].feet, self.dt_s)
         return LoopTick(command, self._stiffness.copy(), tick, rotation)

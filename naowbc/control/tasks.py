@@ -15,6 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from naowbc.control.robot_state import RobotState
+from naowbc.errors import DivergenceError
 from naowbc.model import GRAVITY_MPS2
 
 
@@ -109,6 +110,8 @@ class CapturePointTask:
 
     def evaluate(self, s: RobotState, target: CapturePointTarget) -> TaskTerms:
         height = float(s.com_world[2]) - target.ground_height_m
+        if not height > 0.0:
+            raise DivergenceError(f"CoM {height:.3f} m from the support surface: no pendulum")
         g_over_h = self.gravity_mps2 / height
         omega0 = math.sqrt(g_over_h)
         xd = s.com_velocity_world[:2]
@@ -149,11 +152,17 @@ class CamTask:
 @dataclass(frozen=True)
 class FootPoseTask:
     """6-D sole-frame pose in world axes (origin position and orientation), PD on the SE(3)
-    error: e = [p_d − p; log(R_d Rᵀ)], u = a_d + K_p e + K_d (v_d − v)."""
+    error: e = [p_d − p; log(R_d Rᵀ)], u = a_d + K_p e + K_d (v_d − v).
+
+    ``yaw=False`` drops the rotation about the world vertical (a 5-D task): with the hip
+    yaw-pitch joints locked a NAO leg has five joints and cannot turn its sole about the
+    vertical, so that row would be (nearly) singular.
+    """
 
     foot: str
     kp: float
     kd: float
+    yaw: bool = True
 
     @property
     def name(self) -> str:
@@ -172,15 +181,13 @@ class FootPoseTask:
             + self.kp * err
             + self.kd * (target.velocity_world - frame.velocity_world)
         )
+        jac, drift = frame.jacobian_world, frame.drift_world
+        if not self.yaw:
+            jac, drift, u, err = jac[:5], drift[:5], u[:5], err[:5]
         return TaskTerms(
-            self.name,
-            frame.jacobian_world,
-            frame.drift_world,
-            u,
-            frame.position_world,
-            np.asarray(target.position_world, dtype=float),
-            err,
-        )
+            self.name, jac, drift, u, frame.position_world,
+            np.asarray(target.position_world, dtype=float), err,
+        )  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -104,7 +104,7 @@ class Balance:
     def phases(self) -> tuple[tuple[str, float], ...]:
         return (("balance", 0.0),)
 
-    def references(self, time_s: float) -> References:
+    def references(self, time_s: float, state: RobotState | None = None) -> References:
         return self._refs
 
 
@@ -154,21 +154,26 @@ class Kick:
         self.cp_shift = Segment(t, spec.shift_duration, targets["capture_point"].position_xy,
                                 stance_centre)  # fmt: skip
         self.ground = float(feet_pos[self.stance][2])
-        p0 = feet_pos[self.swing_side]
-        lifted = p0 + np.array([0.0, 0.0, spec.lift_height])
-        back = lifted - np.array([spec.windup_back, 0.0, 0.0])
-        front = back + np.array([spec.swing_distance, 0.0, 0.0])
-        self.foot_segments = (
-            ("lift", Segment(t_lift, spec.lift_duration, p0, lifted)),
-            ("windup", Segment(t_windup, spec.windup_duration, lifted, back)),
-            ("swing", Segment(t_swing, spec.swing_duration, back, front)),
-            ("recover", Segment(t_recover, spec.recover_duration, front, lifted)),
-        )
-        self.foot_rotation = feet_rot[self.swing_side]
+        self._build_swing(feet_pos[self.swing_side], feet_rot[self.swing_side])
+        self._rebased = False
         self.base_targets = targets
         self.all_tasks = frozenset(task_names)
         if self.swing_task not in self.all_tasks:
             raise ValueError(f"a kick needs a {self.swing_task} task in the task list")
+
+    def _build_swing(self, p0: np.ndarray, rotation: np.ndarray) -> None:
+        """The swing sole's segments from its pose ``p0`` at the switch."""
+        spec, t = self.spec, self.timing
+        lifted = p0 + np.array([0.0, 0.0, spec.lift_height])
+        back = lifted - np.array([spec.windup_back, 0.0, 0.0])
+        front = back + np.array([spec.swing_distance, 0.0, 0.0])
+        self.foot_segments = (
+            ("lift", Segment(t.lift, spec.lift_duration, p0, lifted)),
+            ("windup", Segment(t.windup, spec.windup_duration, lifted, back)),
+            ("swing", Segment(t.swing, spec.swing_duration, back, front)),
+            ("recover", Segment(t.recover, spec.recover_duration, front, lifted)),
+        )
+        self.foot_rotation = rotation
 
     @property
     def phases(self) -> tuple[tuple[str, float], ...]:
@@ -197,8 +202,17 @@ class Kick:
     def _cp_target(self, time_s: float) -> CapturePointTarget:
         return CapturePointTarget(self.cp_shift.at(time_s)[0], self.ground)
 
-    def references(self, time_s: float) -> References:
+    def references(self, time_s: float, state: RobotState | None = None) -> References:
+        """``state``: the controller's latest state. At the switch the swing trajectory is
+        re-based on the swing sole's pose in it, so the swing foot starts from where the
+        controller has it (on a position-controlled robot the virtual model's foot sits a
+        few mm off its initial pose after seconds of double support; pulling it back would
+        press the real foot into the ground)."""
         phase = self.phase(time_s)
+        if state is not None and not self._rebased and time_s >= self.timing.switch - 1e-12:
+            foot = state.feet[self.swing_side]
+            self._build_swing(foot.position_world.copy(), foot.rotation_world.copy())
+            self._rebased = True
         targets = dict(self.base_targets)
         targets["capture_point"] = self._cp_target(time_s)
         without_swing = frozenset(n for n in self.all_tasks if n != self.swing_task)

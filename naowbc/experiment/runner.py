@@ -66,7 +66,7 @@ def build_tasks(scenario: Scenario) -> list[Task]:
         elif spec.type == "cam":
             tasks.append(CamTask(spec.kd))
         elif spec.type == "foot_pose":
-            tasks.append(FootPoseTask(spec.foot, spec.kp, spec.kd))
+            tasks.append(FootPoseTask(spec.foot, spec.kp, spec.kd, spec.yaw))
         elif spec.type == "posture":
             tasks.append(PostureTask(spec.kp, spec.kd))
         else:  # the schema forbids this; keep the failure loud
@@ -312,16 +312,18 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
     joints = nao.joint_names
     com_start_z = float(initial_state.com_world[2])
     status, fall_time, fall_reason, divergence = "ok", None, None, None
+    controller_state = initial_state  # what the controller saw last tick
     wall_start = time.perf_counter()
     with make_backend(scenario, nao) as backend:
         obs = backend.reset(q0, v0)
         try:
             for k in range(n_ticks):
                 t = k * dt
-                refs = behaviour.references(t)
+                refs = behaviour.references(t, controller_state)
                 t0 = time.perf_counter()
                 step = driver.compute(obs, refs)
                 tick_ms = (time.perf_counter() - t0) * 1e3
+                controller_state = step.tick.state
                 truth = driver.truth(obs, step)
                 forces = _active_pushes(scenario, t)
                 _record(log, t, obs, truth, step, joints, forces, refs.phase, tick_ms)
@@ -335,7 +337,9 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
                 if progress is not None:
                     progress(obs.time_s)
         except DivergenceError as exc:
-            status, divergence = "diverged", str(exc)
+            divergence = str(exc)
+            if fall_time is None:  # a controller that blows up after a fall: still a fall
+                status = "diverged"
         except KeyboardInterrupt:
             status = "interrupted"
     wall = time.perf_counter() - wall_start

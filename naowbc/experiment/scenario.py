@@ -384,6 +384,11 @@ class FootPoseSpec(_Spec):
     foot: _choice("left", "right") = Field(description="which sole: left or right")
     kp: Gain = Field(description="stiffness, 1/s^2; a finite number >= 0")
     kd: Gain = Field(description="damping, 1/s; a finite number >= 0")
+    yaw: Bool = Field(
+        True,
+        description="control the sole's rotation about the vertical; false for 5-joint legs "
+        "(hip yaw-pitch locked), where it cannot be controlled",
+    )
 
 
 class PostureSpec(_Spec):
