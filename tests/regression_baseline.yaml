@@ -16,6 +16,15 @@ suite:
 - scenario: ../scenarios/kick.yaml
   variant: spl_ball
   duration: 4.0
+- scenario: ../scenarios/emulated_balance.yaml
+  variant: ekf
+  duration: 3.0
+- scenario: ../scenarios/emulated_balance.yaml
+  variant: onboard_angles
+  duration: 3.0
+- scenario: ../scenarios/emulated_kick.yaml
+  variant: ekf
+  duration: 3.5
 tolerances:
   default:
     abs: 0.0001
@@ -31,8 +40,8 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 7.50515021082283e-06
-    rms_cp_error_m: 1.47036369008551e-06
+    max_cp_error_m: 7.505160783365875e-06
+    rms_cp_error_m: 1.470364864375028e-06
     max_com_height_error_m: 9.80336334199805e-06
     max_torso_tilt_deg: 0.009091605465985485
     rms_cam: 4.999854915529327e-06
@@ -47,8 +56,8 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.06396739634739532
-    rms_cp_error_m: 0.01744240134135372
+    max_cp_error_m: 0.06396744982024119
+    rms_cp_error_m: 0.017442407637373963
     max_com_height_error_m: 0.005814906746850812
     max_torso_tilt_deg: 11.526503719055446
     rms_cam: 0.04846481460333067
@@ -63,8 +72,8 @@ results:
     status: fell
     fell: true
     fall_time_s: 1.686
-    max_cp_error_m: 0.27183001669428747
-    rms_cp_error_m: 0.08418630167844482
+    max_cp_error_m: 0.2718301809720092
+    rms_cp_error_m: 0.08418634810895134
     max_com_height_error_m: 0.057633120296375545
     max_torso_tilt_deg: 45.01148758952949
     rms_cam: 0.14154455471924604
@@ -79,8 +88,8 @@ results:
     status: fell
     fell: true
     fall_time_s: 2.497
-    max_cp_error_m: 0.21673141827494116
-    rms_cp_error_m: 0.07950785366680584
+    max_cp_error_m: 0.21673150899124793
+    rms_cp_error_m: 0.07950788992314044
     max_com_height_error_m: 0.09063429603245943
     max_torso_tilt_deg: 37.85139027363939
     rms_cam: 0.055435429673639666
@@ -95,31 +104,79 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.02218269748102877
-    rms_cp_error_m: 0.010734908566949867
-    max_com_height_error_m: 0.004545394917313317
-    max_torso_tilt_deg: 21.915694287738212
-    rms_cam: 0.01297568968723163
-    peak_cam: 0.09102722449987331
-    swing_foot_rms_m: 0.02140457951851829
-    ball_distance_m: 2.1396001611828117
-    ball_speed_mps: 3.3646931344253135
+    max_cp_error_m: 0.022182694788447872
+    rms_cp_error_m: 0.00981687246022417
+    max_com_height_error_m: 0.0028376096351297453
+    max_torso_tilt_deg: 20.108873388255383
+    rms_cam: 0.009496854615779222
+    peak_cam: 0.10019340293997674
+    swing_foot_rms_m: 0.015628540888366554
+    ball_distance_m: 2.678406902069547
+    ball_speed_mps: 3.5753744745648723
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
-    switch_torque_jump_nm: 0.08198832076117535
+    switch_torque_jump_nm: 0.060578078793825485
   kick:spl_ball:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.02218269748102877
-    rms_cp_error_m: 0.010850268390707051
-    max_com_height_error_m: 0.004178609691037949
-    max_torso_tilt_deg: 21.751512286748113
-    rms_cam: 0.012806390305598306
-    peak_cam: 0.09102722449987331
-    swing_foot_rms_m: 0.02063028474955288
-    ball_distance_m: 2.246664138505917
-    ball_speed_mps: 3.487363200665195
+    max_cp_error_m: 0.022182694788447872
+    rms_cp_error_m: 0.009935533127920363
+    max_com_height_error_m: 0.0028376096351297453
+    max_torso_tilt_deg: 19.849433475540817
+    rms_cam: 0.00964322437723422
+    peak_cam: 0.10019340293997674
+    swing_foot_rms_m: 0.014873095389537686
+    ball_distance_m: 3.0794044406170227
+    ball_speed_mps: 4.00184108317171
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
-    switch_torque_jump_nm: 0.08198832076117535
+    switch_torque_jump_nm: 0.060578078793825485
+  emulated_balance:ekf:
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.00573946793153246
+    rms_cp_error_m: 0.0017626564472532945
+    max_com_height_error_m: 0.0003392529389862897
+    max_torso_tilt_deg: 0.7518809438510373
+    rms_cam: 0.004837092732267661
+    peak_cam: 0.016718259299101385
+    swing_foot_rms_m: null
+    ball_distance_m: null
+    ball_speed_mps: null
+    orientation_rms_deg: 0.0279144579962195
+    joint_tracking_rms_rad: 0.004435884117068995
+    switch_torque_jump_nm: null
+  emulated_balance:onboard_angles:
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.0057571501180081345
+    rms_cp_error_m: 0.0016289535392127444
+    max_com_height_error_m: 0.00038385904950516414
+    max_torso_tilt_deg: 0.7468311613415489
+    rms_cam: 0.0043546469609344884
+    peak_cam: 0.01670757835161806
+    swing_foot_rms_m: null
+    ball_distance_m: null
+    ball_speed_mps: null
+    orientation_rms_deg: 0.09315657244033386
+    joint_tracking_rms_rad: 0.0044048193039184155
+    switch_torque_jump_nm: null
+  emulated_kick:ekf:
+    status: fell
+    fell: true
+    fall_time_s: 3.0300000000000002
+    max_cp_error_m: 0.22476394700076224
+    rms_cp_error_m: 0.04620816294646672
+    max_com_height_error_m: 0.043334062965926456
+    max_torso_tilt_deg: 45.87993659047876
+    rms_cam: 0.09849840845412101
+    peak_cam: 0.4271136999852506
+    swing_foot_rms_m: 0.0628168672838549
+    ball_distance_m: 1.7396383818657452e-13
+    ball_speed_mps: 1.8578102845383232e-13
+    orientation_rms_deg: 0.85393937939989
+    joint_tracking_rms_rad: 0.09459891827657804
+    switch_torque_jump_nm: 0.4219101099426954

@@ -274,7 +274,11 @@ _V5 = NaoProfile(
     encoder_bits=12,  # §4.2 [S] NAO6 datasheet "12 bits / 0.1°"; V4/V5 same [U]
     pt2=_pt2_table(),  # §1.4 [V] legs (B-Human V5 fits); head/arms [U], see above
     servo_law="reference",  # our model, see naowbc/backends/emulated.py
-    servo_holding_error_rad=0.1,  # [U] stall torque at 0.1 rad: 1-2° sag standing
+    # [U] stall torque at 0.02 rad: ~0.3° sag standing. B-Human's fits have unit gain
+    # (K = 1.0, 0.999: no visible steady-state error under load, §1.4) and the paper's
+    # Fig. 7(d) shows the real joints on the virtual model's; 0.1 rad (2° sag) let the
+    # emulated robot sway off its foot within 3 s.
+    servo_holding_error_rad=0.02,
     servo_tracking_damping=1.0,  # [U] critically damped tracking when unloaded
     motor_no_load_speed=_no_load_speeds(),  # §7.1 [S] NAO6 datasheet ÷ gear ratio
     fsr_range_kg=25.0 / 9.81,  # §4.3 [V] "working range from 0 N to 25 N", values in kg

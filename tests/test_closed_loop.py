@@ -1,0 +1,56 @@
+"""The paper's position-controlled loop on the emulated NAO V5: EKF → virtual model →
+WBOSC → servos, with only what a real NAO reports reaching the controller."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from naowbc.experiment.metrics import compute_metrics
+from naowbc.experiment.runner import build_model, simulate
+from naowbc.experiment.scenario import load_scenario_file
+from naowbc.paths import scenarios_dir
+
+BALANCE = scenarios_dir() / "emulated_balance.yaml"
+
+
+@pytest.fixture(scope="module")
+def balance_runs():
+    loaded = load_scenario_file(BALANCE)
+    runs = {}
+    for variant in ("ekf", "onboard_angles"):
+        outcome = simulate(loaded.resolve(variant, duration=3.0))
+        runs[variant] = (outcome, compute_metrics(outcome))
+    return runs
+
+
+def test_emulated_balance_meets_the_issue_targets(balance_runs):
+    outcome, m = balance_runs["ekf"]
+    assert outcome.status == "ok", outcome.fall_reason
+    assert m["orientation_rms_deg"] <= 1.0  # issue 5 target
+    assert m["joint_tracking_rms_rad"] <= 0.02  # issue 5 target (paper Fig. 7(d))
+
+
+def test_the_ekf_estimates_tilt_better_than_the_onboard_angles(balance_runs):
+    ekf = balance_runs["ekf"][1]["orientation_rms_deg"]
+    onboard = balance_runs["onboard_angles"][1]["orientation_rms_deg"]
+    assert ekf < onboard
+
+
+def test_only_finite_in_limit_positions_are_commanded(balance_runs):
+    outcome, _ = balance_runs["ekf"]
+    nao = build_model(outcome.scenario)
+    lower, upper = nao.position_limits
+    commands = outcome.timeseries[[f"vm_q_{j}" for j in nao.joint_names]].to_numpy()
+    assert np.all(np.isfinite(commands))
+    assert np.all(commands >= lower) and np.all(commands <= upper)
+
+
+def test_same_seed_same_run_and_another_seed_differs():
+    loaded = load_scenario_file(BALANCE)
+    a, b = (simulate(loaded.resolve("ekf", duration=0.5)).timeseries for _ in range(2))
+    c = simulate(loaded.resolve("ekf", duration=0.5, seed=7)).timeseries
+    assert a["est_roll"].equals(b["est_roll"]) and a["meas_q_LKneePitch"].equals(
+        b["meas_q_LKneePitch"]
+    )
+    assert not a["est_roll"].equals(c["est_roll"])
