@@ -4,4 +4,10 @@
 - :mod:`~naowbc.control.contact` — contact-constrained dynamics (paper eq. 2-6).
 - :mod:`~naowbc.control.tasks` — operational tasks (CoM height, CP, CAM, foot pose, posture).
 - :mod:`~naowbc.control.wbosc` — the prioritized closed-form torque recursion.
+- :mod:`~naowbc.control.controller` — one WBOSC tick from state, contact set and targets.
+- :mod:`~naowbc.control.stance` — standing configurations and support geometry.
+- :mod:`~naowbc.control.quaternion`, :mod:`~naowbc.control.ekf` — the orientation EKF
+  (Sec. V and the appendix).
+- :mod:`~naowbc.control.virtual_model` — the virtual robot model (Sec. VII-B/C).
+- :mod:`~naowbc.control.nao_loop` — sensors → EKF → virtual model → WBOSC → joint positions.
 """
