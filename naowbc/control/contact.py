@@ -54,11 +54,6 @@ class ContactDynamics:
         """N_c = I − J̄_c J_c (eq. 3)."""
         return np.eye(self.projected_inv_mass.shape[0]) - self.jacobian_dyn_inv @ self.jacobian
 
-    @property
-    def phi_pinv(self) -> np.ndarray:
-        """Φ⁺ = B⁺ᵀ B⁺."""
-        return self.phi_factor_pinv.T @ self.phi_factor_pinv
-
     def acceleration(self, tau: np.ndarray) -> np.ndarray:
         """v̇ from eq. 3 for actuated torques ``tau``."""
         return self.projected_inv_mass[:, 6:] @ tau - self.free_acceleration

@@ -100,10 +100,6 @@ class Balance:
         _, _, targets = _initial_targets(initial, feet, com_height_m, cp_target_xy)
         self._refs = References(feet, targets, "balance")
 
-    @property
-    def phases(self) -> tuple[tuple[str, float], ...]:
-        return (("balance", 0.0),)
-
     def references(self, time_s: float, state: RobotState | None = None) -> References:
         return self._refs
 
