@@ -16,17 +16,15 @@ import pinocchio as pin
 from naowbc.control.contact import contact_dynamics
 from naowbc.control.controller import WboscController
 from naowbc.control.robot_state import compute_robot_state
-from naowbc.control.stance import standing_configuration, support_centre_world, support_feet
+from naowbc.control.stance import standing_configuration, support_feet
 from naowbc.control.tasks import (
     CamTask,
-    CapturePointTarget,
     CapturePointTask,
-    ComHeightTarget,
     ComHeightTask,
-    PostureTarget,
     PostureTask,
 )
 from naowbc.control.wbosc import wbosc_torque
+from naowbc.experiment.behaviour import Balance
 from naowbc.model import load_model
 from naowbc.paths import models_dir
 
@@ -59,16 +57,7 @@ def bench_tick(support: str, repeats: int = 2000, warmup: int = 200) -> dict[str
     controller = WboscController(nao, tasks)
     data = nao.create_data()
     s = compute_robot_state(nao, data, q, v)
-    centre = support_centre_world(
-        {k: f.position_world for k, f in s.feet.items()},
-        {k: f.rotation_world for k, f in s.feet.items()},
-        feet,
-    )
-    targets = {
-        "com_height": ComHeightTarget(float(s.com_world[2])),
-        "capture_point": CapturePointTarget(centre),
-        "posture": PostureTarget(q[7:].copy()),
-    }
+    targets = Balance(s, support).references(0.0).targets
     c = contact_dynamics(s, feet)
     terms = tuple(t.evaluate(s, targets.get(t.name)) for t in tasks)
     parts = {
@@ -99,16 +88,7 @@ def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dic
              PostureTask(50.0, 10.0)]  # fmt: skip
     controller = WboscController(nao, tasks, include_bias=False)
     s = compute_robot_state(nao, nao.create_data(), q, np.zeros(nao.nv))
-    centre = support_centre_world(
-        {k: f.position_world for k, f in s.feet.items()},
-        {k: f.rotation_world for k, f in s.feet.items()},
-        ("left",),
-    )
-    targets = {
-        "com_height": ComHeightTarget(float(s.com_world[2])),
-        "capture_point": CapturePointTarget(centre),
-        "posture": PostureTarget(q[7:].copy()),
-    }
+    targets = Balance(s, "left").references(0.0).targets
     config = LoopConfig(virtual=VirtualModelConfig(substeps=70, frozen_dynamics=frozen))
     loop = PositionControlLoop(nao, controller, config, q, 0.01)
     joints = q[7:].copy()
