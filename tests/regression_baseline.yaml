@@ -105,33 +105,33 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.022182694788447872
-    rms_cp_error_m: 0.00981687246022417
+    rms_cp_error_m: 0.009702745078472774
     max_com_height_error_m: 0.0028376096351297453
-    max_torso_tilt_deg: 20.108873388255383
-    rms_cam: 0.009496854615779222
-    peak_cam: 0.10019340293997674
-    swing_foot_rms_m: 0.015628540888366554
-    ball_distance_m: 2.678406902069547
-    ball_speed_mps: 3.5753744745648723
+    max_torso_tilt_deg: 22.6980698342508
+    rms_cam: 0.008632677680811246
+    peak_cam: 0.08399980673515714
+    swing_foot_rms_m: 0.016745033419295112
+    ball_distance_m: 3.016185447787962
+    ball_speed_mps: 3.890861897098931
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
-    switch_torque_jump_nm: 0.060578078793825485
+    switch_torque_jump_nm: 0.05889896677054707
   kick:spl_ball:
     status: ok
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.022182694788447872
-    rms_cp_error_m: 0.009935533127920363
+    rms_cp_error_m: 0.00984879652580039
     max_com_height_error_m: 0.0028376096351297453
-    max_torso_tilt_deg: 19.849433475540817
-    rms_cam: 0.00964322437723422
-    peak_cam: 0.10019340293997674
-    swing_foot_rms_m: 0.014873095389537686
-    ball_distance_m: 3.0794044406170227
-    ball_speed_mps: 4.00184108317171
+    max_torso_tilt_deg: 22.38510328420431
+    rms_cam: 0.009132967627689406
+    peak_cam: 0.09295358929798578
+    swing_foot_rms_m: 0.015805906690929614
+    ball_distance_m: 3.203388948735894
+    ball_speed_mps: 4.1112517333357514
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
-    switch_torque_jump_nm: 0.060578078793825485
+    switch_torque_jump_nm: 0.05889896677054707
   emulated_balance:ekf:
     status: ok
     fell: false
@@ -167,16 +167,16 @@ results:
   emulated_kick:ekf:
     status: fell
     fell: true
-    fall_time_s: 3.0300000000000002
-    max_cp_error_m: 0.22476394700076224
-    rms_cp_error_m: 0.04620816294646672
-    max_com_height_error_m: 0.043334062965926456
-    max_torso_tilt_deg: 45.87993659047876
-    rms_cam: 0.09849840845412101
-    peak_cam: 0.4271136999852506
-    swing_foot_rms_m: 0.0628168672838549
+    fall_time_s: 3.15
+    max_cp_error_m: 0.20639051497769184
+    rms_cp_error_m: 0.04562306200694499
+    max_com_height_error_m: 0.030034354128590207
+    max_torso_tilt_deg: 45.76939976412025
+    rms_cam: 0.07991051486580811
+    peak_cam: 0.375792736156322
+    swing_foot_rms_m: 0.06216870310093927
     ball_distance_m: 1.7396383818657452e-13
     ball_speed_mps: 1.8578102845383232e-13
-    orientation_rms_deg: 0.85393937939989
-    joint_tracking_rms_rad: 0.09459891827657804
-    switch_torque_jump_nm: 0.4219101099426954
+    orientation_rms_deg: 0.47036775352401944
+    joint_tracking_rms_rad: 0.10950148235581296
+    switch_torque_jump_nm: 0.4094543020437977

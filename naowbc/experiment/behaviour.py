@@ -208,6 +208,9 @@ class Kick:
         if state is not None and not self._rebased and time_s >= self.timing.switch - 1e-12:
             foot = state.feet[self.swing_side]
             self._build_swing(foot.position_world.copy(), foot.rotation_world.copy())
+            # hold the posture the robot has reached on the stance foot, not the initial
+            # double-support one (0.4 rad away after the CP shift)
+            self.base_targets = {**self.base_targets, "posture": PostureTarget(state.q[7:].copy())}
             self._rebased = True
         targets = dict(self.base_targets)
         targets["capture_point"] = self._cp_target(time_s)
