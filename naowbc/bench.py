@@ -24,7 +24,7 @@ from naowbc.control.tasks import (
     PostureTask,
 )
 from naowbc.control.wbosc import wbosc_torque
-from naowbc.experiment.behaviour import Balance
+from naowbc.experiment.behaviour import Balance, References
 from naowbc.model import load_model
 from naowbc.paths import models_dir
 
@@ -95,7 +95,8 @@ def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dic
     gyro = np.array([0.001, -0.002, 0.0005])
     fsr = {"left": np.full(4, 1.3), "right": np.zeros(4)}
     angles = np.zeros(2)
-    loop.tick(joints, gyro, fsr, angles, ("left",), targets)
+    refs = References(("left",), targets, "balance")
+    loop.tick(joints, gyro, fsr, angles, refs)
     ekf = OrientationEkf.from_kinematics(config.ekf, np.array([1.0, 0, 0, 0]),
                                          np.array([1.0, 0, 0, 0]))  # fmt: skip
     robot = VirtualRobot(nao, config.virtual, q)
@@ -113,7 +114,7 @@ def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dic
         "ekf": ekf_step,
         "wbosc_tick": lambda: controller.tick(q, np.zeros(nao.nv), ("left",), targets),
         "virtual_model": vm_step,
-        "loop_tick": lambda: loop.tick(joints, gyro, fsr, angles, ("left",), targets),
+        "loop_tick": lambda: loop.tick(joints, gyro, fsr, angles, refs),
     }
     for fn in parts.values():
         _timed(fn, warmup)

@@ -66,3 +66,20 @@ class WboscController:
         terms = tuple(task.evaluate(state, targets.get(task.name)) for task in tasks)
         solution = wbosc_torque(contact, terms)
         return ControlTick(solution.torque, state, contact, terms, solution)
+
+    def tick_blended(
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        refs,
+    ) -> tuple[ControlTick, np.ndarray]:
+        """The tick for ``refs`` (an object with ``feet``, ``targets``, ``active`` and
+        ``blend``) and the torque to apply. During a contact switch, ``refs.blend =
+        (old, α)`` gives ``(1 − α) τ(old) + α τ(refs)``, both from the same rigid-body
+        quantities, so the torque is continuous across the change of contact set."""
+        tick = self.tick(q, v, refs.feet, refs.targets, refs.active)
+        if refs.blend is None:
+            return tick, tick.torque
+        old, alpha = refs.blend
+        before = self.tick(q, v, old.feet, old.targets, old.active, state=tick.state)
+        return tick, (1.0 - alpha) * before.torque + alpha * tick.torque

@@ -17,7 +17,7 @@ Each control cycle:
 
 from __future__ import annotations
 
-from collections.abc import Collection, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -132,12 +132,11 @@ class PositionControlLoop:
         gyro_rad_s: np.ndarray,
         fsr_kg: Mapping[str, np.ndarray],
         angle_xy_rad: np.ndarray,
-        feet: tuple[str, ...],
-        targets: Mapping[str, object],
-        active: Collection[str] | None = None,
-        blend: tuple[object, float] | None = None,
+        refs,
     ) -> LoopTick:
-        stance = feet[0]
+        """One cycle. ``refs`` carries ``feet`` (stance first), ``targets``, ``active``
+        and ``blend`` (see :meth:`WboscController.tick_blended`)."""
+        stance = refs.feet[0]
         rates = (
             np.zeros(self.nao.na)
             if self._previous_joints is None
@@ -154,18 +153,12 @@ class PositionControlLoop:
             self._anchor = self._data.oMf[self.nao.frame_id(FOOT_FRAMES[stance])].copy()
             self._stance = stance
         vm.sync(rotation, stance, self._anchor)
-        tick = self.controller.tick(vm.q, vm.v, feet, targets, active)
-        torque = tick.torque
-        if blend is not None:
-            old, alpha = blend
-            before = self.controller.tick(vm.q, vm.v, old.feet, old.targets, old.active,
-                                          state=tick.state)  # fmt: skip
-            torque = (1.0 - alpha) * before.torque + alpha * torque
-        if blend is None:
-            command = vm.integrate(torque, feet, self.dt_s, contact=tick.contact)
+        tick, torque = self.controller.tick_blended(vm.q, vm.v, refs)
+        if refs.blend is None:
+            command = vm.integrate(torque, refs.feet, self.dt_s, contact=tick.contact)
         else:
             # During a contact switch the leaving foot is still on the ground (it is only
             # being unloaded): the copy keeps it as a contact until the blend ends, so the
             # part of the torque meant for it is taken by the ground, not by the free leg.
-            command = vm.integrate(torque, blend[0].feet, self.dt_s)
+            command = vm.integrate(torque, refs.blend[0].feet, self.dt_s)
         return LoopTick(command, self._stiffness.copy(), tick, rotation)

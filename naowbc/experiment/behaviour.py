@@ -156,6 +156,7 @@ class Kick:
         self.all_tasks = frozenset(task_names)
         if self.swing_task not in self.all_tasks:
             raise ValueError(f"a kick needs a {self.swing_task} task in the task list")
+        self._double_support_tasks = self.all_tasks - {self.swing_task}
 
     def _build_swing(self, p0: np.ndarray, rotation: np.ndarray) -> None:
         """The swing sole's segments from its pose ``p0`` at the switch."""
@@ -214,13 +215,12 @@ class Kick:
             self._rebased = True
         targets = dict(self.base_targets)
         targets["capture_point"] = self._cp_target(time_s)
-        without_swing = frozenset(n for n in self.all_tasks if n != self.swing_task)
-        double = References(("left", "right"), targets, phase, without_swing)
+        double = References(("left", "right"), targets, phase, self._double_support_tasks)
         if phase in ("balance", "shift", "settle"):
             return double
         single_targets = dict(targets)
         single_targets[self.swing_task] = self.swing_foot_target(time_s)
-        single = References((self.stance,), single_targets, phase, frozenset(self.all_tasks))
+        single = References((self.stance,), single_targets, phase, self.all_tasks)
         if phase == "switch":
             s = (time_s - self.timing.switch) / self.spec.switch_duration
             alpha = 0.5 * (1.0 - math.cos(math.pi * min(max(s, 0.0), 1.0)))

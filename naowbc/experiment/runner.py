@@ -17,7 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from naowbc.backends.base import Backend, Observation
+from naowbc.backends.base import Backend, Observation, PositionCommand
+from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.robot_state import RobotState, compute_robot_state
 from naowbc.control.stance import NOMINAL_POSTURE_RAD, standing_configuration
@@ -208,14 +209,7 @@ class TorqueDriver:
         self.limit = nao.stall_torques
 
     def compute(self, obs: Observation, refs) -> DriverStep:
-        tick = self.controller.tick(obs.q, obs.v, refs.feet, refs.targets, refs.active)
-        torque = tick.torque
-        if refs.blend is not None:  # a contact switch: blend from the old contact set
-            old, alpha = refs.blend
-            before = self.controller.tick(
-                obs.q, obs.v, old.feet, old.targets, old.active, state=tick.state
-            )
-            torque = (1.0 - alpha) * before.torque + alpha * torque
+        tick, torque = self.controller.tick_blended(obs.q, obs.v, refs)
         if not np.all(np.isfinite(torque)):
             raise DivergenceError(f"non-finite controller torque at t = {obs.time_s:.3f} s")
         applied = np.clip(torque, -self.limit, self.limit)
@@ -260,13 +254,9 @@ class PositionDriver:
         }
 
     def compute(self, obs, refs) -> DriverStep:
-        from naowbc.control import quaternion as quat
-
         sensors = obs.sensors
         out = self.loop.tick(sensors.joint_positions, sensors.gyro_rad_s, sensors.fsr_kg,
-                             sensors.angle_xy_rad, refs.feet, refs.targets, refs.active,
-                             refs.blend)  # fmt: skip
-        from naowbc.backends.base import PositionCommand
+                             sensors.angle_xy_rad, refs)  # fmt: skip
 
         est = quat.roll_pitch_yaw(quat.from_rotation_matrix(out.torso_rotation_estimate))
         true = quat.roll_pitch_yaw(quat.from_xyzw(obs.q[3:7]))
