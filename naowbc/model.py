@@ -46,6 +46,16 @@ STALL_TORQUE_NM = {
 }  # fmt: skip
 
 
+def both_sides(table: Mapping[str, float]) -> dict[str, float]:
+    """Expand a per-motor table keyed without side (``"HipRoll"``) to joint names
+    (``"LHipRoll"``, ``"RHipRoll"``); head joints have no side."""
+    return {
+        joint: value
+        for name, value in table.items()
+        for joint in ([name] if name.startswith("Head") else [f"L{name}", f"R{name}"])
+    }
+
+
 @dataclass(frozen=True, eq=False)
 class NaoModel:
     """A Pinocchio model of NAO with a floating torso, possibly with some joints locked."""
@@ -102,10 +112,8 @@ class NaoModel:
     @property
     def stall_torques(self) -> np.ndarray:
         """Short-term actuator limits, N·m (:data:`STALL_TORQUE_NM`)."""
-        side_free = [
-            n[1:] if n[0] in "LR" and n[1:] in STALL_TORQUE_NM else n for n in self.joint_names
-        ]
-        return np.array([STALL_TORQUE_NM[n] for n in side_free])
+        per_joint = both_sides(STALL_TORQUE_NM)
+        return np.array([per_joint[n] for n in self.joint_names])
 
     def neutral(self) -> np.ndarray:
         return pin.neutral(self.model)

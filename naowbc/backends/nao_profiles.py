@@ -21,6 +21,7 @@ from types import MappingProxyType
 from typing import Any
 
 from naowbc.errors import NaowbcError
+from naowbc.model import both_sides
 
 __all__ = [
     "PROFILES",
@@ -91,10 +92,8 @@ _UPPER_V = {
 
 def _pt2_table() -> Mapping[str, PT2Target]:
     table = dict(_B_HUMAN_LEG_FITS)
-    for name, v in _UPPER_V.items():
-        sides = [name] if name.startswith("Head") else [f"L{name}", f"R{name}"]
-        for joint in sides:
-            table[joint] = PT2Target(_UPPER_T, _UPPER_D, 1.0, v)
+    for joint, v in both_sides(_UPPER_V).items():
+        table[joint] = PT2Target(_UPPER_T, _UPPER_D, 1.0, v)
     return MappingProxyType(table)
 
 
@@ -110,11 +109,7 @@ _NO_LOAD_SPEED = {
 
 
 def _no_load_speeds() -> Mapping[str, float]:
-    table = {}
-    for name, speed in _NO_LOAD_SPEED.items():
-        for joint in [name] if name.startswith("Head") else [f"L{name}", f"R{name}"]:
-            table[joint] = speed
-    return MappingProxyType(table)
+    return MappingProxyType(both_sides(_NO_LOAD_SPEED))
 
 
 @dataclass(frozen=True, eq=False)
