@@ -4,6 +4,11 @@
 # controller: 12-bit encoders, a noisy biased gyro, the accelerometer, 4 FSRs per foot.
 # Ablations (naowbc compare ... --variant ekf --variant onboard_angles, or
 # --variant virtual_model --variant measured_state).
+# Other NAO versions (naowbc/backends/nao_profiles.py), same controller otherwise:
+#   v4: NAO V4, same 10 ms DCM cycle but a 2-axis gyro (no yaw rate): the EKF falls back
+#       on a kinematic yaw rate.
+#   v6: NAO6, 12 ms LoLA cycle, so controller.dt is 0.012 (an emulated NAO takes exactly
+#       one command per cycle: `naowbc validate` rejects a dt other than the profile's).
 #
 # As in the paper (Sec. VII-C) gravity and Coriolis terms are dropped from both the WBOSC
 # and the virtual model, and the neck and elbows are locked (fixed masses); so are the
@@ -37,3 +42,5 @@ variants:
   onboard_angles: {controller: {estimator: onboard_angles}}
   virtual_model: {}
   measured_state: {controller: {feedback: measured_state}}
+  v4: {backend: {profile: v4}}
+  v6: {backend: {profile: v6}, controller: {dt: 0.012}}   # the NAO6 LoLA cycle

@@ -408,6 +408,94 @@ def test_variant_named_base_is_rejected(folder: Path) -> None:
     assert "variants.base" in result.output
 
 
+# ------------------------------------------------------------------- locked joint angles
+
+
+def test_locked_joint_angle_outside_its_limits_is_a_scenario_error(folder: Path, tmp_path) -> None:
+    # LWristYaw is locked by default; tiny.urdf limits it to [-1, 1] rad. A locked joint is
+    # held at its initial angle, so initial.posture.LWristYaw is the angle it is locked at.
+    path = write(
+        folder,
+        replace_in_good("posture: {LHipRoll: 0.1}", "posture: {LHipRoll: 0.1, LWristYaw: 1.5}"),
+    )
+    for args in (["validate", str(path)],
+                 ["run", str(path), "--out", str(tmp_path / "r"), "--no-recording"]):  # fmt: skip
+        result = CliRunner().invoke(main, args)
+        assert result.exit_code == 2, (args, result.output)
+        assert "Traceback" not in result.output
+        first = result.output.strip().splitlines()[0]
+        assert first.startswith(f"error: {path}: initial.posture.LWristYaw = 1.5: "), first
+        assert "[-1.0, 1.0] rad" in first and "locked_joints" in first, first
+    assert not (tmp_path / "r").exists()  # rejected before anything ran
+
+
+def test_locked_joint_angle_error_on_the_nao_model_and_in_a_variant(tmp_path) -> None:
+    # The reported bug: `naowbc run` built the reduced model, whose ModelError exited 1.
+    if not (models_dir() / "nao_h25_v50.urdf").is_file():
+        pytest.skip("models/nao_h25_v50.urdf not there yet")
+    text = (scenarios_dir() / "emulated_balance.yaml").read_text()
+    text = text.replace("variants:\n", "variants:\n  head: {initial: {posture: {HeadYaw: 2.5}}}\n")
+    path = tmp_path / "emulated_balance.yaml"
+    path.write_text(text)
+    for args in (["validate", str(path)],
+                 ["run", str(path), "--variant", "head", "--out", str(tmp_path / "r"),
+                  "--no-recording"]):  # fmt: skip
+        result = CliRunner().invoke(main, args)
+        assert result.exit_code == 2, (args, result.output)
+        assert "Traceback" not in result.output
+        first = result.output.strip().splitlines()[0]
+        assert first.startswith(f"error: {path}: "), first
+        assert "initial.posture.HeadYaw = 2.5" in first, first
+        assert "[-2.08567, 2.08567] rad" in first, first
+    # validate names the variant the problem is in
+    result = CliRunner().invoke(main, ["validate", str(path)])
+    assert "variants.head: initial.posture.HeadYaw = 2.5" in result.output
+
+
+def test_locked_joint_whose_default_angle_is_outside_its_limits(folder: Path) -> None:
+    # No initial.posture entry: LWristYaw would be locked at 0 rad, outside [0.2, 1].
+    (folder / "tiny.urdf").write_text(
+        TINY_URDF.replace('lower="-1" upper="1"', 'lower="0.2" upper="1"')
+    )
+    result = validate(write(folder, GOOD))
+    assert result.exit_code == 2, result.output
+    first = result.output.strip().splitlines()[0]
+    assert "controller.locked_joints[0] = 'LWristYaw'" in first, first
+    assert "0.0 rad" in first and "[0.2, 1.0] rad" in first, first
+
+
+def test_emulated_controller_dt_must_be_the_profile_cycle(tmp_path) -> None:
+    # An emulated NAO takes one command per low-level cycle: NAO6 (v6) is 12 ms, V4 10 ms.
+    if not (models_dir() / "nao_h25_v50.urdf").is_file():
+        pytest.skip("models/nao_h25_v50.urdf not there yet")
+    text = (scenarios_dir() / "emulated_balance.yaml").read_text()
+    text = text.replace(
+        "variants:\n",
+        "variants:\n  six: {backend: {profile: v6}}\n"
+        "  four: {backend: {profile: v4}, controller: {dt: 0.012}}\n",
+    )
+    path = tmp_path / "emulated_balance.yaml"
+    path.write_text(text)
+    result = validate(path)
+    assert result.exit_code == 2, result.output
+    assert f"error: {path}: variants.six: controller.dt = 0.01: the v6 cycle, 0.012 s" in (
+        result.output
+    )
+    assert f"{path}: variants.four: controller.dt = 0.012: the v4 cycle, 0.01 s" in result.output
+
+
+def test_locked_angles_follow_the_runner_rule() -> None:
+    if not (models_dir() / "nao_h25_v50.urdf").is_file():
+        pytest.skip("models/nao_h25_v50.urdf not there yet")
+    from naowbc.experiment.runner import locked_positions
+
+    for path in SHIPPED:
+        loaded = load_scenario_file(path)
+        for variant in (None, *loaded.variant_names):
+            scn = loaded.resolve(variant)
+            assert scn.locked_angles == locked_positions(scn), (path.name, variant)
+
+
 # ------------------------------------------------------------------------------ CLI
 
 
