@@ -5,11 +5,18 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import pytest
 
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.stance import standing_configuration
-from naowbc.control.tasks import CapturePointTarget, CapturePointTask
+from naowbc.control.tasks import (
+    CapturePointTarget,
+    CapturePointTask,
+    FootPoseTarget,
+    FootPoseTask,
+)
 from naowbc.model import GRAVITY_MPS2
+from tests.test_dynamics import random_state
 
 
 def test_cp_law_on_a_linear_inverted_pendulum_converges_at_rate_k_omega(nao):
@@ -51,3 +58,22 @@ def test_cp_law_on_a_linear_inverted_pendulum_converges_at_rate_k_omega(nao):
     continuous = cp0_error * np.exp(-k_gain * omega * t_end)
     np.testing.assert_allclose(cp_error, continuous, rtol=1e-2)
     assert np.linalg.norm(cp_error) < 0.01 * np.linalg.norm(cp0_error)
+
+
+@pytest.mark.parametrize(
+    "yaw, roll, rows",
+    [(False, True, [0, 1, 2, 3, 4]), (True, False, [0, 1, 2, 4, 5]), (False, False, [0, 1, 2, 4])],
+)
+def test_foot_pose_without_yaw_or_roll_keeps_exactly_the_other_rows(nao, rng, yaw, roll, rows):
+    """The reduced foot-pose tasks are the full task's rows (position; rotation about world
+    x = roll, y = pitch, z = yaw) with the dropped ones removed, nothing else changed."""
+
+    q, v = random_state(nao, rng, "left")
+    s = compute_robot_state(nao, nao.create_data(), q, v)
+    target = FootPoseTarget(s.feet["right"].position_world + 0.02, np.eye(3))
+    full = FootPoseTask("right", 100.0, 20.0).evaluate(s, target)
+    reduced = FootPoseTask("right", 100.0, 20.0, yaw=yaw, roll=roll).evaluate(s, target)
+    np.testing.assert_array_equal(reduced.jacobian, full.jacobian[rows])
+    np.testing.assert_array_equal(reduced.drift, full.drift[rows])
+    np.testing.assert_array_equal(reduced.desired_acceleration, full.desired_acceleration[rows])
+    np.testing.assert_array_equal(reduced.error, full.error[rows])

@@ -156,13 +156,24 @@ class FootPoseTask:
 
     ``yaw=False`` drops the rotation about the world vertical (a 5-D task): with the hip
     yaw-pitch joints locked a NAO leg has five joints and cannot turn its sole about the
-    vertical, so that row would be (nearly) singular.
+    vertical, so that row would be (nearly) singular. ``roll=False`` drops the rotation
+    about the world x axis (the sole's roll for a foot pointing forward): a kick needs the
+    sole's position and pitch, and on one leg the swing ankle roll can reach its limit,
+    after which that row could only be met by turning the whole body.
     """
 
     foot: str
     kp: float
     kd: float
     yaw: bool = True
+    roll: bool = True
+
+    @functools.cached_property
+    def _rows(self) -> np.ndarray | None:
+        """The rows of [p; log R] kept, None for all six."""
+        if self.yaw and self.roll:
+            return None
+        return np.array([0, 1, 2] + [3] * self.roll + [4] + [5] * self.yaw)
 
     @property
     def name(self) -> str:
@@ -182,8 +193,9 @@ class FootPoseTask:
             + self.kd * (target.velocity_world - frame.velocity_world)
         )
         jac, drift = frame.jacobian_world, frame.drift_world
-        if not self.yaw:
-            jac, drift, u, err = jac[:5], drift[:5], u[:5], err[:5]
+        rows = self._rows
+        if rows is not None:
+            jac, drift, u, err = jac[rows], drift[rows], u[rows], err[rows]
         return TaskTerms(
             self.name, jac, drift, u, frame.position_world,
             np.asarray(target.position_world, dtype=float), err,

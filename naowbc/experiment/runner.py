@@ -67,7 +67,7 @@ def build_tasks(scenario: Scenario) -> list[Task]:
         elif spec.type == "cam":
             tasks.append(CamTask(spec.kd))
         elif spec.type == "foot_pose":
-            tasks.append(FootPoseTask(spec.foot, spec.kp, spec.kd, spec.yaw))
+            tasks.append(FootPoseTask(spec.foot, spec.kp, spec.kd, spec.yaw, spec.roll))
         elif spec.type == "posture":
             tasks.append(PostureTask(spec.kp, spec.kd))
         else:  # the schema forbids this; keep the failure loud

@@ -27,6 +27,7 @@ import re
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from pathlib import Path
+from types import MappingProxyType
 from typing import Annotated, Any, Literal, Union, get_args
 
 import yaml
@@ -106,13 +107,19 @@ MISSING: Any = _Missing()
 class ModelNames:
     """Names in a robot model: all links, and the movable (non-fixed) joints.
 
-    ``link_order`` and ``joint_order`` keep the URDF's order for messages.
+    ``link_order`` and ``joint_order`` keep the URDF's order for messages. ``limits`` maps
+    a joint to its URDF position limits ``(lower, upper)`` (revolute and prismatic joints
+    with a ``<limit>`` element; a missing bound is 0, as the URDF parser of Pinocchio
+    reads it).
     """
 
     links: frozenset[str]
     joints: frozenset[str]
     link_order: tuple[str, ...] = dataclasses.field(default=(), compare=False)
     joint_order: tuple[str, ...] = dataclasses.field(default=(), compare=False)
+    limits: Mapping[str, tuple[float, float]] = dataclasses.field(
+        default_factory=dict, compare=False
+    )
 
     def listed_links(self) -> tuple[str, ...]:
         return self.link_order or tuple(sorted(self.links))
@@ -143,12 +150,25 @@ def _model_names_cached(path: str, _mtime_ns: int, _size: int) -> ModelNames:
     if root.tag != "robot":
         raise ModelError(f"{path}: not a URDF file (top element <{root.tag}>, expected <robot>)")
     links = tuple(el.get("name", "") for el in root.findall("link") if el.get("name"))
-    joints = tuple(
-        el.get("name", "")
-        for el in root.findall("joint")
-        if el.get("name") and el.get("type", "fixed") != "fixed"
-    )
-    return ModelNames(frozenset(links), frozenset(joints), links, joints)
+    movable = [
+        el for el in root.findall("joint") if el.get("name") and el.get("type", "fixed") != "fixed"
+    ]
+    joints = tuple(el.get("name", "") for el in movable)
+    limits: dict[str, tuple[float, float]] = {}
+    for el in movable:
+        limit = el.find("limit")
+        if el.get("type") in ("revolute", "prismatic") and limit is not None:
+            try:
+                limits[el.get("name", "")] = (
+                    float(limit.get("lower", "0")),
+                    float(limit.get("upper", "0")),
+                )
+            except ValueError:
+                raise ModelError(
+                    f"{path}: joint {el.get('name')!r} has a non-numeric limit "
+                    f"(lower={limit.get('lower')!r}, upper={limit.get('upper')!r})"
+                ) from None
+    return ModelNames(frozenset(links), frozenset(joints), links, joints, MappingProxyType(limits))
 
 
 def resolve_model_path(model: str, base_dir: str | Path | None = None) -> Path:
@@ -389,6 +409,11 @@ class FootPoseSpec(_Spec):
         description="control the sole's rotation about the vertical; false for 5-joint legs "
         "(hip yaw-pitch locked), where it cannot be controlled",
     )
+    roll: Bool = Field(
+        True,
+        description="control the sole's rotation about the world x axis (its roll); false "
+        "leaves the swing sole's roll to the posture task",
+    )
 
 
 class PostureSpec(_Spec):
@@ -486,8 +511,11 @@ class ControllerSpec(_Spec):
     )
     locked_joints: tuple[JointName, ...] = Field(
         DEFAULT_LOCKED_JOINTS,
-        description="joints held fixed (reduced model); a list of joint names of the model. "
-        "Default: " + ", ".join(DEFAULT_LOCKED_JOINTS) + " (those the model has)",
+        description="joints held fixed (reduced model); a list of joint names of the model, "
+        "each held at its initial angle (initial.posture, else the nominal standing posture, "
+        "else 0), which must be within the joint's limits. Default: "
+        + ", ".join(DEFAULT_LOCKED_JOINTS)
+        + " (those the model has)",
     )
     tasks: Annotated[
         tuple[TaskSpec, ...],
@@ -665,7 +693,7 @@ class Scenario(_Spec):
         return str(path) if model.endswith(".urdf") else model
 
     @model_validator(mode="after")
-    def _consistent(self) -> Scenario:
+    def _consistent(self, info: ValidationInfo) -> Scenario:
         dt, physics_dt = self.controller.dt, self.backend.physics_dt
         if self.backend.type == "emulated":
             from naowbc.backends.nao_profiles import ProfileError, profile_with_overrides
@@ -718,7 +746,47 @@ class Scenario(_Spec):
                     at=("pushes", i, "start"),
                     value=push.start,
                 )
+        self._check_locked_angles(info)
         return self
+
+    def _check_locked_angles(self, info: ValidationInfo) -> None:
+        """A locked joint is held at :attr:`locked_angles`; it must be within the joint's
+        limits (the reduced model cannot be built otherwise). Needs the model's names."""
+        names, label = _names(info)
+        if names is None:
+            return
+        for i, (joint, angle) in enumerate(self.locked_angles.items()):
+            if joint not in names.limits:
+                continue
+            lo, hi = names.limits[joint]
+            if lo <= angle <= hi:
+                continue
+            limits = f"[{lo!r}, {hi!r}] rad"  # repr: every digit that decides it
+            if joint in self.initial.posture:
+                raise _err(
+                    f"an angle within the limits of {joint} in {label}, {limits}: {joint} is "
+                    "in controller.locked_joints, so it is held at this angle",
+                    at=("initial", "posture", joint),
+                    value=angle,
+                )
+            raise _err(
+                f"a joint that can be held at its default angle: {joint} would be locked at "
+                f"{angle!r} rad, outside its limits {limits} in {label}; set "
+                f"initial.posture.{joint} within the limits or do not lock it",
+                at=("controller", "locked_joints", i),
+                value=joint,
+            )
+
+    @property
+    def locked_angles(self) -> dict[str, float]:
+        """The angle each locked joint is held at, in rad: its initial angle (the nominal
+        standing posture unless ``initial.posture`` says otherwise, 0 for joints the
+        nominal posture does not name). Same rule as
+        :func:`naowbc.experiment.runner.locked_positions`."""
+        from naowbc.control.stance import NOMINAL_POSTURE_RAD
+
+        posture = {**NOMINAL_POSTURE_RAD, **self.initial.posture}
+        return {j: float(posture.get(j, 0.0)) for j in self.controller.locked_joints}
 
     @property
     def urdf_path(self) -> Path:
