@@ -14,6 +14,14 @@ matrix ``P = N_c A⁻¹ = A⁻¹ − J̄_c Λ_c J̄_cᵀ``:
 Φ is factored once per tick as ``Φ = B Bᵀ`` with ``B`` of full column rank (Cholesky in
 single support, where Φ is positive definite; a truncated eigen-decomposition in double
 support, where Φ has rank na − 6). ``B⁺`` whitens torque space for the task recursion.
+
+**Joints held at a limit** (Sentis 2007, joint limits as constraints): a joint that the
+tasks would drive through its position limit is added to the constraint set as a row
+``e_iᵀ v̇ = 0`` of J_c (zero drift). The tasks are then solved for the robot with that
+joint welded — they keep their priorities and are met with the remaining joints, instead
+of the joint being clipped behind the controller's back. Φ's rows and columns of a held
+joint are zero; it is factored on the free joints, so B and B⁺ have zero rows and columns
+there and the WBOSC torque of a held joint is 0 (its servo, or the limit, holds it).
 """
 
 from __future__ import annotations
@@ -38,7 +46,8 @@ class ContactDynamics:
     """The contact-constrained model at one state for one contact set."""
 
     feet: tuple[str, ...]
-    jacobian: np.ndarray  # J_c (6k, nv), sole twists in the sole frames
+    held_joints: tuple[int, ...]  # actuated-joint indices held at a limit (rows after feet)
+    jacobian: np.ndarray  # J_c (6k + h, nv), sole twists in the sole frames, held joints
     drift: np.ndarray  # γ_c (6k,)
     inertia: np.ndarray  # Λ_c (6k, 6k)
     jacobian_dyn_inv: np.ndarray  # J̄_c (nv, 6k)
@@ -59,15 +68,22 @@ class ContactDynamics:
         return self.projected_inv_mass[:, 6:] @ tau - self.free_acceleration
 
 
-def contact_dynamics(state: RobotState, feet: tuple[str, ...]) -> ContactDynamics:
-    """Build :class:`ContactDynamics` for the flat feet ``feet`` ("left", "right")."""
+def contact_dynamics(
+    state: RobotState, feet: tuple[str, ...], held_joints: tuple[int, ...] = ()
+) -> ContactDynamics:
+    """Build :class:`ContactDynamics` for the flat feet ``feet`` ("left", "right") and the
+    actuated joints ``held_joints`` (indices into the joint vector) held still."""
     if not feet:
         raise ValueError("a contact set needs at least one foot")
-    if len(feet) == 1:
+    held = tuple(sorted(set(int(i) for i in held_joints)))
+    if len(feet) == 1 and not held:
         jc, gamma = state.feet[feet[0]].jacobian_local, state.feet[feet[0]].drift_local
     else:
-        jc = np.vstack([state.feet[f].jacobian_local for f in feet])
-        gamma = np.concatenate([state.feet[f].drift_local for f in feet])
+        nv = state.mass_matrix_inv.shape[0]
+        rows = np.zeros((len(held), nv))
+        rows[np.arange(len(held)), 6 + np.asarray(held, dtype=int)] = 1.0
+        jc = np.vstack([state.feet[f].jacobian_local for f in feet] + [rows])
+        gamma = np.concatenate([state.feet[f].drift_local for f in feet] + [np.zeros(len(held))])
     minv = state.mass_matrix_inv
     jc_minv = jc @ minv
     # Λ_c⁻¹ = J_c A⁻¹ J_cᵀ = Uᵀ U (Cholesky); with Y = U⁻ᵀ J_c A⁻¹:
@@ -91,11 +107,20 @@ def contact_dynamics(state: RobotState, feet: tuple[str, ...]) -> ContactDynamic
         lam = w @ w.T
     p = minv - y.T @ y
     phi = p[6:, 6:]  # symmetric; LAPACK reads one triangle
-    if len(feet) == 1:
+    if len(feet) == 1 and not held:
         factor, info = dpotrf(phi, lower=1, clean=1)
         if info != 0:
             raise np.linalg.LinAlgError(f"Φ is not positive definite in single support ({info})")
         factor_pinv = dtrtri(factor, lower=1)[0]
+    elif len(feet) == 1:  # positive definite on the free joints, zero on the held ones
+        free = np.setdiff1d(np.arange(phi.shape[0]), held)
+        block, info = dpotrf(phi[np.ix_(free, free)], lower=1, clean=1)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"Φ is not positive definite on the free joints ({info})")
+        factor = np.zeros((phi.shape[0], free.size))
+        factor_pinv = np.zeros((free.size, phi.shape[0]))
+        factor[free] = block
+        factor_pinv[:, free] = dtrtri(block, lower=1)[0]
     else:
         eigval, eigvec = np.linalg.eigh(phi)
         keep = eigval > PHI_RANK_RTOL * eigval[-1]
@@ -104,6 +129,7 @@ def contact_dynamics(state: RobotState, feet: tuple[str, ...]) -> ContactDynamic
         factor_pinv = (eigvec[:, keep] / sqrt_val).T
     return ContactDynamics(
         feet=tuple(feet),
+        held_joints=held,
         jacobian=jc,
         drift=gamma,
         inertia=lam,

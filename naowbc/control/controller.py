@@ -29,20 +29,38 @@ class ControlTick:
     solution: WboscSolution
 
 
+# A joint this close to a position limit is at it: about one 12-bit encoder count
+# (2π/4096 = 1.5 mrad), closer than the robot can tell. The virtual model clips to the
+# limit exactly; DART's limit constraint keeps a joint within ~1e-5 rad of it.
+LIMIT_MARGIN_RAD = 1e-3
+
+
 class WboscController:
     """The prioritized task stack ``tasks`` (highest first) on ``nao``.
 
     ``include_bias=False`` drops gravity and Coriolis terms (paper Sec. VII-C).
+    ``hold_limits``: a joint at a position limit that the solution would accelerate through
+    it is held there as a constraint and the tasks are solved again without it
+    (:mod:`naowbc.control.contact`); otherwise limits are left to the robot.
     """
 
-    def __init__(self, nao: NaoModel, tasks: Sequence[Task], include_bias: bool = True):
+    def __init__(
+        self,
+        nao: NaoModel,
+        tasks: Sequence[Task],
+        include_bias: bool = True,
+        hold_limits: bool = True,
+    ):
         names = [t.name for t in tasks]
         if len(set(names)) != len(names):
             raise ValueError(f"task names must be unique, got {names}")
         self.nao = nao
         self.tasks = tuple(tasks)
         self.include_bias = include_bias
+        self.hold_limits = hold_limits
         self._data = nao.create_data()
+        lower, upper = nao.position_limits
+        self._lower, self._upper = lower + LIMIT_MARGIN_RAD, upper - LIMIT_MARGIN_RAD
 
     def tick(
         self,
@@ -61,11 +79,27 @@ class WboscController:
         """
         if state is None:
             state = compute_robot_state(self.nao, self._data, q, v, self.include_bias)
-        contact = contact_dynamics(state, feet)
         tasks = self.tasks if active is None else [t for t in self.tasks if t.name in active]
         terms = tuple(task.evaluate(state, targets.get(task.name)) for task in tasks)
-        solution = wbosc_torque(contact, terms)
+        held: tuple[int, ...] = ()
+        while True:  # the held set only grows, so at most na + 1 solves (1 away from limits)
+            contact = contact_dynamics(state, feet, held)
+            solution = wbosc_torque(contact, terms)
+            if not self.hold_limits:
+                break
+            driven = self._driven_into_limits(q, contact.acceleration(solution.torque))
+            new = tuple(int(i) for i in driven if i not in held)
+            if not new:
+                break
+            held = held + new
         return ControlTick(solution.torque, state, contact, terms, solution)
+
+    def _driven_into_limits(self, q: np.ndarray, v_dot: np.ndarray) -> np.ndarray:
+        """Joints at a position limit whose acceleration points through it."""
+        joints, acc = q[7:], v_dot[6:]
+        return np.flatnonzero(
+            ((joints <= self._lower) & (acc < 0.0)) | ((joints >= self._upper) & (acc > 0.0))
+        )
 
     def tick_blended(
         self,

@@ -160,5 +160,6 @@ class PositionControlLoop:
             # During a contact switch the leaving foot is still on the ground (it is only
             # being unloaded): the copy keeps it as a contact until the blend ends, so the
             # part of the torque meant for it is taken by the ground, not by the free leg.
-            command = vm.integrate(torque, refs.blend[0].feet, self.dt_s)
+            command = vm.integrate(torque, refs.blend[0].feet, self.dt_s,
+                                   held_joints=tick.contact.held_joints)  # fmt: skip
         return LoopTick(command, self._stiffness.copy(), tick, rotation)

@@ -95,20 +95,24 @@ class VirtualRobot:
     # --- forward dynamics -----------------------------------------------------------------
     def integrate(
         self, tau: np.ndarray, feet: tuple[str, ...], dt_s: float,
-        contact: ContactDynamics | None = None,
+        contact: ContactDynamics | None = None, held_joints: tuple[int, ...] = (),
     ) -> JointCommand:  # fmt: skip
-        """Advance the copy by ``dt_s`` under ``tau`` with ``feet`` in contact.
+        """Advance the copy by ``dt_s`` under ``tau`` with ``feet`` in contact and the
+        ``held_joints`` held at their limits (see :mod:`naowbc.control.contact`).
 
         ``contact`` (frozen mode) is the contact model at the current state, usually the
-        one the WBOSC tick just built — reusing it is what makes the 70 substeps cheap.
+        one the WBOSC tick just built — reusing it is what makes the 70 substeps cheap; its
+        feet and held joints then replace ``feet`` and ``held_joints``.
         """
+        if contact is not None:
+            feet, held_joints = contact.feet, contact.held_joints
         model = self.nao.model
         h = dt_s / self.config.substeps
         q, v = self.q, self.v
         if self.config.frozen_dynamics:
             if contact is None:
                 state = compute_robot_state(self.nao, self._data, q, v, self.config.include_bias)
-                contact = contact_dynamics(state, feet)
+                contact = contact_dynamics(state, feet, held_joints)
             vdot = contact.acceleration(tau)
             for _ in range(self.config.substeps):
                 v = v + h * vdot
@@ -116,7 +120,7 @@ class VirtualRobot:
         else:
             for _ in range(self.config.substeps):
                 state = compute_robot_state(self.nao, self._data, q, v, self.config.include_bias)
-                v = v + h * contact_dynamics(state, feet).acceleration(tau)
+                v = v + h * contact_dynamics(state, feet, held_joints).acceleration(tau)
                 q = pin.integrate(model, q, h * v)
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(v))):
             raise DivergenceError("the virtual robot model's state became non-finite")
