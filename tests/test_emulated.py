@@ -21,9 +21,7 @@ from naowbc.backends.base import EmulatedObservation, NaoSensors, PositionComman
 from naowbc.backends.emulated import (
     EmulatedBackend,
     FsrCells,
-    effective_joint_inertia,
     fsr_cell_positions,
-    pd_gains,
     pt2_step_metrics,
     pt2_step_response,
     pt2_transition,
@@ -53,9 +51,7 @@ def q_stand(nao):
 
 def make(nao, q_stand, profile="v5", seed=0, fixed_base=False, **overrides):
     profile = profile_with_overrides(profile, overrides) if isinstance(profile, str) else profile
-    return EmulatedBackend(
-        nao, profile, seed=seed, fixed_base=fixed_base, servo_reference_configuration=q_stand
-    )
+    return EmulatedBackend(nao, profile, seed=seed, fixed_base=fixed_base)
 
 
 def bench(nao, q_stand, gravity=True, torso_rpy=(0.0, 0.0, 0.0), **kwargs):
@@ -95,7 +91,7 @@ def test_profiles_carry_the_fact_sheet_values():
     assert v5.pt2["RHipYawPitch"] == v5.pt2["LHipYawPitch"]
     assert v5.fsr_range_kg == pytest.approx(25.0 / 9.81)
     assert v5.gyro_range == pytest.approx(math.radians(500))
-    assert v5.motor_no_load_speed["RAnkleRoll"] == 4.53
+    assert v5.servo_tracking_time_s == 0.005
 
 
 def test_profile_overrides():
@@ -118,11 +114,10 @@ def test_profile_overrides():
         ("v5", {"cycle_s": -0.01}, "cycle_s", "positive number of seconds"),
         ("v5", {"latency_cycles": 1.5}, "latency_cycles", "integer >= 0"),
         ("v5", {"has_yaw_gyro": 1}, "has_yaw_gyro", "true or false"),
-        ("v5", {"servo_law": "pid"}, "servo_law", "one of reference, pd"),
+        ("v5", {"servo_tracking_time_s": 0}, "servo_tracking_time_s", "positive number"),
         ("v5", {"pt2": {"LKnee": {"T": 0.02}}}, "pt2.LKnee", "allowed: LHipYawPitch"),
         ("v5", {"pt2": {"LKneePitch": {"tau": 0.02}}}, "pt2.LKneePitch.tau", "T, D, K, V"),
         ("v5", {"pt2": {"LKneePitch": {"D": 0}}}, "pt2.LKneePitch.D", "positive"),
-        ("v5", {"motor_no_load_speed": {"LKneePitch": -1}}, "motor_no_load_speed.LKneePitch", ""),
     ],
 )
 def test_profile_errors_name_the_key_and_what_is_allowed(name, overrides, key_path, allowed):
@@ -150,7 +145,7 @@ def test_one_command_is_one_cycle(nao, q_stand, name, cycle, steps):
 
 def test_cycle_must_be_whole_physics_steps(nao, q_stand):
     with pytest.raises(NaowbcError, match="whole number of physics steps"):
-        EmulatedBackend(nao, "v6", physics_dt=0.005, servo_reference_configuration=q_stand)
+        EmulatedBackend(nao, "v6", physics_dt=0.005)
 
 
 @pytest.mark.parametrize("latency", [1, 2])
@@ -212,42 +207,6 @@ def test_unloaded_joint_follows_its_pt2_fit(nao, q_stand, joint):
     assert np.abs(y - expected).max() < 0.03 * 0.05
 
 
-@pytest.mark.parametrize("joint", ["LKneePitch", "RHipRoll"])
-def test_plain_pd_gains_reproduce_the_pt2(nao, q_stand, joint):
-    """The ``"pd"`` law with Kp = I/T², Kd = 2 D I/T (:func:`pd_gains`). Looser than the
-    reference law: the other joints are held only by their own soft PDs, so the inertia
-    the joint drives differs from the design I (the diagonal of M), and DART's implicit
-    spring-damper adds O(h) damping: 4 % on t63 and 2 points of overshoot seen."""
-    backend, q, _ = bench(nao, q_stand, gravity=False, servo_law="pd")
-    index = nao.joint_index(joint)
-    fit = backend.profile.pt2[joint]
-    inertia = effective_joint_inertia(nao, q_stand)[index]
-    kp, kd = pd_gains(inertia, fit.T, fit.D)
-    assert backend.servos.kp[index] == pytest.approx(inertia / fit.T**2)
-    assert backend.servos.kd[index] == pytest.approx(2 * fit.D * inertia / fit.T)
-    assert (kp, kd) == (backend.servos.kp[index], backend.servos.kd[index])
-    t, y = sampled_step(backend, q, joint, 0.05)
-    t63, overshoot = step_response_metrics(t, y, q[7 + index], q[7 + index] + 0.05)
-    t63_fit, overshoot_fit = pt2_step_metrics(fit)
-    assert abs(t63 / t63_fit - 1) < 0.06
-    assert abs(overshoot - overshoot_fit) < 0.03
-
-
-def test_effective_inertia_is_the_held_joint_inertia(nao, q_stand):
-    """With every other joint held (here: welded by locking them all in a reduced model),
-    a torque on one joint accelerates it by τ / I: the diagonal of the joint-space mass
-    matrix, checked against an independent reduced model."""
-    inertia = effective_joint_inertia(nao, q_stand)
-    for joint in ("LKneePitch", "RHipRoll", "HeadYaw"):
-        others = [n for n in nao.joint_names if n != joint]
-        angles = {n: float(q_stand[7 + nao.joint_index(n)]) for n in others}
-        angles.update({n: 0.0 for n in nao.locked_joints})
-        one = load_model(URDF, list(angles), angles)
-        q1 = np.concatenate([q_stand[:7], [q_stand[7 + nao.joint_index(joint)]]])
-        mass = pin.crba(one.model, one.create_data(), q1)
-        assert mass[6, 6] == pytest.approx(inertia[nao.joint_index(joint)], rel=1e-12)
-
-
 def test_pt2_helpers_against_numerical_integration():
     for fit in [PT2Target(0.02, 0.64), PT2Target(0.025, 0.94), PT2Target(0.03, 1.0, 0.99)]:
         sol = solve_ivp(
@@ -293,14 +252,15 @@ def test_velocity_cap(nao, q_stand):
 
 
 def test_stiffness_is_a_torque_limit(nao, q_stand):
-    """A 0.6 rad hip-roll step at stiffness 0.3: the torque saturates at exactly 0.3 τ_stall
-    (never more), and the joint gets there later than at stiffness 1."""
+    """A 0.3 rad hip-roll step at stiffness 0.3: the torque saturates at exactly 0.3 τ_stall
+    (never more), and the joint gets there later than at stiffness 1. (The step stays
+    clear of the −0.79 rad end stop: a joint at its stop records the stop's reaction too.)"""
     index = nao.joint_index("RHipRoll")
     limit = 0.3 * nao.stall_torques[index]
     times = {}
     for stiffness in (0.3, 1.0):
         backend, q, _ = bench(nao, q_stand, gravity=False)
-        cmd = command(nao, q, RHipRoll=-0.6)
+        cmd = command(nao, q, RHipRoll=-0.3)
         cmd.stiffness[index] = stiffness
         torques = []
         backend.step_command(cmd)
@@ -310,7 +270,7 @@ def test_stiffness_is_a_torque_limit(nao, q_stand):
             torques.extend(backend.last_cycle.torques[:, index])
             t.extend(backend.last_cycle.time_s)
             y.extend(backend.last_cycle.joint_positions[:, index])
-        times[stiffness] = step_response_metrics(t, y, q[7 + index], q[7 + index] - 0.6)[0]
+        times[stiffness] = step_response_metrics(t, y, q[7 + index], q[7 + index] - 0.3)[0]
         torques = np.abs(torques)
         if stiffness == 0.3:
             assert torques.max() == pytest.approx(limit, rel=1e-12)
@@ -352,6 +312,56 @@ def test_recorded_torques_are_what_the_physics_applied(nao, q_stand):
     assert saturated > 5
 
 
+def test_servo_torques_of_a_one_legged_robot_are_its_statics(nao):
+    """Standing still on the left foot: the recorded servo torques are the static joint
+    torques of the robot on that foot (Pinocchio: the sole wrench from the floating-base
+    rows of g(q), then τ = g_j − J_jᵀ f), so they are what the physics applied. Tolerance
+    0.05 N·m: the robot is not perfectly still (it sways by ~1e-4 rad), against loads of
+    up to 2.9 N·m. (With DART's implicit joint springs, which its contact solver does not
+    see, the ankle recorded 3.9 N·m for these 1.4 N·m.)"""
+    q0 = standing_configuration(nao, "left")
+    backend = make(nao, q0)
+    backend.reset(q0, np.zeros(nao.nv))
+    run(backend, command(nao, q0), 60)
+    obs = backend.step_command(command(nao, q0))
+    model, data = nao.model, nao.create_data()
+    g = pin.computeGeneralizedGravity(model, data, obs.q)
+    pin.computeJointJacobians(model, data, obs.q)
+    pin.updateFramePlacements(model, data)
+    jac = pin.getFrameJacobian(model, data, nao.frame_id(FOOT_FRAMES["left"]), pin.LOCAL)
+    wrench = np.linalg.solve(jac[:, :6].T, g[:6])
+    statics = g[6:] - jac[:, 6:].T @ wrench
+    assert np.abs(statics).max() > 2.0  # a real load: hip roll ~2.9 N·m
+    np.testing.assert_allclose(backend.last_cycle.torques[-1], statics, atol=0.05)
+
+
+def test_an_overloaded_servo_pushes_at_its_limit_and_yields(nao, q_stand):
+    """An arm held out horizontally (torso welded), then its shoulder's stiffness cut to
+    half its gravity load: for the next 60 ms (the arm stays within 30° of horizontal, so
+    gravity's torque, ∝ cos of that angle, stays above the limit) every physics step
+    records exactly the limit, with no saw-tooth between the limit and zero, and the arm
+    sags ever faster, as gravity minus a constant torque makes it."""
+    index = nao.joint_index("LShoulderPitch")
+    horizontal = {"LShoulderPitch": -q_stand[7 + index]}  # ShoulderPitch 0: arm forward
+    backend, q, _ = bench(nao, q_stand)
+    run(backend, command(nao, q, **horizontal), 100)
+    load = abs(backend.last_cycle.torques[-1, index])
+    assert load > 0.3  # N·m: the arm's weight on a ~0.1 m lever
+    limit = 0.5 * load
+    weak = command(nao, q, **horizontal)
+    weak.stiffness[index] = limit / nao.stall_torques[index]
+    backend.step_command(weak)  # the new stiffness acts from the next cycle (latency)
+    torques, positions, speeds = [], [], []
+    for _ in range(6):
+        backend.step_command(weak)
+        torques.extend(backend.last_cycle.torques[:, index])
+        positions.extend(backend.last_cycle.joint_positions[:, index])
+        speeds.extend(backend.last_cycle.joint_velocities[:, index])
+    assert max(positions) < math.radians(30)
+    np.testing.assert_allclose(np.abs(torques), limit, rtol=1e-6)
+    assert np.all(np.diff(speeds) > 0)  # ShoulderPitch grows downward
+
+
 def test_stiffness_zero_leaves_the_joint_free(nao, q_stand):
     """The lower leg hangs from a bent knee: at stiffness 0 no servo torque at all and it
     swings down under gravity; at stiffness 1 it holds (within the ~1° sag)."""
@@ -391,9 +401,7 @@ def test_hip_yaw_pitch_is_one_motor(nao, q_stand):
     np.testing.assert_array_equal(finals[0], finals[1])
     one = load_model(URDF, ["RHipYawPitch"])
     with pytest.raises(ModelError, match="one motor"):
-        EmulatedBackend(
-            one, "v5", servo_reference_configuration=standing_configuration(one, "double")
-        )
+        EmulatedBackend(one, "v5")
 
 
 def test_position_commands_are_clipped_to_the_joint_limits(nao, q_stand):
@@ -592,22 +600,29 @@ def sole_frame_cop(nao, obs, side):
     return np.array([-moment[1] / force[2], moment[0] / force[2]]), force[2]
 
 
-def test_fsr_of_a_standing_robot(nao, q_stand):
+@pytest.mark.parametrize("support", ["double", "left"])
+def test_fsr_of_a_standing_robot(nao, q_stand, support):
     """Standing still on the servos: each foot's cells sum to its vertical load / g and
     their CoP is the foot's CoP, within the noise of four cells (σ_total = 2 σ; CoP noise
-    about σ · 5 cm / 2.6 kg ≈ 0.2 mm)."""
+    about σ · 5 cm / 2.6 kg ≈ 0.2 mm) on one foot, where every cell carries load. With both
+    feet down only the loads are checked: the rigid servos leave the split of the load
+    statically indeterminate and each foot bears on one edge, outside the cells' reach
+    (the module docstring's known limit)."""
+    q0 = q_stand if support == "double" else standing_configuration(nao, "left")
     backend = make(nao, q_stand, seed=2)
-    backend.reset(q_stand, np.zeros(nao.nv))
+    backend.reset(q0, np.zeros(nao.nv))
     sigma = backend.profile.fsr_noise_kg
     cells = fsr_cell_positions(nao)
-    observations = run(backend, command(nao, q_stand), 150)[-30:]
+    observations = run(backend, command(nao, q0), 150)[-30:]
+    feet = ("left", "right") if support == "double" else ("left",)
     for obs in observations:
-        for side in ("left", "right"):
+        for side in feet:
             reading = obs.sensors.fsr_kg[side]
             cop, fz = sole_frame_cop(nao, obs, side)
-            assert reading.min() > 2 * backend.profile.fsr_zero_threshold  # none cut to 0
             assert reading.sum() == pytest.approx(fz / GRAVITY_MPS2, abs=5 * 2 * sigma)
-            np.testing.assert_allclose(FsrCells(cells[side]).cop(reading), cop, atol=0.002)
+            if support == "left":
+                assert reading.min() > 2 * backend.profile.fsr_zero_threshold  # none cut to 0
+                np.testing.assert_allclose(FsrCells(cells[side]).cop(reading), cop, atol=0.002)
         total = sum(r.sum() for r in obs.sensors.fsr_kg.values())
         assert total == pytest.approx(nao.total_mass_kg, abs=0.15)
 
@@ -702,18 +717,9 @@ def test_servos_hold_a_standing_robot(nao, q_stand, name, capsys):
         )
 
 
-def test_plain_pd_servos_cannot_hold_a_standing_robot(nao, q_stand):
-    """Why ``"reference"`` is the default: Kp = I/T² is far too soft for the loads of
-    standing (module docstring); the same posture command makes the robot fall."""
-    backend = make(nao, q_stand, servo_law="pd")
-    backend.reset(q_stand, np.zeros(nao.nv))
-    observations = run(backend, command(nao, q_stand), 200)
-    assert any(o.fell for o in observations)
-
-
 def test_pushes_and_the_ball_reach_the_world(nao, q_stand):
     backend = EmulatedBackend(
-        nao, "v5", ball=(0.05, 0.05, (1.0, 0.0)), servo_reference_configuration=q_stand
+        nao, "v5", ball=(0.05, 0.05, (1.0, 0.0))
     )
     backend.reset(q_stand, np.zeros(nao.nv))
     cmd = command(nao, q_stand)

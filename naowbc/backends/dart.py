@@ -56,6 +56,7 @@ GROUND_SIZE_M = (20.0, 20.0, 0.1)  # large and thin; its top face is the plane z
 MAX_SPEED = 1e3
 # Vertical force (N) below which the CoP is undefined (NaN): ~0.1 % of NAO's weight.
 MIN_COP_FORCE_N = 0.05
+_ORIGIN = np.zeros(3)  # a body's own origin (read-only use)
 
 
 class DartBackend(Backend):
@@ -118,6 +119,13 @@ class DartBackend(Backend):
             self.ball = self._make_ball(float(mass), float(radius))
             self._ball_start = np.array([*np.asarray(position_xy, dtype=float)[:2], float(radius)])
             self.world.addSkeleton(self.ball)
+        # (body, c_lin m, c_ang I) of the rolling resistance, None without a damped ball
+        self._ball_drag = None
+        if self.ball is not None and any(self._ball_damping):
+            body = self.ball.getBodyNode(0)
+            inertia = body.getInertia().getMoment()[0, 0]  # a sphere: isotropic
+            self._ball_drag = (body, self._ball_damping[0] * body.getMass(),
+                               self._ball_damping[1] * inertia)  # fmt: skip
 
         self._bodies = {b.getName(): b for b in self.skeleton.getBodyNodes()}
         self._foot_index = {FOOT_BODIES[side]: i for i, side in enumerate(FOOT_SIDES)}
@@ -299,15 +307,11 @@ class DartBackend(Backend):
         ball values (0.17, 0.7 per second) a rolling solid sphere slows at
         (c_lin + c_ang · 2/5) / (1 + 2/5) ≈ 0.32 /s, exponentially.
         """
-        if self.ball is None or not any(self._ball_damping):
+        if self._ball_drag is None:
             return
-        body = self.ball.getBodyNode(0)
-        c_lin, c_ang = self._ball_damping
-        mass = body.getMass()
-        inertia = body.getInertia().getMoment()[0, 0]  # a sphere: isotropic
-        body.addExtForce(-c_lin * mass * np.asarray(body.getLinearVelocity()), np.zeros(3),
-                         False, True)  # fmt: skip
-        body.addExtTorque(-c_ang * inertia * np.asarray(body.getAngularVelocity()), False)
+        body, linear, angular = self._ball_drag
+        body.addExtForce(-linear * np.asarray(body.getLinearVelocity()), _ORIGIN, False, True)
+        body.addExtTorque(-angular * np.asarray(body.getAngularVelocity()), False)
 
     # --- internals -----------------------------------------------------------------------
 

@@ -17,43 +17,38 @@ What happens in one cycle, and the assumptions behind it:
   command and stiffness (its own are ignored), and its encoder reports the left one.
 - **Servos**, one per actuated joint, at the physics rate (``physics_dt``, 1 ms), with the
   stiffness ``s`` as a torque limit (facts §1.3: stiffness "is equivalent to a torque
-  limitation"; the clamp is our assumption):
-  ``τ = clamp(Kp (y − q) + Kd (ẏ − q̇) + I_ff ÿ, ±s τ_stall)``, ``τ_stall`` =
-  ``nao.stall_torques``. Two laws (profile ``servo_law``):
-
-  ``"reference"`` (default): ``(y, ẏ, ÿ)`` is a PT2 reference driven by the latched
+  limitation"). Each joint follows a PT2 reference ``(y, ẏ)`` driven by the latched
   command ``u``, ``T² ÿ + 2 D T ẏ + y = K u`` with ``|ẏ| <= V`` (B-Human's measured fits,
-  facts §1.4), stepped exactly at the physics rate; ``I_ff = I``, the joint's inertia with
-  the torso welded and the other joints held (:func:`effective_joint_inertia`: the
-  diagonal of the joint-space mass matrix at a standing posture). An unloaded joint thus
-  follows the PT2 response, while ``Kp = τ_stall / servo_holding_error_rad`` holds it
-  under load (1-2° of sag standing) and ``Kd = max(2 ζ √(Kp I), τ_stall / ω_0)``:
-  critical tracking (ζ = ``servo_tracking_damping``) but at least the motor's
-  torque-speed slope (ω_0 its no-load speed, facts §7.1; at the ankles this floor is what
-  damps the body swaying on its feet, a ~2 Hz mode with a damping ratio near 0.1). A
-  saturated (or free) joint's reference restarts from the joint's state, its velocity
-  clipped to V (anti-windup), so after saturation it approaches the target with the PT2
-  dynamics. Above the torque limit a joint can exceed V for a physics step or two.
+  facts §1.4), stepped exactly at the physics rate, so an unloaded joint moves as the
+  measured joint does. The joint is held on its reference by DART's servo-motor
+  constraint (``ActuatorType.SERVO``): each step it asks for the joint velocity
+  ``ẏ + (y − q) / servo_tracking_time_s``, capped at the fit's V (the measured top
+  speed), with the joint torque bounded by ``±s τ_stall`` (``nao.stall_torques``), and
+  DART's constraint solver finds that torque together with the contact forces. So a joint
+  holds its reference while its load is within the limit (B-Human's fits have unit gain,
+  K = 1.0 / 0.999, facts §1.4: no visible steady-state error under load), and an
+  overloaded joint gets exactly ``±s τ_stall`` and yields. Its reference runs on (it is
+  the command's response), so the servo keeps pushing at its limit for as long as the
+  load exceeds it and then catches up at up to V, as a position servo at its current
+  limit does; a free joint's (``s = 0``) reference follows the joint, so restoring
+  stiffness starts from where the limp joint is. The torque recorded is the joint's
+  constraint impulse over the step (the servo's, plus the end stop's when the joint is at
+  a position limit).
 
-  ``"pd"``: the plain PD, ``y = u``, ``ẏ = ÿ = 0``, ``Kp = I / T²``, ``Kd = 2 D I / T``
-  (:func:`pd_gains`), whose unloaded step response is the PT2 itself (no velocity cap).
-  It is kept to show why it is not the default: that stiffness is the link inertia over
-  T², 1.3 N·m/rad at an ankle pitch where standing needs ~5 N·m/rad per ankle (the real
-  joint's reflected rotor inertia, which DART does not model, is missing), so a NAO on
-  ``"pd"`` servos falls (see the tests).
-- **Servo integration.** Explicit PD torques are unstable at 1 ms at these gains: with the
-  other joints free, a joint can see 20x less inertia than ``I``. So ``Kp`` is DART's
-  implicit joint spring (rest position 0, with the explicit force ``Kp y``), and ``Kd`` is
-  split: ``Kd / 1.8`` as DART's implicit joint damper, ``0.8 Kd / 1.8`` explicit. The
-  implicit damper alone keeps every step stable (an explicit damper no larger than 0.8 of
-  the implicit one cannot destabilise it); the explicit part is needed because DART's
-  contact impulses do not see the implicit damper, which on a foot in contact damps the
-  light foot instead of the body above it. The torque is evaluated accordingly (implicit
-  terms at the end of the step, explicit ones at its start; checked against DART in the
-  tests). When the torque predicted at a step's start reaches ``s τ_stall``, that joint's
-  spring and damper are switched off for the step and the clamped torque is applied
-  explicitly, so a saturated joint gets exactly ``±s τ_stall`` and a joint at stiffness 0
-  is free.
+  Known limit of rigid servos: with both feet down the chain is closed and its internal
+  load is statically indeterminate; the solver picks a distribution in which each foot
+  bears on one edge (FSRs of the other edge read 0). Compliant servos would share it; the
+  two ways tried (a torque-dependent reference offset, DART's constraint-force mixing)
+  made the one-legged robot fall, so neither is used.
+
+  Why a constraint and not a PD torque: an explicit PD at 1 ms is unstable at stiff gains
+  (a foot has ~20x less inertia than the leg its joint is designed for), and DART's
+  implicit joint springs, which are stable, are not seen by its contact solver: a stance
+  leg standing on such springs carried 1.2 N·m at the ankle while the spring formula said
+  3.9 N·m, i.e. the servos were ~3x softer in contact than designed and saturated at
+  about a third of their real limit, which made a one-legged NAO's ankle saw-tooth and
+  creep. The servo constraint is solved with the contacts, so the recorded
+  torque is what the physics applied (checked against the statics in the tests).
 - **Encoders.** The true angle rounded to ``2π / 2**encoder_bits``.
 - **Gyro.** Torso angular velocity in the IMU frame (at the end of the cycle) + a bias
   (drawn at reset, then a random walk) + white noise, clipped to the range; NaN z on V4.
@@ -105,7 +100,6 @@ from naowbc.backends.base import (
 )
 from naowbc.backends.dart import COLLISION_DETECTORS, MAX_SPEED, DartBackend
 from naowbc.backends.nao_profiles import PROFILES, NaoProfile, PT2Target, profile_with_overrides
-from naowbc.control.stance import standing_configuration
 from naowbc.errors import ModelError, NaowbcError
 from naowbc.model import FOOT_BODIES, FOOT_FRAMES, FSR_FRAMES, GRAVITY_MPS2, NaoModel
 
@@ -114,13 +108,11 @@ __all__ = [
     "EmulatedBackend",
     "FsrCells",
     "JointServos",
-    "effective_joint_inertia",
     "fsr_cell_positions",
     "pt2_step_metrics",
     "pt2_step_response",
     "pt2_transition",
     "joint_servos",
-    "pd_gains",
     "quantize_angle",
     "step_response_metrics",
 ]
@@ -128,77 +120,36 @@ __all__ = [
 IMU_FRAME = "imu"
 ACCELEROMETER_FRAME = "accelerometer"
 HIP_YAW_PITCH = ("LHipYawPitch", "RHipYawPitch")
-# Explicit share of the servo damping, relative to the implicit (DART) damper; < 1 keeps
-# the split unconditionally stable (module docstring).
-EXPLICIT_DAMPING_FRACTION = 0.8
 # Normal force (N) below which a foot's CoP is undefined (its cells get no force).
 MIN_FOOT_FORCE_N = 1e-6
 
 
-# --- servo gains -----------------------------------------------------------------------
-
-
-def effective_joint_inertia(nao: NaoModel, q: np.ndarray) -> np.ndarray:
-    """(na,) kg·m²: the inertia each joint drives with the torso welded and every other
-    joint held, i.e. the diagonal of the joint-space mass matrix at ``q``."""
-    mass_matrix = pin.crba(nao.model, nao.create_data(), np.asarray(q, dtype=float))
-    return np.diag(mass_matrix)[6:].copy()
-
-
-def pd_gains(inertia: np.ndarray, T: np.ndarray, D: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``(Kp, Kd)`` making ``I q̈ = Kp (u − q) − Kd q̇`` the PT2 ``T² q̈ + 2 D T q̇ + q = u``:
-    ``Kp = I / T²``, ``Kd = 2 D I / T`` (the ``"pd"`` servo law)."""
-    inertia, T, D = (np.asarray(x, dtype=float) for x in (inertia, T, D))
-    return inertia / T**2, 2.0 * D * inertia / T
+# --- servo parameters ------------------------------------------------------------------
 
 
 @dataclass(frozen=True, eq=False)
 class JointServos:
     """Per-joint servo parameters in ``nao.joint_names`` order: the PT2 targets ``T`` s,
-    ``D``, ``K``, ``V`` rad/s; ``stall`` N·m; ``inertia`` kg·m² (the design inertia); the
-    gains ``kp`` N·m/rad and ``kd`` N·m·s/rad; ``feedforward_inertia`` kg·m² (``inertia``
-    for the ``"reference"`` law, 0 for ``"pd"``)."""
+    ``D``, ``K``, ``V`` rad/s and the stall torque ``stall`` N·m."""
 
-    law: str
     T: np.ndarray
     D: np.ndarray
     K: np.ndarray
     V: np.ndarray
     stall: np.ndarray
-    inertia: np.ndarray
-    kp: np.ndarray
-    kd: np.ndarray
-    feedforward_inertia: np.ndarray
 
 
-def joint_servos(
-    nao: NaoModel, profile: NaoProfile, q_ref: np.ndarray | None = None
-) -> JointServos:
-    """The servo parameters of every actuated joint of ``nao`` under ``profile`` (module
-    docstring). ``q_ref``: the configuration whose inertias the gains are designed at, by
-    default :func:`~naowbc.control.stance.standing_configuration` in double support."""
-    for table, what in ((profile.pt2, "PT2 fit"), (profile.motor_no_load_speed, "speed")):
-        missing = [name for name in nao.joint_names if name not in table]
-        if missing:
-            raise ModelError(
-                f"NAO profile {profile.name!r} has no {what} for {', '.join(missing)}; it has "
-                + ", ".join(table)
-            )
+def joint_servos(nao: NaoModel, profile: NaoProfile) -> JointServos:
+    """The servo parameters of every actuated joint of ``nao`` under ``profile``."""
+    missing = [name for name in nao.joint_names if name not in profile.pt2]
+    if missing:
+        raise ModelError(
+            f"NAO profile {profile.name!r} has no PT2 fit for {', '.join(missing)}; it has "
+            + ", ".join(profile.pt2)
+        )
     fits = [profile.pt2[name] for name in nao.joint_names]
     T, D, K, V = (np.array([getattr(fit, key) for fit in fits]) for key in "TDKV")
-    if q_ref is None:
-        q_ref = standing_configuration(nao, "double")
-    inertia = effective_joint_inertia(nao, q_ref)
-    stall = nao.stall_torques
-    if profile.servo_law == "pd":
-        kp, kd = pd_gains(inertia, T, D)
-        feedforward = np.zeros(nao.na)
-    else:
-        kp = stall / profile.servo_holding_error_rad
-        motor = stall / np.array([profile.motor_no_load_speed[n] for n in nao.joint_names])
-        kd = np.maximum(2.0 * profile.servo_tracking_damping * np.sqrt(kp * inertia), motor)
-        feedforward = inertia.copy()
-    return JointServos(profile.servo_law, T, D, K, V, stall, inertia, kp, kd, feedforward)
+    return JointServos(T, D, K, V, nao.stall_torques)
 
 
 def pt2_transition(T: np.ndarray, D: np.ndarray, dt: float) -> np.ndarray:
@@ -386,8 +337,6 @@ class EmulatedBackend(DartBackend):
             :class:`DartBackend`;
             the cycle must be a whole number of physics steps.
         fixed_base: weld the torso where :meth:`reset` puts it (a test stand).
-        servo_reference_configuration: the ``q`` the ``"pd"`` law's gains are designed
-            at (:func:`joint_servos`; default: standing in double support).
     """
 
     def __init__(
@@ -401,7 +350,6 @@ class EmulatedBackend(DartBackend):
         collision_detector: str = "bullet",
         ball_damping: tuple[float, float] = (0.0, 0.0),
         fixed_base: bool = False,
-        servo_reference_configuration: np.ndarray | None = None,
     ):
         if isinstance(profile, str):
             profile = profile_with_overrides(profile)
@@ -424,23 +372,17 @@ class EmulatedBackend(DartBackend):
                 f"physics steps of {self.physics_dt} s"
             )
         self._substeps = n
-        self.servos = joint_servos(nao, profile, servo_reference_configuration)
+        self.servos = joint_servos(nao, profile)
         self._pt2_transition = pt2_transition(self.servos.T, self.servos.D, self.physics_dt)
-        self._clamped = np.zeros(nao.na)
         self._hyp = self._hip_yaw_pitch_indices()
         self._lower, self._upper = nao.position_limits
-        self._dofs = [self.skeleton.getDof(int(i)) for i in self.state_map.dart_joint_indices]
         self._joints = [self.skeleton.getJoint(name) for name in nao.joint_names]
-        self._zero_dofs = np.zeros(self.skeleton.getNumDofs())
-        # Kd split (module docstring): implicit damper and explicit part, explicit <= 0.8
-        # implicit.
-        self._kd_implicit = self.servos.kd / (1.0 + EXPLICIT_DAMPING_FRACTION)
-        self._kd_explicit = self.servos.kd - self._kd_implicit
-        self._linear = np.zeros(nao.na, dtype=bool)  # spring-damper on (not saturated)
-        for joint, dof in zip(self._joints, self._dofs, strict=True):
-            joint.setActuatorType(dart.dynamics.ActuatorType.FORCE)
-            dof.setRestPosition(0.0)
-        self._set_springs(np.zeros(nao.na, dtype=bool), force_all=True)
+        for joint in self._joints:
+            joint.setActuatorType(dart.dynamics.ActuatorType.SERVO)
+        n_dofs = self.skeleton.getNumDofs()
+        self._commands = np.zeros(n_dofs)  # joint velocities asked of the servos; root 0
+        self._force_lower = np.full(n_dofs, -np.inf)  # the root is not actuated
+        self._force_upper = np.full(n_dofs, np.inf)
 
         data = nao.create_data()
         pin.framesForwardKinematics(nao.model, data, nao.neutral())
@@ -525,8 +467,6 @@ class EmulatedBackend(DartBackend):
         self._ref_y = obs.q[7:].copy()
         self._ref_v = obs.v[6:].copy()
         self._hold_hip_reference()
-        self._saturated = np.zeros(na, dtype=bool)
-        self._set_springs(np.zeros(na, dtype=bool), force_all=True)
         self._positions = self.skeleton.getPositions()
         self._velocities = self.skeleton.getVelocities()
         self._accel_point_velocity = np.asarray(
@@ -561,10 +501,16 @@ class EmulatedBackend(DartBackend):
             self._queue.append(latched)
         u, s = self._applied
         limit = s * self.servos.stall
+        self._force_lower[self.state_map.dart_joint_indices] = -limit
+        self._force_upper[self.state_map.dart_joint_indices] = limit
+        self.skeleton.setForceLowerLimits(self._force_lower)
+        self.skeleton.setForceUpperLimits(self._force_upper)
         pushes = self._resolve_pushes(external_forces or {})
 
         h = self.physics_dt
         idx = self.state_map.dart_joint_indices
+        tracking_rate = 1.0 / self.profile.servo_tracking_time_s
+        speed = self.servos.V
         n, na = self._substeps, self.nao.na
         times = np.empty(n)
         trace_q, trace_v = np.empty((n, na)), np.empty((n, na))
@@ -573,9 +519,9 @@ class EmulatedBackend(DartBackend):
         specific_force_sum = np.zeros(3)
         for k in range(n):
             q, qd = self._positions[idx], self._velocities[idx]
-            target, rate, feedforward = self._servo_targets(u, s, q, qd)
-            explicit = self._kd_explicit * (rate - qd) + feedforward
-            self.skeleton.setForces(self._servo_forces(target, rate, explicit, limit, q, qd))
+            target, rate = self._servo_targets(u, s, q, qd)
+            self._commands[idx] = np.clip(rate + tracking_rate * (target - q), -speed, speed)
+            self.skeleton.setCommands(self._commands)
             for body, force, com in pushes:
                 body.addExtForce(force, com, False, True)
             self._apply_ball_rolling_resistance()
@@ -587,12 +533,7 @@ class EmulatedBackend(DartBackend):
                 np.isfinite(self._positions).all() and np.abs(self._velocities).max() <= MAX_SPEED
             ):
                 self._check_divergence()  # raises, naming the offending dof
-            q1, qd1 = self._positions[idx], self._velocities[idx]
-            tau = np.where(
-                self._linear,
-                self.servos.kp * (target - q1) + self._kd_implicit * (rate - qd1) + explicit,
-                self._clamped,
-            )
+            tau = np.asarray(self.skeleton.getJointConstraintImpulses())[idx] / h
             point_velocity = np.asarray(self._torso.getLinearVelocity(self._accel_offset))
             rotation = np.asarray(self._torso.getTransform().rotation())
             specific_force_sum += rotation.T @ (
@@ -600,7 +541,8 @@ class EmulatedBackend(DartBackend):
             )
             self._accel_point_velocity = point_velocity
             times[k] = self.time_s
-            trace_q[k], trace_v[k], trace_tau[k], trace_target[k] = q1, qd1, tau, target
+            trace_q[k], trace_v[k] = self._positions[idx], self._velocities[idx]
+            trace_tau[k], trace_target[k] = tau, target
         self._trace = CycleTrace(times, trace_q, trace_v, trace_tau, trace_target)
         obs = self._observe(self.world.getLastCollisionResult().getContacts(), with_forces=True)
         specific_force = self._imu_rotation.T @ (specific_force_sum / n)
@@ -639,13 +581,11 @@ class EmulatedBackend(DartBackend):
             self._ref_y[right], self._ref_v[right] = self._ref_y[left], self._ref_v[left]
 
     def _servo_targets(self, u, s, q, qd):
-        """``(y, ẏ, I_ff ÿ)`` of every joint's servo for this physics step (at its end)."""
+        """``(y, ẏ)`` of every joint's servo reference for this physics step (at its end)."""
         sv, h = self.servos, self.physics_dt
-        if sv.law == "pd":
-            return u, 0.0, 0.0
-        restart = self._saturated | (s <= 0.0)  # anti-windup; a free joint's reference
-        y, yd = self._ref_y, self._ref_v  # follows the joint
-        y[restart], yd[restart] = q[restart], np.clip(qd, -sv.V, sv.V)[restart]
+        free = s <= 0.0  # a limp joint's reference follows the joint
+        y, yd = self._ref_y, self._ref_v
+        y[free], yd[free] = q[free], np.clip(qd, -sv.V, sv.V)[free]
         self._hold_hip_reference()
         # Exact step of the linear PT2 (u held), then the velocity cap; a capped step moves
         # the position with the mean of the start and capped end velocities.
@@ -657,35 +597,9 @@ class EmulatedBackend(DartBackend):
         if capped.any():
             yd_new = np.clip(yd_new, -sv.V, sv.V)
             y_new = np.where(capped, y + 0.5 * h * (yd + yd_new), y_new)
-        acceleration = (yd_new - yd) / h
         self._ref_y, self._ref_v = y_new, yd_new
         self._hold_hip_reference()
-        return self._ref_y.copy(), self._ref_v.copy(), sv.feedforward_inertia * acceleration
-
-    def _set_springs(self, linear: np.ndarray, force_all: bool = False) -> None:
-        """Switch DART's implicit spring-damper on (linear servo) or off (saturated)."""
-        changed = np.arange(self.nao.na) if force_all else np.flatnonzero(linear != self._linear)
-        for i in changed:
-            on = bool(linear[i])
-            self._dofs[i].setSpringStiffness(float(self.servos.kp[i]) if on else 0.0)
-            self._dofs[i].setDampingCoefficient(float(self._kd_implicit[i]) if on else 0.0)
-        self._linear = linear.copy()
-
-    def _servo_forces(self, target, rate, explicit, limit, q, qd) -> np.ndarray:
-        """DART generalized forces for one physics step. With the implicit spring-damper
-        on, DART adds ``−Kp q⁺ − Kd_i q̇⁺``, so the explicit force is
-        ``Kp y + Kd_i ẏ + Kd_e (ẏ − q̇) + I_ff ÿ``."""
-        sv, h = self.servos, self.physics_dt
-        predicted = sv.kp * (target - q - h * qd) + self._kd_implicit * (rate - qd) + explicit
-        linear = np.abs(predicted) < limit
-        self._set_springs(linear)
-        self._clamped = np.clip(predicted, -limit, limit)
-        self._saturated = ~linear
-        forces = self._zero_dofs.copy()
-        forces[self.state_map.dart_joint_indices] = np.where(
-            linear, sv.kp * target + self._kd_implicit * rate + explicit, self._clamped
-        )
-        return forces
+        return self._ref_y.copy(), self._ref_v.copy()
 
     # --- sensors ---------------------------------------------------------------------------
 

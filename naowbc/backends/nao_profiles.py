@@ -25,14 +25,11 @@ from naowbc.model import both_sides
 
 __all__ = [
     "PROFILES",
-    "SERVO_LAWS",
     "NaoProfile",
     "PT2Target",
     "ProfileError",
     "profile_with_overrides",
 ]
-
-SERVO_LAWS = ("reference", "pd")
 
 
 class ProfileError(NaowbcError):
@@ -97,21 +94,6 @@ def _pt2_table() -> Mapping[str, PT2Target]:
     return MappingProxyType(table)
 
 
-# Joint-side no-load speeds (rad/s), facts §7.1 [S]: NAO6 datasheet motor speed ÷ gear
-# ratio (V4/V5 leg motors of the same family, §7.2 [U]).
-_NO_LOAD_SPEED = {
-    "HeadYaw": 7.46, "HeadPitch": 6.47,
-    "ShoulderPitch": 7.94, "ShoulderRoll": 6.47, "ElbowYaw": 7.46, "ElbowRoll": 6.47,
-    "WristYaw": 17.38,
-    "HipYawPitch": 4.53, "HipRoll": 4.53, "HipPitch": 6.96, "KneePitch": 6.96,
-    "AnklePitch": 6.96, "AnkleRoll": 4.53,
-}  # fmt: skip
-
-
-def _no_load_speeds() -> Mapping[str, float]:
-    return MappingProxyType(both_sides(_NO_LOAD_SPEED))
-
-
 @dataclass(frozen=True, eq=False)
 class NaoProfile:
     """One NAO version as a controller meets it. Units in brackets.
@@ -135,15 +117,9 @@ class NaoProfile:
     Joints
       - ``encoder_bits``: encoder resolution, ``2π / 2**bits`` rad per count.
       - ``pt2`` {joint: :class:`PT2Target`}: the measured position response per joint.
-      - ``servo_law``: ``"reference"`` (default) or ``"pd"``, see
-        :mod:`naowbc.backends.emulated`.
-      - ``servo_holding_error_rad`` [rad]: ``"reference"`` law: the tracking error at which
-        the position term alone reaches the stall torque (holding stiffness
-        ``Kp = τ_stall / this``).
-      - ``servo_tracking_damping``: ``"reference"`` law: damping ratio of the tracking loop
-        for the unloaded joint (the motor's own damping is a floor, below).
-      - ``motor_no_load_speed`` {joint: rad/s}: joint-side no-load speed of the motor; its
-        torque-speed slope ``τ_stall / this`` is the least damping of the joint's servo.
+      - ``servo_tracking_time_s`` [s]: time constant with which a servo pulls its joint
+        back onto the PT2 reference (the velocity it asks for is ``ẏ + (y − q) / this``);
+        see :mod:`naowbc.backends.emulated`.
 
     Foot force sensors (4 per foot)
       - ``fsr_range_kg`` [kg]: a cell saturates here; ``fsr_noise_kg`` [kg]: white noise;
@@ -163,10 +139,7 @@ class NaoProfile:
     angle_filter_time_constant_s: float
     encoder_bits: int
     pt2: Mapping[str, PT2Target]
-    servo_law: str
-    servo_holding_error_rad: float
-    servo_tracking_damping: float
-    motor_no_load_speed: Mapping[str, float]
+    servo_tracking_time_s: float
     fsr_range_kg: float
     fsr_noise_kg: float
     fsr_zero_threshold: float
@@ -181,19 +154,6 @@ class NaoProfile:
                 raise ProfileError(self.name, f"pt2.{joint}", target, "a PT2Target")
             for key, (kind, allowed) in _PT2_RULES.items():
                 _check(self.name, f"pt2.{joint}.{key}", getattr(target, key), kind, allowed)
-        if not isinstance(self.motor_no_load_speed, Mapping):
-            raise ProfileError(
-                self.name,
-                "motor_no_load_speed",
-                self.motor_no_load_speed,
-                "a mapping joint -> rad/s",
-            )
-        for joint, speed in self.motor_no_load_speed.items():
-            kind, allowed = _SPEED_RULE
-            _check(self.name, f"motor_no_load_speed.{joint}", speed, kind, allowed)
-        object.__setattr__(
-            self, "motor_no_load_speed", MappingProxyType(dict(self.motor_no_load_speed))
-        )
         if self.pt2["RHipYawPitch"] != self.pt2["LHipYawPitch"]:
             raise ProfileError(
                 self.name,
@@ -217,14 +177,11 @@ _RULES: dict[str, tuple[str, str]] = {
     "accel_range": ("pos", "a positive number (m/s^2)"),
     "angle_filter_time_constant_s": ("pos", "a positive number of seconds"),
     "encoder_bits": ("bits", "an integer from 1 to 32"),
-    "servo_law": ("choice", "one of " + ", ".join(SERVO_LAWS)),
-    "servo_holding_error_rad": ("pos", "a positive angle (rad)"),
-    "servo_tracking_damping": ("pos", "a positive damping ratio"),
+    "servo_tracking_time_s": ("pos", "a positive number of seconds"),
     "fsr_range_kg": ("pos", "a positive number (kg)"),
     "fsr_noise_kg": ("nonneg", "a number >= 0 (kg)"),
     "fsr_zero_threshold": ("nonneg", "a number >= 0 (kg)"),
 }
-_SPEED_RULE = ("pos_or_inf", "a positive speed (rad/s), or inf for no motor damping")
 _PT2_RULES: dict[str, tuple[str, str]] = {
     "T": ("pos", "a positive time constant (s)"),
     "D": ("pos", "a positive damping ratio"),
@@ -243,8 +200,6 @@ def _check(profile: str, key: str, value: Any, kind: str, allowed: str) -> None:
     elif kind in ("count", "bits"):
         ok = isinstance(value, int) and not isinstance(value, bool) and value >= 0
         ok = ok and (kind == "count" or 1 <= value <= 32)
-    elif kind == "choice":
-        ok = value in SERVO_LAWS
     elif kind == "pos_or_inf":
         ok = _is_number(value) and (value == math.inf or (math.isfinite(value) and value > 0))
     else:
@@ -268,14 +223,10 @@ _V5 = NaoProfile(
     angle_filter_time_constant_s=1.0,  # §4.1 [V] exists, algorithm unpublished; τ is [U]
     encoder_bits=12,  # §4.2 [S] NAO6 datasheet "12 bits / 0.1°"; V4/V5 same [U]
     pt2=_pt2_table(),  # §1.4 [V] legs (B-Human V5 fits); head/arms [U], see above
-    servo_law="reference",  # our model, see naowbc/backends/emulated.py
-    # [U] stall torque at 0.02 rad: ~0.3° sag standing. B-Human's fits have unit gain
-    # (K = 1.0, 0.999: no visible steady-state error under load, §1.4) and the paper's
-    # Fig. 7(d) shows the real joints on the virtual model's; 0.1 rad (2° sag) let the
-    # emulated robot sway off its foot within 3 s.
-    servo_holding_error_rad=0.02,
-    servo_tracking_damping=1.0,  # [U] critically damped tracking when unloaded
-    motor_no_load_speed=_no_load_speeds(),  # §7.1 [S] NAO6 datasheet ÷ gear ratio
+    # [U] 5 ms: the servo closes a position error at 200 /s, well above the PT2
+    # bandwidths (1/T ~ 30-50 /s), so an unloaded joint follows its measured PT2 fit; the
+    # torque it may use is bounded by the stiffness, which is what makes it compliant.
+    servo_tracking_time_s=0.005,
     fsr_range_kg=25.0 / 9.81,  # §4.3 [V] "working range from 0 N to 25 N", values in kg
     fsr_noise_kg=0.01,  # [U] not published
     fsr_zero_threshold=0.04,  # §4.3 [S] NAO6 datasheet "Sensitivity: 40 g approx."
@@ -316,8 +267,6 @@ def profile_with_overrides(name: str, overrides: Mapping[str, Any] | None = None
             raise ProfileError(name, str(key), value, "unknown key; allowed: " + ", ".join(_FIELDS))
         if key == "pt2":
             changes[key] = _merge_pt2(name, base.pt2, value)
-        elif key == "motor_no_load_speed":
-            changes[key] = _merge_speeds(name, base.motor_no_load_speed, value)
         else:
             kind, allowed = _RULES[key]
             _check(name, key, value, kind, allowed)
@@ -350,18 +299,4 @@ def _merge_pt2(profile: str, table: Mapping[str, PT2Target], value: Any) -> dict
     for joint, other in (("LHipYawPitch", "RHipYawPitch"), ("RHipYawPitch", "LHipYawPitch")):
         if joint in value and other not in value:
             merged[other] = merged[joint]
-    return merged
-
-
-def _merge_speeds(profile: str, table: Mapping[str, float], value: Any) -> dict:
-    if not isinstance(value, Mapping):
-        raise ProfileError(profile, "motor_no_load_speed", value, "a mapping joint name -> rad/s")
-    merged = dict(table)
-    for joint, speed in value.items():
-        if joint not in table:
-            allowed = "a joint; allowed: " + ", ".join(table)
-            raise ProfileError(profile, f"motor_no_load_speed.{joint}", speed, allowed)
-        kind, allowed = _SPEED_RULE
-        _check(profile, f"motor_no_load_speed.{joint}", speed, kind, allowed)
-        merged[joint] = float(speed)
     return merged
