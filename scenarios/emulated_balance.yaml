@@ -28,6 +28,7 @@ controller:
   estimator: ekf
   feedback: virtual_model
   stiffness: 1.0
+  servo_delay_compensation: true   # beyond the paper; variant paper_commands: off
   virtual_model: {substeps: 70, frozen_dynamics: true}
   locked_joints: [LWristYaw, RWristYaw, HeadYaw, HeadPitch, LElbowYaw, LElbowRoll,
                   RElbowYaw, RElbowRoll, LHipYawPitch, RHipYawPitch]
@@ -42,5 +43,6 @@ variants:
   onboard_angles: {controller: {estimator: onboard_angles}}
   virtual_model: {}
   measured_state: {controller: {feedback: measured_state}}
+  paper_commands: {controller: {servo_delay_compensation: false}}
   v4: {backend: {profile: v4}}
   v6: {backend: {profile: v6}, controller: {dt: 0.012}}   # the NAO6 LoLA cycle

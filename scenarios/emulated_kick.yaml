@@ -3,10 +3,17 @@
 # Priorities as on the paper's hardware: CoM height > CP > swing-foot pose (> posture);
 # gravity and Coriolis dropped from WBOSC and virtual model; neck, elbows and the coupled
 # hip yaw-pitch joints locked (see emulated_balance.yaml).
+#
+# Timing: the paper gives no hardware timing ("sinusoidal" CP and foot trajectories). Its
+# simulated swing (27 cm in 0.1 s, scenarios/kick.yaml) needs the hip pitch to turn at
+# ~16 rad/s; NAO's servos top out at 4-8 rad/s (B-Human's fits), and the robot falls
+# (variant paper_swing). This kick swings 14 cm in 0.3 s after a 4 cm wind-up, and shifts
+# the CP over 1.5 s (a 1 s shift falls on the emulated robot): the largest kick found that
+# stands with joint tracking under 0.02 rad.
 # Ablations: --variant ekf / onboard_angles, --variant virtual_model / measured_state.
 name: emulated_kick
 description: "Sec. VII-D: dynamic kick of a 45 g SPL ball, emulated NAO V5"
-duration: 8.0
+duration: 15.0          # s: the ball rolls to rest (< 2 cm/s) before the end
 seed: 0
 backend: {type: emulated, profile: v5, physics_dt: 0.001, ground_friction: 0.7}
 controller:
@@ -15,6 +22,7 @@ controller:
   estimator: ekf
   feedback: virtual_model
   stiffness: 1.0
+  servo_delay_compensation: true   # beyond the paper; variant paper_commands: off
   virtual_model: {substeps: 70, frozen_dynamics: true}
   locked_joints: [LWristYaw, RWristYaw, HeadYaw, HeadPitch, LElbowYaw, LElbowRoll,
                   RElbowYaw, RElbowRoll, LHipYawPitch, RHipYawPitch]
@@ -25,22 +33,30 @@ controller:
     - {type: posture, kp: 50.0, kd: 10.0}
 initial:
   support: double
-ball: {mass: 0.045, radius: 0.05, position: [0.17, -0.056]}
+ball:  # the 2016 SPL ball, rolling resistance as in scenarios/kick.yaml (Webots SPLBall)
+  mass: 0.045
+  radius: 0.05
+  position: [0.17, -0.056]
+  linear_damping: 0.17
+  angular_damping: 0.7
 kick:
   stance: left
   shift_start: 0.5
-  shift_duration: 1.0
+  shift_duration: 1.5
   settle_duration: 0.5
   switch_duration: 0.05
   lift_duration: 0.4
   lift_height: 0.04
   windup_duration: 0.4
-  windup_back: 0.10
-  swing_distance: 0.27
-  swing_duration: 0.1
+  windup_back: 0.04
+  swing_distance: 0.14
+  swing_duration: 0.3
   recover_duration: 0.6
 variants:
   ekf: {}
   onboard_angles: {controller: {estimator: onboard_angles}}
   virtual_model: {}
   measured_state: {controller: {feedback: measured_state}}
+  paper_commands: {controller: {servo_delay_compensation: false}}
+  paper_swing:  # the simulated kick's swing of scenarios/kick.yaml
+    kick: {windup_back: 0.10, swing_distance: 0.27, swing_duration: 0.1}

@@ -54,3 +54,37 @@ def test_same_seed_same_run_and_another_seed_differs():
         b["meas_q_LKneePitch"]
     )
     assert not a["est_roll"].equals(c["est_roll"])
+
+
+KICK = scenarios_dir() / "emulated_kick.yaml"
+
+
+@pytest.fixture(scope="module")
+def kick_run():
+    # 6 s: through the swing (3.35-3.65 s) and the recovery, to 1.7 s after the kick
+    outcome = simulate(load_scenario_file(KICK).resolve("ekf", duration=6.0))
+    return outcome, compute_metrics(outcome)
+
+
+def test_emulated_kick_stands_meets_the_issue_targets_and_kicks_the_ball(kick_run):
+    outcome, m = kick_run
+    assert outcome.status == "ok", outcome.fall_reason
+    assert m["orientation_rms_deg"] <= 1.0  # issue 5 target
+    assert m["joint_tracking_rms_rad"] <= 0.02  # issue 5 target (paper Fig. 7(d))
+    ts = outcome.timeseries
+    assert ts["ball_x"].iloc[-1] - ts["ball_x"].iloc[0] > 0.5  # m: kicked forward
+    assert m["ball_speed_mps"] > 0.3
+
+
+def test_the_kick_holds_the_stance_hip_roll_at_its_limit_without_clipping(kick_run):
+    """On one foot the stance hip roll sits at its −0.379 rad limit: the controller holds
+    it there as a constraint (naowbc.control.contact), so the virtual model's command
+    never leaves the limits and the hip roll command stays on the limit, not beyond."""
+    outcome, _ = kick_run
+    nao = build_model(outcome.scenario)
+    lower, upper = nao.position_limits
+    commands = outcome.timeseries[[f"vm_q_{j}" for j in nao.joint_names]].to_numpy()
+    assert np.all(np.isfinite(commands))
+    assert np.all(commands >= lower) and np.all(commands <= upper)
+    hip = nao.joint_index("LHipRoll")
+    assert np.isclose(commands[:, hip], lower[hip], atol=1e-9).any()

@@ -718,12 +718,33 @@ def test_servos_hold_a_standing_robot(nao, q_stand, name, capsys):
 
 
 def test_pushes_and_the_ball_reach_the_world(nao, q_stand):
-    backend = EmulatedBackend(
-        nao, "v5", ball=(0.05, 0.05, (1.0, 0.0))
-    )
+    backend = EmulatedBackend(nao, "v5", ball=(0.05, 0.05, (1.0, 0.0)))
     backend.reset(q_stand, np.zeros(nao.nv))
     cmd = command(nao, q_stand)
     quiet = run(backend, cmd, 30)[-1]
     pushed = [backend.step_command(cmd, {"torso": np.array([4.0, 0.0, 0.0])}) for _ in range(30)]
     assert pushed[-1].cop_world[0] > quiet.cop_world[0] + 0.01
     np.testing.assert_allclose(pushed[-1].ball_position, [1.0, 0.0, 0.05], atol=1e-3)
+
+
+def test_servo_delay_is_latency_plus_the_pt2_ramp_lag(nao, q_stand):
+    """An unloaded knee commanded along a 1 rad/s ramp: once the PT2 transient has died
+    (0.3 s, > 10 T), the joint runs the ramp ``servo_delays_s`` behind. The command is held
+    over each 10 ms cycle (a staircase, on average half a cycle behind the ramp it
+    samples), so the lag is compared with that added; 1 ms of tolerance."""
+    from naowbc.backends.nao_profiles import servo_delays_s
+
+    backend, q, _ = bench(nao, q_stand, gravity=False)
+    index = nao.joint_index("LKneePitch")
+    start, rate, cycle = q[7 + index], 1.0, backend.profile.cycle_s
+    times, angles = [], []
+    for k in range(40):
+        backend.step_command(command(nao, q, LKneePitch=rate * k * cycle))
+        times.extend(backend.last_cycle.time_s)
+        angles.extend(backend.last_cycle.joint_positions[:, index])
+    times, angles = np.array(times), np.array(angles)
+    late = times > 0.3
+    # the staircase u(t) = rate · cycle · floor(t / cycle) averages rate · (t − cycle / 2)
+    lag = np.mean(times[late] - (angles[late] - start) / rate) - 0.5 * cycle
+    expected = servo_delays_s(backend.profile, nao.joint_names)[index]
+    assert lag == pytest.approx(expected, abs=1e-3)

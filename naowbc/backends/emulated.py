@@ -583,10 +583,11 @@ class EmulatedBackend(DartBackend):
     def _servo_targets(self, u, s, q, qd):
         """``(y, ẏ)`` of every joint's servo reference for this physics step (at its end)."""
         sv, h = self.servos, self.physics_dt
-        free = s <= 0.0  # a limp joint's reference follows the joint
         y, yd = self._ref_y, self._ref_v
-        y[free], yd[free] = q[free], np.clip(qd, -sv.V, sv.V)[free]
-        self._hold_hip_reference()
+        free = s <= 0.0  # a limp joint's reference follows the joint
+        if free.any():
+            y[free], yd[free] = q[free], np.clip(qd, -sv.V, sv.V)[free]
+            self._hold_hip_reference()
         # Exact step of the linear PT2 (u held), then the velocity cap; a capped step moves
         # the position with the mean of the start and capped end velocities.
         phi = self._pt2_transition

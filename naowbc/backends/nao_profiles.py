@@ -15,10 +15,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
+
+import numpy as np
 
 from naowbc.errors import NaowbcError
 from naowbc.model import both_sides
@@ -29,6 +31,7 @@ __all__ = [
     "PT2Target",
     "ProfileError",
     "profile_with_overrides",
+    "servo_delays_s",
 ]
 
 
@@ -300,3 +303,11 @@ def _merge_pt2(profile: str, table: Mapping[str, PT2Target], value: Any) -> dict
         if joint in value and other not in value:
             merged[other] = merged[joint]
     return merged
+
+
+def servo_delays_s(profile: NaoProfile, joint_names: Sequence[str]) -> np.ndarray:
+    """Per joint (s): how far a joint lags a command moving at constant speed — the
+    command latency, ``latency_cycles · cycle_s``, plus the ramp lag of its PT2 fit,
+    ``2 D T`` (``T² ÿ + 2 D T ẏ + y = u`` follows ``u = v t`` at ``y = v (t − 2 D T)``)."""
+    latency = profile.latency_cycles * profile.cycle_s
+    return np.array([latency + 2.0 * profile.pt2[n].D * profile.pt2[n].T for n in joint_names])

@@ -113,7 +113,9 @@ def contact_dynamics(
             raise np.linalg.LinAlgError(f"Φ is not positive definite in single support ({info})")
         factor_pinv = dtrtri(factor, lower=1)[0]
     elif len(feet) == 1:  # positive definite on the free joints, zero on the held ones
-        free = np.setdiff1d(np.arange(phi.shape[0]), held)
+        free = np.ones(phi.shape[0], dtype=bool)
+        free[list(held)] = False
+        free = np.flatnonzero(free)
         block, info = dpotrf(phi[np.ix_(free, free)], lower=1, clean=1)
         if info != 0:
             raise np.linalg.LinAlgError(f"Φ is not positive definite on the free joints ({info})")

@@ -12,11 +12,13 @@ Each control cycle:
    overwritten with the encoders and their finite-difference rates).
 3. **WBOSC** on the virtual robot's clean state.
 4. **Virtual model**: the torque drives the copy through the contact-constrained dynamics
-   in N substeps; its joint positions, checked against the limits, are the command.
+   in N substeps; its joint positions, checked against the limits, are the command —
+   optionally extrapolated by each servo's delay (``command_lead_s``; beyond the paper).
 """
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -33,13 +35,19 @@ ESTIMATORS = ("ekf", "onboard_angles")
 FEEDBACKS = ("virtual_model", "measured_state")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LoopConfig:
+    """``command_lead_s`` (scalar or per joint, s): the servo delay to compensate. The
+    command is the virtual model's position extrapolated that far, ``q + lead · q̇``
+    (clipped to the limits), so a servo that lags its command by ``lead`` puts the real
+    joint where the virtual model is (0: the paper's plain virtual-model positions)."""
+
     estimator: str = "ekf"
     feedback: str = "virtual_model"
     stiffness: float = 1.0
     virtual: VirtualModelConfig = field(default_factory=VirtualModelConfig)
     ekf: EkfParams = field(default_factory=EkfParams)
+    command_lead_s: float | np.ndarray = 0.0
 
     def __post_init__(self):
         if self.estimator not in ESTIMATORS:
@@ -48,11 +56,15 @@ class LoopConfig:
             raise ValueError(f"feedback {self.feedback!r}: one of {FEEDBACKS}")
         if not 0.0 <= self.stiffness <= 1.0:
             raise ValueError(f"stiffness {self.stiffness!r}: in [0, 1]")
+        lead = np.asarray(self.command_lead_s, dtype=float)
+        if not (np.all(np.isfinite(lead)) and np.all(lead >= 0.0)):
+            raise ValueError(f"command_lead_s {self.command_lead_s!r}: finite and >= 0")
 
 
 @dataclass(frozen=True, eq=False)
 class LoopTick:
     command: JointCommand  # joint positions for the servos (and the copy's rates)
+    virtual_positions: np.ndarray  # the copy's joint positions (= command without a lead)
     stiffness: np.ndarray
     control: ControlTick  # the WBOSC tick on the virtual robot
     torso_rotation_estimate: np.ndarray  # world ← torso, what the loop believed
@@ -84,6 +96,7 @@ class PositionControlLoop:
         self._ekf: OrientationEkf | None = None
         self._previous_joints: np.ndarray | None = None
         self._stiffness = np.full(nao.na, config.stiffness)
+        self._lead = np.broadcast_to(np.asarray(config.command_lead_s, dtype=float), (nao.na,))
 
     # --- estimation -----------------------------------------------------------------------
     def _foot_imu_rotation(self, joints: np.ndarray, stance: str) -> np.ndarray:
@@ -162,4 +175,9 @@ class PositionControlLoop:
             # part of the torque meant for it is taken by the ground, not by the free leg.
             command = vm.integrate(torque, refs.blend[0].feet, self.dt_s,
                                    held_joints=tick.contact.held_joints)  # fmt: skip
-        return LoopTick(command, self._stiffness.copy(), tick, rotation)
+        virtual_positions = command.positions
+        if np.any(self._lead):
+            lower, upper = self.nao.position_limits
+            led = np.clip(command.positions + self._lead * command.velocities, lower, upper)
+            command = dataclasses.replace(command, positions=led)
+        return LoopTick(command, virtual_positions, self._stiffness.copy(), tick, rotation)

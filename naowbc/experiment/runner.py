@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from naowbc.backends.base import Backend, Observation, PositionCommand
+from naowbc.backends.nao_profiles import servo_delays_s
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.robot_state import RobotState, compute_robot_state
@@ -243,6 +244,9 @@ class PositionDriver:
                 c.virtual_model.substeps, c.virtual_model.frozen_dynamics, c.gravity_compensation
             ),  # fmt: skip
             ekf=EkfParams(has_yaw_gyro=profile.has_yaw_gyro),
+            command_lead_s=servo_delays_s(profile, nao.joint_names)
+            if c.servo_delay_compensation
+            else 0.0,
         )
         self.nao = nao
         self.loop = PositionControlLoop(nao, controller, config, q0, c.dt)
@@ -261,7 +265,7 @@ class PositionDriver:
         est = quat.roll_pitch_yaw(quat.from_rotation_matrix(out.torso_rotation_estimate))
         true = quat.roll_pitch_yaw(quat.from_xyzw(obs.q[3:7]))
         extra = {
-            "vm": (self._names["vm"], out.command.positions),
+            "vm": (self._names["vm"], out.virtual_positions),
             "meas": (self._names["meas"], sensors.joint_positions),
             "est": (self._names["est"], np.array([est[0], est[1], true[0], true[1]])),
         }

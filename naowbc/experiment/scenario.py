@@ -506,6 +506,13 @@ class ControllerSpec(_Spec):
     stiffness: _number(ge=0, le=1) = Field(
         1.0, description="servo stiffness sent with every joint command, in [0, 1]"
     )
+    servo_delay_compensation: Bool = Field(
+        False,
+        description="position-controlled robots: send each joint the virtual model's "
+        "position extrapolated by that joint's servo delay (command latency + the 2 D T "
+        "ramp lag of its PT2 fit), so the real joints move in step with the virtual model; "
+        "false sends the virtual model's positions, as the paper does",
+    )
     virtual_model: VirtualModelSpec = Field(
         default_factory=VirtualModelSpec, description="virtual robot model settings"
     )
