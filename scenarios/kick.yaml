@@ -44,3 +44,5 @@ kick:
 variants:
   spl_ball:
     ball: {mass: 0.045}   # the real 2016 SPL ball (B-Human: 45 g; Webots: 44 g)
+  end_stops:  # joint limits left to DART's end stops, as before the controller held them
+    controller: {hold_joint_limits: false}

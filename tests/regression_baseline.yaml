@@ -24,7 +24,10 @@ suite:
   duration: 3.0
 - scenario: ../scenarios/emulated_kick.yaml
   variant: ekf
-  duration: 3.5
+  duration: 6.0
+- scenario: ../scenarios/emulated_balance.yaml
+  variant: v6
+  duration: 2.0
 tolerances:
   default:
     abs: 0.0001
@@ -56,12 +59,12 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.06396744982024119
-    rms_cp_error_m: 0.017442407637373963
-    max_com_height_error_m: 0.005814906746850812
-    max_torso_tilt_deg: 11.526503719055446
-    rms_cam: 0.04846481460333067
-    peak_cam: 0.18527982215032415
+    max_cp_error_m: 0.05541476057203549
+    rms_cp_error_m: 0.014805440989314068
+    max_com_height_error_m: 0.0041961372797375
+    max_torso_tilt_deg: 9.845349184259108
+    rms_cam: 0.0323293168901513
+    peak_cam: 0.11102715687263104
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -71,13 +74,13 @@ results:
   push_15n_20n:cp:
     status: fell
     fell: true
-    fall_time_s: 1.686
-    max_cp_error_m: 0.2718301809720092
-    rms_cp_error_m: 0.08418634810895134
-    max_com_height_error_m: 0.057633120296375545
-    max_torso_tilt_deg: 45.01148758952949
-    rms_cam: 0.14154455471924604
-    peak_cam: 0.45188553475121374
+    fall_time_s: 2.23
+    max_cp_error_m: 0.20518694598410753
+    rms_cp_error_m: 0.05604873253909146
+    max_com_height_error_m: 0.037218911336693944
+    max_torso_tilt_deg: 45.25869215972712
+    rms_cam: 0.12905676775911215
+    peak_cam: 0.43459396665574856
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -87,13 +90,13 @@ results:
   push_15n_20n:cp+cam:
     status: fell
     fell: true
-    fall_time_s: 2.497
-    max_cp_error_m: 0.21673150899124793
-    rms_cp_error_m: 0.07950788992314044
-    max_com_height_error_m: 0.09063429603245943
-    max_torso_tilt_deg: 37.85139027363939
-    rms_cam: 0.055435429673639666
-    peak_cam: 0.23403718487280026
+    fall_time_s: 2.123
+    max_cp_error_m: 0.21190795379682442
+    rms_cp_error_m: 0.0711353253356358
+    max_com_height_error_m: 0.05793160381276172
+    max_torso_tilt_deg: 31.199583838525417
+    rms_cam: 0.049217347626677156
+    peak_cam: 0.12368044527891092
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -104,79 +107,95 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.022182694788447872
-    rms_cp_error_m: 0.009702745078472774
-    max_com_height_error_m: 0.0028376096351297453
-    max_torso_tilt_deg: 22.6980698342508
-    rms_cam: 0.008632677680811246
-    peak_cam: 0.08399980673515714
-    swing_foot_rms_m: 0.016745033419295112
-    ball_distance_m: 3.016185447787962
-    ball_speed_mps: 3.890861897098931
+    max_cp_error_m: 0.022175304207051744
+    rms_cp_error_m: 0.009102805061275119
+    max_com_height_error_m: 0.0059471291937573945
+    max_torso_tilt_deg: 23.252093848414113
+    rms_cam: 0.011324111220067344
+    peak_cam: 0.10288605173249621
+    swing_foot_rms_m: 0.021192260252305917
+    ball_distance_m: 2.576150976706705
+    ball_speed_mps: 3.6068323134210902
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
-    switch_torque_jump_nm: 0.05889896677054707
+    switch_torque_jump_nm: 0.1944976181308007
   kick:spl_ball:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.022182694788447872
-    rms_cp_error_m: 0.00984879652580039
-    max_com_height_error_m: 0.0028376096351297453
-    max_torso_tilt_deg: 22.38510328420431
-    rms_cam: 0.009132967627689406
-    peak_cam: 0.09295358929798578
-    swing_foot_rms_m: 0.015805906690929614
-    ball_distance_m: 3.203388948735894
-    ball_speed_mps: 4.1112517333357514
+    max_cp_error_m: 0.022175304207051744
+    rms_cp_error_m: 0.00916008674764316
+    max_com_height_error_m: 0.005241733094532963
+    max_torso_tilt_deg: 23.026534540315
+    rms_cam: 0.011085279033256902
+    peak_cam: 0.10716777477277954
+    swing_foot_rms_m: 0.020518110805645987
+    ball_distance_m: 2.7103550013440536
+    ball_speed_mps: 3.7805437720182953
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
-    switch_torque_jump_nm: 0.05889896677054707
+    switch_torque_jump_nm: 0.1944976181308007
   emulated_balance:ekf:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.00573946793153246
-    rms_cp_error_m: 0.0017626564472532945
-    max_com_height_error_m: 0.0003392529389862897
-    max_torso_tilt_deg: 0.7518809438510373
-    rms_cam: 0.004837092732267661
-    peak_cam: 0.016718259299101385
+    max_cp_error_m: 0.00028852740175807197
+    rms_cp_error_m: 5.916076683496335e-05
+    max_com_height_error_m: 4.3628066637158014e-05
+    max_torso_tilt_deg: 0.02611224327924846
+    rms_cam: 0.00010640486452273338
+    peak_cam: 0.000884267927413406
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
-    orientation_rms_deg: 0.0279144579962195
-    joint_tracking_rms_rad: 0.004435884117068995
+    orientation_rms_deg: 0.025106723129176618
+    joint_tracking_rms_rad: 0.0004118053456536781
     switch_torque_jump_nm: null
   emulated_balance:onboard_angles:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.0057571501180081345
-    rms_cp_error_m: 0.0016289535392127444
-    max_com_height_error_m: 0.00038385904950516414
-    max_torso_tilt_deg: 0.7468311613415489
-    rms_cam: 0.0043546469609344884
-    peak_cam: 0.01670757835161806
+    max_cp_error_m: 0.0003794130444035116
+    rms_cp_error_m: 0.0002478103270317567
+    max_com_height_error_m: 3.753534388317714e-05
+    max_torso_tilt_deg: 0.0308552779276948
+    rms_cam: 0.0001195416344603585
+    peak_cam: 0.0008842675904885358
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
-    orientation_rms_deg: 0.09315657244033386
-    joint_tracking_rms_rad: 0.0044048193039184155
+    orientation_rms_deg: 0.06971604543053246
+    joint_tracking_rms_rad: 0.00046418862556920097
     switch_torque_jump_nm: null
   emulated_kick:ekf:
-    status: fell
-    fell: true
-    fall_time_s: 3.15
-    max_cp_error_m: 0.20639051497769184
-    rms_cp_error_m: 0.04562306200694499
-    max_com_height_error_m: 0.030034354128590207
-    max_torso_tilt_deg: 45.76939976412025
-    rms_cam: 0.07991051486580811
-    peak_cam: 0.375792736156322
-    swing_foot_rms_m: 0.06216870310093927
-    ball_distance_m: 1.7396383818657452e-13
-    ball_speed_mps: 1.8578102845383232e-13
-    orientation_rms_deg: 0.47036775352401944
-    joint_tracking_rms_rad: 0.10950148235581296
-    switch_torque_jump_nm: 0.4094543020437977
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.015880078870983066
+    rms_cp_error_m: 0.005844579342976514
+    max_com_height_error_m: 0.0005010321723195599
+    max_torso_tilt_deg: 9.813396821494841
+    rms_cam: 0.02118151892509201
+    peak_cam: 0.10481146886705699
+    swing_foot_rms_m: 0.0008063815416073889
+    ball_distance_m: 1.3168480962669669
+    ball_speed_mps: 0.7893724528470287
+    orientation_rms_deg: 0.08149091646692302
+    joint_tracking_rms_rad: 0.005564673156576824
+    switch_torque_jump_nm: 0.46107778483810524
+  emulated_balance:v6:
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.0002934741177116441
+    rms_cp_error_m: 6.406856979444737e-05
+    max_com_height_error_m: 4.359110195700788e-05
+    max_torso_tilt_deg: 0.025910924688906198
+    rms_cam: 0.00012968216753183248
+    peak_cam: 0.0008993700324238467
+    swing_foot_rms_m: null
+    ball_distance_m: null
+    ball_speed_mps: null
+    orientation_rms_deg: 0.027853666091694502
+    joint_tracking_rms_rad: 0.00040727587096482567
+    switch_torque_jump_nm: null

@@ -17,7 +17,7 @@ BASELINE = Path(__file__).parent / "regression_baseline.yaml"
 def test_committed_suite_matches_its_baseline():
     res = CliRunner().invoke(main, ["regress", "--baseline", str(BASELINE)])
     assert res.exit_code == 0, res.output
-    assert "no regression: 9 runs" in res.output
+    assert "no regression: 10 runs" in res.output
 
 
 def test_a_moved_metric_fails_with_a_table_and_update_fixes_it(tmp_path):

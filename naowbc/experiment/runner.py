@@ -291,7 +291,12 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
     q0 = standing_configuration(nao, scenario.initial.support, scenario.initial.posture)
     v0 = np.zeros(nao.nv)
     include_bias = scenario.controller.gravity_compensation
-    controller = WboscController(nao, build_tasks(scenario), include_bias=include_bias)
+    controller = WboscController(
+        nao,
+        build_tasks(scenario),
+        include_bias=include_bias,
+        hold_limits=scenario.controller.hold_joint_limits,
+    )
     initial_state = compute_robot_state(nao, nao.create_data(), q0, v0)
     behaviour = make_behaviour(scenario, initial_state, controller)
     position_controlled = scenario.backend.type == "emulated"

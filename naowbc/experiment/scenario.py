@@ -506,6 +506,12 @@ class ControllerSpec(_Spec):
     stiffness: _number(ge=0, le=1) = Field(
         1.0, description="servo stiffness sent with every joint command, in [0, 1]"
     )
+    hold_joint_limits: Bool = Field(
+        True,
+        description="hold a joint that the tasks would drive through its position limit as "
+        "a constraint and solve the tasks without it (Sentis); false leaves limits to the "
+        "robot (DART's end stops, the virtual model's clipping)",
+    )
     servo_delay_compensation: Bool = Field(
         False,
         description="position-controlled robots: send each joint the virtual model's "
