@@ -1,8 +1,16 @@
-"""``naowbc bench``: per-component timing of one WBOSC tick (a benchmark, not a test).
+"""``naowbc bench``: per-component timings (a benchmark, not a test).
 
-The stack is the paper's balance controller, com_height > capture_point > cam > posture,
-on the reduced model (wrists locked, na = 22), in single (left) and double support.
-Timings are wall-clock ``perf_counter`` over many ticks at a fixed state; median and p99.
+1. One WBOSC tick: the paper's balance controller, com_height > capture_point > cam >
+   posture, on the reduced model (wrists locked, na = 22), in single (left) and double
+   support, at a fixed state.
+2. One 10 ms cycle of the position-controlled loop (EKF + WBOSC + 70 virtual-model
+   substeps), with the dynamics frozen over the cycle or re-evaluated at every substep.
+3. The simulation: one DART physics step (1 ms, torque-controlled robot), one emulated-NAO
+   cycle (10 physics steps with servos and sensors), and the real-time factor of whole
+   scenario runs (simulated time / wall time, time series and metrics included, no
+   recording).
+
+Timings are wall-clock ``perf_counter``; median and p99.
 """
 
 from __future__ import annotations
@@ -121,6 +129,53 @@ def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dic
     return {name: _timed(fn, repeats) for name, fn in parts.items()}
 
 
+SIMULATION_COMPONENTS = ("dart_physics_step", "emulated_cycle")
+# (label, scenario file, variant, simulated seconds) for the real-time factor
+RTF_RUNS = (
+    ("balance_left", "balance_left.yaml", None, 2.0),
+    ("emulated_balance", "emulated_balance.yaml", "ekf", 3.0),
+    ("emulated_kick", "emulated_kick.yaml", "ekf", 6.0),
+)
+
+
+def bench_simulation(repeats: int) -> dict[str, np.ndarray]:
+    """µs per DART physics step and per emulated cycle, both for a standing robot."""
+    from naowbc.backends.base import PositionCommand
+    from naowbc.backends.dart import DartBackend
+    from naowbc.backends.emulated import EmulatedBackend
+
+    nao = load_model(models_dir() / "nao_h25_v50.urdf")
+    q = standing_configuration(nao, "double")
+    dart = DartBackend(nao, physics_dt=0.001)
+    emulated = EmulatedBackend(nao, "v5")
+    hold = PositionCommand(q[7:].copy(), np.ones(nao.na))
+    zero = np.zeros(nao.na)
+    out = {}
+    for name, backend, step in (
+        ("dart_physics_step", dart, lambda: dart.step(zero, 0.001)),
+        ("emulated_cycle", emulated, lambda: emulated.step_command(hold)),
+    ):
+        samples = []
+        for _ in range(max(repeats // 200, 3)):  # short runs from standing: no fall yet
+            backend.reset(q, np.zeros(nao.nv))
+            samples.append(_timed(step, 100))
+        out[name] = np.concatenate(samples)
+    return out
+
+
+def bench_realtime_factors() -> dict[str, float]:
+    """Simulated time over wall time of :data:`RTF_RUNS`."""
+    from naowbc.experiment.runner import simulate
+    from naowbc.experiment.scenario import load_scenario
+    from naowbc.paths import scenarios_dir
+
+    factors = {}
+    for label, file, variant, duration in RTF_RUNS:
+        outcome = simulate(load_scenario(scenarios_dir() / file, variant, duration=duration))
+        factors[label] = outcome.simulated_s / outcome.wall_time_s
+    return factors
+
+
 def run_bench(repeats: int = 2000) -> dict[str, float]:
     """Flat figures: ``<component>_<single|double>_us_p50/p99`` and the contract keys
     ``tick_single_us_p50``, ``tick_single_us_p99``, ``tick_double_us_p50``, ... ."""
@@ -136,6 +191,11 @@ def run_bench(repeats: int = 2000) -> dict[str, float]:
         for name, us in samples.items():
             figures[f"{name}_{label}_us_p50"] = float(np.median(us))
             figures[f"{name}_{label}_us_p99"] = float(np.percentile(us, 99))
+    for name, us in bench_simulation(repeats).items():
+        figures[f"{name}_us_p50"] = float(np.median(us))
+        figures[f"{name}_us_p99"] = float(np.percentile(us, 99))
+    for label, factor in bench_realtime_factors().items():
+        figures[f"realtime_factor_{label}"] = factor
     figures["repeats"] = repeats
     figures["pinocchio_version"] = pin.__version__
     return figures

@@ -304,7 +304,8 @@ def bench(repeats: int, as_json: bool) -> None:
     tasks = task terms, wbosc = prioritized torque recursion, tick = all of it); then one
     10 ms cycle of the position-controlled loop (EKF + WBOSC + 70 virtual-model substeps),
     with the mass matrix and contact Jacobians frozen over the cycle or re-evaluated at
-    every substep.
+    every substep; then one DART physics step and one emulated-NAO cycle; then the
+    real-time factor of whole runs (balance_left, emulated_balance, emulated_kick).
 
     \b
     Examples:

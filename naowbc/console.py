@@ -71,7 +71,7 @@ def moved_table(moved) -> Table:
 
 
 def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
-    from naowbc.bench import COMPONENTS, LOOP_COMPONENTS
+    from naowbc.bench import COMPONENTS, LOOP_COMPONENTS, RTF_RUNS, SIMULATION_COMPONENTS
 
     tick = Table(title=f"WBOSC tick, reduced NAO (na = 22), {repeats} ticks per case, µs",
                  title_justify="left")  # fmt: skip
@@ -86,4 +86,19 @@ def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
         for name in rows:
             table.add_row(name, *(f"{figures[f'{name}_{case}_us_{p}']:.1f}"
                                   for case in cases for p in ("p50", "p99")))  # fmt: skip
-    return [tick, loop]
+    sim = Table(title="Simulation, standing robot, µs", title_justify="left")
+    sim.add_column("component")
+    sim.add_column("p50", justify="right")
+    sim.add_column("p99", justify="right")
+    for name in SIMULATION_COMPONENTS:
+        sim.add_row(name, *(f"{figures[f'{name}_us_{p}']:.1f}" for p in ("p50", "p99")))
+    rtf = Table(title="Real-time factor of whole runs (simulated / wall time)",
+                title_justify="left")  # fmt: skip
+    rtf.add_column("scenario")
+    rtf.add_column("variant")
+    rtf.add_column("simulated s", justify="right")
+    rtf.add_column("RTF", justify="right")
+    for label, _, variant, duration in RTF_RUNS:
+        rtf.add_row(label, variant or "—", f"{duration:.1f}",
+                    f"{figures[f'realtime_factor_{label}']:.2f}")  # fmt: skip
+    return [tick, loop, sim, rtf]
