@@ -7,10 +7,11 @@
 # Timing: the paper gives no hardware timing ("sinusoidal" CP and foot trajectories). Its
 # simulated swing (27 cm in 0.1 s, scenarios/kick.yaml) needs the hip pitch to turn at
 # ~16 rad/s; NAO's servos top out at 4-8 rad/s (B-Human's fits), and the robot falls
-# (variant paper_swing). This kick swings 14 cm in 0.3 s after a 4 cm wind-up, and shifts
-# the CP over 1.5 s (a 1 s shift falls on the emulated robot): the largest kick found that
-# stands with joint tracking under 0.02 rad.
-# Ablations: --variant ekf / onboard_angles, --variant virtual_model / measured_state.
+# (variant paper_swing). This kick swings 18 cm in 0.3 s after a 6 cm wind-up and shifts
+# the CP over 1.5 s (a 1 s shift falls on the emulated robot), with the CP gain K = 1.0:
+# the largest kick found that stands (22 cm in 0.3 s falls; so does 18 cm at K = 0.5).
+# Ablations: --variant ekf / onboard_angles, --variant virtual_model / measured_state,
+# --variant paper_commands (no servo-delay compensation); robot versions: v4, v6.
 name: emulated_kick
 description: "Sec. VII-D: dynamic kick of a 45 g SPL ball, emulated NAO V5"
 duration: 15.0          # s: the ball rolls to rest (< 2 cm/s) before the end
@@ -28,7 +29,7 @@ controller:
                   RElbowYaw, RElbowRoll, LHipYawPitch, RHipYawPitch]
   tasks:
     - {type: com_height, kp: 100.0, kd: 20.0}
-    - {type: capture_point, k: 0.5}
+    - {type: capture_point, k: 1.0}   # 0.5 (the DART scenarios') falls with this swing
     - {type: foot_pose, foot: right, kp: 400.0, kd: 40.0, yaw: false}  # 5-joint legs
     - {type: posture, kp: 50.0, kd: 10.0}
 initial:
@@ -48,8 +49,8 @@ kick:
   lift_duration: 0.4
   lift_height: 0.04
   windup_duration: 0.4
-  windup_back: 0.04
-  swing_distance: 0.14
+  windup_back: 0.06
+  swing_distance: 0.18
   swing_duration: 0.3
   recover_duration: 0.6
 variants:
@@ -58,5 +59,7 @@ variants:
   virtual_model: {}
   measured_state: {controller: {feedback: measured_state}}
   paper_commands: {controller: {servo_delay_compensation: false}}
+  v4: {backend: {profile: v4}}                           # no yaw gyro
+  v6: {backend: {profile: v6}, controller: {dt: 0.012}}  # NAO6: 12 ms cycle
   paper_swing:  # the simulated kick's swing of scenarios/kick.yaml
     kick: {windup_back: 0.10, swing_distance: 0.27, swing_duration: 0.1}

@@ -171,18 +171,18 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.015880078870983066
-    rms_cp_error_m: 0.005844579342976514
-    max_com_height_error_m: 0.0005010321723195599
-    max_torso_tilt_deg: 9.813396821494841
-    rms_cam: 0.02118151892509201
-    peak_cam: 0.10481146886705699
-    swing_foot_rms_m: 0.0008063815416073889
-    ball_distance_m: 1.3168480962669669
-    ball_speed_mps: 0.7893724528470287
-    orientation_rms_deg: 0.08149091646692302
-    joint_tracking_rms_rad: 0.005564673156576824
-    switch_torque_jump_nm: 0.46107778483810524
+    max_cp_error_m: 0.05798295847233238
+    rms_cp_error_m: 0.012042998558372025
+    max_com_height_error_m: 0.00183042630928415
+    max_torso_tilt_deg: 15.823687814074475
+    rms_cam: 0.029018596345525494
+    peak_cam: 0.14939417772731822
+    swing_foot_rms_m: 0.016398202503699166
+    ball_distance_m: 1.7413163307408965
+    ball_speed_mps: 1.1740757787923275
+    orientation_rms_deg: 0.2025429107363054
+    joint_tracking_rms_rad: 0.010795439695409265
+    switch_torque_jump_nm: 0.5984629915654136
   emulated_balance:v6:
     status: ok
     fell: false

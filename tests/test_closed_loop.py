@@ -60,10 +60,25 @@ KICK = scenarios_dir() / "emulated_kick.yaml"
 
 
 @pytest.fixture(scope="module")
-def kick_run():
+def kick_runs():
     # 6 s: through the swing (3.35-3.65 s) and the recovery, to 1.7 s after the kick
-    outcome = simulate(load_scenario_file(KICK).resolve("ekf", duration=6.0))
-    return outcome, compute_metrics(outcome)
+    loaded = load_scenario_file(KICK)
+    runs = {}
+    for variant in ("ekf", "onboard_angles"):
+        outcome = simulate(loaded.resolve(variant, duration=6.0))
+        runs[variant] = (outcome, compute_metrics(outcome))
+    return runs
+
+
+@pytest.fixture(scope="module")
+def kick_run(kick_runs):
+    return kick_runs["ekf"]
+
+
+def test_the_ekf_tracks_the_kicking_robot_better_than_the_onboard_angles(kick_runs):
+    ekf = kick_runs["ekf"][1]["orientation_rms_deg"]
+    onboard = kick_runs["onboard_angles"][1]["orientation_rms_deg"]
+    assert ekf < onboard
 
 
 def test_emulated_kick_stands_meets_the_issue_targets_and_kicks_the_ball(kick_run):
