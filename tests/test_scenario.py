@@ -429,6 +429,22 @@ def test_locked_joint_angle_outside_its_limits_is_a_scenario_error(folder: Path,
     assert not (tmp_path / "r").exists()  # rejected before anything ran
 
 
+def test_initial_posture_angle_outside_its_limits_is_a_scenario_error(
+    folder: Path, tmp_path
+) -> None:
+    # LHipRoll is not locked: the robot cannot start outside tiny.urdf's [-0.4, 0.8] rad either.
+    path = write(folder, replace_in_good("posture: {LHipRoll: 0.1}", "posture: {LHipRoll: 2.5}"))
+    for args in (["validate", str(path)],
+                 ["run", str(path), "--out", str(tmp_path / "r"), "--no-recording"]):  # fmt: skip
+        result = CliRunner().invoke(main, args)
+        assert result.exit_code == 2, (args, result.output)
+        assert "Traceback" not in result.output
+        first = result.output.strip().splitlines()[0]
+        assert first.startswith(f"error: {path}: initial.posture.LHipRoll = 2.5: "), first
+        assert "[-0.4, 0.8] rad" in first and "locked_joints" not in first, first
+    assert not (tmp_path / "r").exists()
+
+
 def test_locked_joint_angle_error_on_the_nao_model_and_in_a_variant(tmp_path) -> None:
     # The reported bug: `naowbc run` built the reduced model, whose ModelError exited 1.
     if not (models_dir() / "nao_h25_v50.urdf").is_file():

@@ -763,11 +763,29 @@ class Scenario(_Spec):
         return self
 
     def _check_locked_angles(self, info: ValidationInfo) -> None:
-        """A locked joint is held at :attr:`locked_angles`; it must be within the joint's
-        limits (the reduced model cannot be built otherwise). Needs the model's names."""
+        """Every ``initial.posture`` angle must be within its joint's limits (the robot
+        cannot start outside them); a locked joint is held at :attr:`locked_angles`, which
+        must be too (the reduced model cannot be built otherwise). Needs the model's
+        names."""
         names, label = _names(info)
         if names is None:
             return
+        for joint, angle in self.initial.posture.items():
+            if joint not in names.limits:
+                continue
+            lo, hi = names.limits[joint]
+            if not lo <= angle <= hi:
+                held = (
+                    f": {joint} is in controller.locked_joints, so it is held at this angle"
+                    if joint in self.controller.locked_joints
+                    else ""
+                )
+                raise _err(
+                    f"an angle within the limits of {joint} in {label}, "
+                    f"[{lo!r}, {hi!r}] rad{held}",
+                    at=("initial", "posture", joint),
+                    value=angle,
+                )
         for i, (joint, angle) in enumerate(self.locked_angles.items()):
             if joint not in names.limits:
                 continue
@@ -775,13 +793,6 @@ class Scenario(_Spec):
             if lo <= angle <= hi:
                 continue
             limits = f"[{lo!r}, {hi!r}] rad"  # repr: every digit that decides it
-            if joint in self.initial.posture:
-                raise _err(
-                    f"an angle within the limits of {joint} in {label}, {limits}: {joint} is "
-                    "in controller.locked_joints, so it is held at this angle",
-                    at=("initial", "posture", joint),
-                    value=angle,
-                )
             raise _err(
                 f"a joint that can be held at its default angle: {joint} would be locked at "
                 f"{angle!r} rad, outside its limits {limits} in {label}; set "
