@@ -47,10 +47,11 @@ class ContactDynamics:
 
     feet: tuple[str, ...]
     held_joints: tuple[int, ...]  # actuated-joint indices held at a limit (rows after feet)
-    jacobian: np.ndarray  # J_c (6k + h, nv), sole twists in the sole frames, held joints
-    drift: np.ndarray  # γ_c (6k,)
-    inertia: np.ndarray  # Λ_c (6k, 6k)
-    jacobian_dyn_inv: np.ndarray  # J̄_c (nv, 6k)
+    jacobian: np.ndarray  # J_c (m, nv), m = 6k + h: sole twists in the sole frames, then
+    #                       one unit row per held joint
+    drift: np.ndarray  # γ_c (m,)
+    inertia: np.ndarray  # Λ_c (m, m)
+    jacobian_dyn_inv: np.ndarray  # J̄_c (nv, m)
     projected_inv_mass: np.ndarray  # P = N_c A⁻¹ (nv, nv), symmetric PSD
     free_acceleration: np.ndarray  # w = P h + J̄_c γ_c, so v̇ = P Uᵀ τ − w
     phi: np.ndarray  # Φ (na, na)

@@ -781,8 +781,7 @@ class Scenario(_Spec):
                     else ""
                 )
                 raise _err(
-                    f"an angle within the limits of {joint} in {label}, "
-                    f"[{lo!r}, {hi!r}] rad{held}",
+                    f"an angle within the limits of {joint} in {label}, [{lo!r}, {hi!r}] rad{held}",
                     at=("initial", "posture", joint),
                     value=angle,
                 )
