@@ -103,3 +103,16 @@ def test_the_kick_holds_the_stance_hip_roll_at_its_limit_without_clipping(kick_r
     assert np.all(commands >= lower) and np.all(commands <= upper)
     hip = nao.joint_index("LHipRoll")
     assert np.isclose(commands[:, hip], lower[hip], atol=1e-9).any()
+
+
+def test_the_v5_yaw_estimate_follows_the_robot_turning_on_its_slipping_foot(kick_run):
+    """The swing turns the whole robot ~9° about its stance foot (the sole slips): the
+    EKF's yaw (gyro-integrated; yaw is not observable from a flat foot) follows the true
+    change within 1° over the 6 s — an uncorrected gyro bias of 0.005 rad/s, the
+    profile's initial σ, would alone drift 1.7°."""
+    outcome, _ = kick_run
+    ts = outcome.timeseries
+    est = np.unwrap(ts["est_yaw"].to_numpy())
+    true = np.unwrap(ts["true_yaw"].to_numpy())
+    assert np.ptp(true) > np.radians(3.0)  # it did turn
+    assert np.abs((est - est[0]) - (true - true[0])).max() < np.radians(1.0)

@@ -254,7 +254,7 @@ class PositionDriver:
         self._names = {
             "vm": tuple(f"vm_q_{j}" for j in nao.joint_names),
             "meas": tuple(f"meas_q_{j}" for j in nao.joint_names),
-            "est": ("est_roll", "est_pitch", "true_roll", "true_pitch"),
+            "est": ("est_roll", "est_pitch", "est_yaw", "true_roll", "true_pitch", "true_yaw"),
         }
 
     def compute(self, obs, refs) -> DriverStep:
@@ -267,7 +267,7 @@ class PositionDriver:
         extra = {
             "vm": (self._names["vm"], out.virtual_positions),
             "meas": (self._names["meas"], sensors.joint_positions),
-            "est": (self._names["est"], np.array([est[0], est[1], true[0], true[1]])),
+            "est": (self._names["est"], np.array([*est, *true])),
         }
         command = PositionCommand(out.command.positions, out.stiffness)
         return DriverStep(out.control, out.control.torque, command, extra)
