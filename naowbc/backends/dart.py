@@ -56,7 +56,6 @@ GROUND_SIZE_M = (20.0, 20.0, 0.1)  # large and thin; its top face is the plane z
 MAX_SPEED = 1e3
 # Vertical force (N) below which the CoP is undefined (NaN): ~0.1 % of NAO's weight.
 MIN_COP_FORCE_N = 0.05
-_ORIGIN = np.zeros(3)  # a body's own origin (read-only use)
 
 
 class DartBackend(Backend):
@@ -119,13 +118,8 @@ class DartBackend(Backend):
             self.ball = self._make_ball(float(mass), float(radius))
             self._ball_start = np.array([*np.asarray(position_xy, dtype=float)[:2], float(radius)])
             self.world.addSkeleton(self.ball)
-        # (body, c_lin m, c_ang I) of the rolling resistance, None without a damped ball
-        self._ball_drag = None
-        if self.ball is not None and any(self._ball_damping):
-            body = self.ball.getBodyNode(0)
-            inertia = body.getInertia().getMoment()[0, 0]  # a sphere: isotropic
-            self._ball_drag = (body, self._ball_damping[0] * body.getMass(),
-                               self._ball_damping[1] * inertia)  # fmt: skip
+        if self.ball is not None:
+            self._damp_ball()
 
         self._bodies = {b.getName(): b for b in self.skeleton.getBodyNodes()}
         self._foot_index = {FOOT_BODIES[side]: i for i, side in enumerate(FOOT_SIDES)}
@@ -289,7 +283,6 @@ class DartBackend(Backend):
             for body, force, com in pushes:
                 # world-frame force (isForceLocal=False) at the body CoM in body coordinates
                 body.addExtForce(force, com, False, True)
-            self._apply_ball_rolling_resistance()
             self.world.step()  # also clears the forces set above (resetCommand=True)
             self._n_steps += 1
             self._check_divergence()
@@ -300,18 +293,20 @@ class DartBackend(Backend):
 
     # --- hooks ---------------------------------------------------------------------------
 
-    def _apply_ball_rolling_resistance(self) -> None:
-        """Damp the ball before every physics step (its rolling resistance).
-
-        F = −c_lin m v at the centre and τ = −c_ang I ω (world frame): with the Webots SPL
-        ball values (0.17, 0.7 per second) a rolling solid sphere slows at
+    def _damp_ball(self) -> None:
+        """The ball's rolling resistance: F = −c_lin m v at the centre and τ = −c_ang I ω,
+        as DART's (implicit) damping of the ball's free-joint velocities. The sphere is
+        isotropic, so the damping is the same in any frame. With the Webots SPL ball values
+        (0.17, 0.7 per second) a rolling solid sphere slows at
         (c_lin + c_ang · 2/5) / (1 + 2/5) ≈ 0.32 /s, exponentially.
         """
-        if self._ball_drag is None:
-            return
-        body, linear, angular = self._ball_drag
-        body.addExtForce(-linear * np.asarray(body.getLinearVelocity()), _ORIGIN, False, True)
-        body.addExtTorque(-angular * np.asarray(body.getAngularVelocity()), False)
+        body = self.ball.getBodyNode(0)
+        joint = self.ball.getRootJoint()
+        c_lin, c_ang = self._ball_damping
+        inertia = body.getInertia().getMoment()[0, 0]
+        for i in range(3):  # a FreeJoint: rotation dofs first, then translation
+            joint.setDampingCoefficient(i, c_ang * inertia)
+            joint.setDampingCoefficient(3 + i, c_lin * body.getMass())
 
     # --- internals -----------------------------------------------------------------------
 

@@ -524,7 +524,6 @@ class EmulatedBackend(DartBackend):
             self.skeleton.setCommands(self._commands)
             for body, force, com in pushes:
                 body.addExtForce(force, com, False, True)
-            self._apply_ball_rolling_resistance()
             self.world.step()
             self._n_steps += 1
             self._positions = self.skeleton.getPositions()
