@@ -47,8 +47,8 @@ What happens in one cycle, and the assumptions behind it:
   leg standing on such springs carried 1.2 N·m at the ankle while the spring formula said
   3.9 N·m, i.e. the servos were ~3x softer in contact than designed and saturated at
   about a third of their real limit, which made a one-legged NAO's ankle saw-tooth and
-  creep. The servo constraint is solved with the contacts, so the recorded
-  torque is what the physics applied (checked against the statics in the tests).
+  creep. The servo constraint is solved with the contacts, so the recorded torque is
+  what the physics applied (checked against the statics in the tests).
 - **Encoders.** The true angle rounded to ``2π / 2**encoder_bits``.
 - **Gyro.** Torso angular velocity in the IMU frame (at the end of the cycle) + a bias
   (drawn at reset, then a random walk) + white noise, clipped to the range; NaN z on V4.
