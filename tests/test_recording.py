@@ -75,6 +75,11 @@ def synthetic_ts(duration_s: float = 2.0, dt: float = 1e-3, *, ball: bool = True
     cols["phase"] = np.where(t < 1.0, "balance", "recover")
     cols["est_roll"], cols["true_roll"] = 0.01 * np.sin(t) + 0.001, 0.01 * np.sin(t)
     cols["est_pitch"], cols["true_pitch"] = 0.02 * np.sin(t) + 0.001, 0.02 * np.sin(t)
+    cols["est_yaw"], cols["true_yaw"] = 0.03 * t + 0.001, 0.03 * t
+    cols["vm_q_LKneePitch"], cols["meas_q_LKneePitch"] = (
+        0.6 + 0.1 * np.sin(t),
+        0.6 + 0.1 * np.sin(t - 0.04),
+    )
     return pd.DataFrame(cols)
 
 
@@ -202,6 +207,9 @@ def test_expected_entities(recording):
         "plots/contact/right",
         "plots/estimator/roll_deg/est",
         "plots/estimator/pitch_deg/true",
+        "plots/estimator/yaw_deg/est",
+        "plots/joints/LKneePitch/virtual",
+        "plots/joints/LKneePitch/measured",
     }
     assert expected <= entities, expected - entities
     assert not any(e.startswith("plots/posture") for e in entities)

@@ -14,7 +14,9 @@
 - ``plots/<task>/<i>/desired|actual`` for every task in the series, ``plots/cp/x|y/...``,
   ``plots/angular_momentum/x|y|z|norm`` (CAM), ``plots/torso_tilt_deg``,
   ``plots/contact/left|right``, ``plots/push/x|y|z``,
-  ``plots/estimator/roll_deg|pitch_deg/est|true`` at ``plot_hz``;
+  ``plots/estimator/roll_deg|pitch_deg|yaw_deg/est|true``, and
+  ``plots/joints/<joint>/virtual|measured`` (position-controlled runs: the virtual model's
+  joints against the encoders, the paper's Fig. 7(d)) at ``plot_hz``;
 - ``info`` (a text document naming the scenario) and ``log/phase`` (phase changes).
 
 Everything temporal goes through ``send_columns`` (columnar, one call per entity), so a
@@ -350,7 +352,9 @@ def _blueprint(task_names: list[str], groups: list[str]) -> rrb.Blueprint:
         series(f"plots/{g}", g) for g in ("cp", "angular_momentum", "torso_tilt_deg") if g in groups
     ]
     tabs = [series(f"plots/{t}", f"task {t}") for t in task_names]
-    tabs += [series(f"plots/{g}", g) for g in ("contact", "push", "estimator") if g in groups]
+    tabs += [
+        series(f"plots/{g}", g) for g in ("contact", "push", "estimator", "joints") if g in groups
+    ]
     right: list = main + ([rrb.Tabs(*tabs)] if tabs else [])
     left = rrb.Vertical(
         rrb.Spatial3DView(origin="world", name="robot"),
@@ -419,6 +423,10 @@ def write_recording(
         groups.append("push")
     if any(_has(ts, c) for c in ("est_roll", "est_pitch", "true_roll", "true_pitch")):
         groups.append("estimator")
+    tracked = [str(c)[len("vm_q_") :] for c in ts.columns if str(c).startswith("vm_q_")]
+    tracked = [j for j in tracked if _has(ts, f"meas_q_{j}")]
+    if tracked:
+        groups.append("joints")
 
     info = f"# {scenario_name} / {variant}\n\n{n} control ticks"
     if n:
@@ -610,7 +618,7 @@ def write_recording(
                     names=[f"push {a} (N)"],
                     interpolation_mode=rr.components.InterpolationMode.StepAfter,
                 )
-        for angle in ("roll", "pitch"):
+        for angle in ("roll", "pitch", "yaw"):
             for kind, color in (("est", _C_ACTUAL), ("true", _C_DESIRED)):
                 if _has(ts, f"{kind}_{angle}"):
                     w.scalars(
@@ -620,6 +628,16 @@ def write_recording(
                         colors=[color],
                         names=[f"{angle} {kind} (deg)"],
                     )
+        for joint in tracked:
+            for kind, column, color in (("virtual", "vm_q", _C_DESIRED),
+                                        ("measured", "meas_q", _C_ACTUAL)):  # fmt: skip
+                w.scalars(
+                    f"plots/joints/{joint}/{kind}",
+                    prows,
+                    _column(ts, f"{column}_{joint}"),
+                    colors=[color],
+                    names=[f"{joint} {kind} (rad)"],
+                )
 
         rec.flush()
         rec.disconnect()
