@@ -78,3 +78,23 @@ def test_missing_columns_and_empty_runs(tmp_path):
     png_size(path)
     with pytest.raises(ValueError, match="at least one run"):
         comparison_figure([], tmp_path / "none.png")
+
+
+def test_position_controlled_runs_get_estimation_and_tracking_rows_cut_at_the_fall():
+    """With encoder and estimate columns the figure has two more rows (tilt estimate error,
+    joint tracking), and their curves stop at the fall as the metrics do."""
+    from naowbc.experiment.plots import _figure
+
+    torque = synthetic_run(2.0)
+    position = synthetic_run(2.0).assign(
+        est_roll=0.01, true_roll=0.0, est_pitch=0.0, true_pitch=0.0,
+        vm_q_LKneePitch=0.6, meas_q_LKneePitch=0.62,
+    )  # fmt: skip
+    assert len(_figure([("a", torque, None)]).axes) == 3
+    fig = _figure([("a", torque, None), ("b", position, 1.5)])
+    assert len(fig.axes) == 5 * 2
+    tracking = fig.axes[9].get_lines()[0]  # last row, second column
+    y = np.asarray(tracking.get_ydata(), dtype=float)
+    t = np.asarray(tracking.get_xdata(), dtype=float)
+    np.testing.assert_allclose(y[t <= 1.5], 0.02)
+    assert np.all(np.isnan(y[t > 1.5]))

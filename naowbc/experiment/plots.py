@@ -49,7 +49,7 @@ def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
     return [(t[a], t[b - 1] + dt) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
-def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
+def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
     for a, color in (("x", _X_COLOR), ("y", _Y_COLOR)):
         actual, target = _col(ts, f"cp_{a}"), _col(ts, f"cp_target_{a}")
         if actual is not None:
@@ -59,7 +59,7 @@ def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
     ax.set_ylabel("capture point (m)")
 
 
-def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
+def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
     comps = {a: _col(ts, f"cam_{a}") for a in "xyz"}
     present = {a: c for a, c in comps.items() if c is not None}
     for a, c in present.items():
@@ -70,7 +70,7 @@ def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
     ax.set_ylabel("CAM (kg·m²/s)")
 
 
-def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
+def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
     tilt = _col(ts, "torso_tilt_deg")
     if tilt is not None:
         ax.plot(t, tilt, color="tab:purple", lw=1.4, label="torso tilt")
@@ -78,22 +78,58 @@ def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray) -> None:
     ax.set_xlabel("time (s)")
 
 
+def _until_fall(t: np.ndarray, y: np.ndarray, fall_time_s: float | None) -> np.ndarray:
+    """``y`` with the samples after a fall masked (the metrics stop there too; a fallen
+    robot's estimate errors wrap around and would flatten the plot)."""
+    if fall_time_s is None or not np.isfinite(fall_time_s):
+        return y
+    return np.where(t <= fall_time_s, y, np.nan)
+
+
+def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+    """Position-controlled runs: the tilt estimate's error, what orientation_rms_deg
+    averages, until a fall."""
+    parts = [_col(ts, c) for c in ("est_roll", "true_roll", "est_pitch", "true_pitch")]
+    if all(p is not None for p in parts):
+        error = np.degrees(np.hypot(parts[0] - parts[1], parts[2] - parts[3]))
+        ax.plot(t, _until_fall(t, error, fall_time_s), color="tab:blue", lw=1.2,
+                label="roll/pitch estimate error")  # fmt: skip
+    ax.set_ylabel("tilt estimate error (deg)")
+
+
+def _draw_tracking(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+    """Position-controlled runs: the rms distance of the joints from the virtual model
+    (joint_tracking_rms_rad, the paper's Fig. 7(d)), until a fall."""
+    joints = [str(c)[len("vm_q_") :] for c in ts.columns if str(c).startswith("vm_q_")]
+    joints = [j for j in joints if f"meas_q_{j}" in ts.columns]
+    if joints:
+        diff = np.column_stack([_col(ts, f"vm_q_{j}") - _col(ts, f"meas_q_{j}") for j in joints])
+        tracking = np.sqrt(np.mean(diff**2, axis=1))
+        ax.plot(t, _until_fall(t, tracking, fall_time_s), color="tab:orange", lw=1.2,
+                label="joints − virtual model, rms")  # fmt: skip
+    ax.set_ylabel("joint tracking (rad)")
+    ax.set_xlabel("time (s)")
+
+
 _ROWS = (_draw_cp, _draw_cam, _draw_tilt)
+_POSITION_ROWS = _ROWS + (_draw_estimation, _draw_tracking)
 
 
 def _figure(runs: Sequence[Run]) -> Figure:
     if not runs:
         raise ValueError("comparison_figure needs at least one run (label, ts, fall_time_s)")
     ncols = len(runs)
-    fig = Figure(figsize=(max(4.0, 4.2 * ncols), 8.0), dpi=110, layout="constrained")
+    position = any("meas_q_" in str(c) for _, ts, _ in runs for c in ts.columns)
+    rows = _POSITION_ROWS if position else _ROWS
+    fig = Figure(figsize=(max(4.0, 4.2 * ncols), 2.7 * len(rows)), dpi=110, layout="constrained")
     FigureCanvasAgg(fig)
-    axes = np.asarray(fig.subplots(len(_ROWS), ncols, sharey="row", squeeze=False))
+    axes = np.asarray(fig.subplots(len(rows), ncols, sharey="row", squeeze=False))
     for j, (label, ts, fall_time_s) in enumerate(runs):
         t = _time(ts)
         spans = _push_spans(ts, t)
-        for i, draw in enumerate(_ROWS):
+        for i, draw in enumerate(rows):
             ax: Axes = axes[i, j]
-            draw(ax, ts, t)
+            draw(ax, ts, t, fall_time_s)
             for k, (a, b) in enumerate(spans):
                 ax.axvspan(a, b, color="0.85", zorder=0, label="push" if k == 0 else None)
             if fall_time_s is not None and np.isfinite(fall_time_s):
@@ -115,7 +151,7 @@ def _figure(runs: Sequence[Run]) -> Figure:
             if j > 0:
                 ax.set_ylabel("")
                 ax.tick_params(labelleft=False)
-            if i < len(_ROWS) - 1:
+            if i < len(rows) - 1:
                 ax.set_xlabel("")
             if j == 0 and ax.get_legend_handles_labels()[0]:
                 ax.legend(fontsize=7, loc="best", ncols=2)
