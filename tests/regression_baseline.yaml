@@ -108,14 +108,14 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.022175304207051744
-    rms_cp_error_m: 0.009102805061275119
-    max_com_height_error_m: 0.0059471291937573945
-    max_torso_tilt_deg: 23.252093848414113
-    rms_cam: 0.011324111220067344
-    peak_cam: 0.10288605173249621
-    swing_foot_rms_m: 0.021192260252305917
-    ball_distance_m: 2.576150976706705
-    ball_speed_mps: 3.6068323134210902
+    rms_cp_error_m: 0.009102804756322158
+    max_com_height_error_m: 0.005947109756711644
+    max_torso_tilt_deg: 23.25228333534152
+    rms_cam: 0.011324096845863926
+    peak_cam: 0.10288606220278423
+    swing_foot_rms_m: 0.02119225112916087
+    ball_distance_m: 2.576344195244885
+    ball_speed_mps: 3.606833960254778
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: 0.1944976181308007
@@ -124,14 +124,14 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.022175304207051744
-    rms_cp_error_m: 0.00916008674764316
-    max_com_height_error_m: 0.005241733094532963
-    max_torso_tilt_deg: 23.026534540315
-    rms_cam: 0.011085279033256902
-    peak_cam: 0.10716777477277954
-    swing_foot_rms_m: 0.020518110805645987
-    ball_distance_m: 2.7103550013440536
-    ball_speed_mps: 3.7805437720182953
+    rms_cp_error_m: 0.009160087296007095
+    max_com_height_error_m: 0.005241729132496653
+    max_torso_tilt_deg: 23.026531452258816
+    rms_cam: 0.011085281589796122
+    peak_cam: 0.10716772645959782
+    swing_foot_rms_m: 0.020518105084231828
+    ball_distance_m: 2.7105596890080705
+    ball_speed_mps: 3.7805443684703053
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: 0.1944976181308007
@@ -139,63 +139,63 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.00028852740175807197
-    rms_cp_error_m: 5.916076683496335e-05
+    max_cp_error_m: 0.0002885274017579177
+    rms_cp_error_m: 5.9160766835168474e-05
     max_com_height_error_m: 4.3628066637158014e-05
     max_torso_tilt_deg: 0.02611224327924846
-    rms_cam: 0.00010640486452273338
-    peak_cam: 0.000884267927413406
+    rms_cam: 0.00010640486452273684
+    peak_cam: 0.0008842679274144924
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
-    orientation_rms_deg: 0.025106723129176618
-    joint_tracking_rms_rad: 0.0004118053456536781
+    orientation_rms_deg: 0.025106723129178606
+    joint_tracking_rms_rad: 0.000411805345653546
     switch_torque_jump_nm: null
   emulated_balance:onboard_angles:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.0003794130444035116
-    rms_cp_error_m: 0.0002478103270317567
-    max_com_height_error_m: 3.753534388317714e-05
-    max_torso_tilt_deg: 0.0308552779276948
-    rms_cam: 0.0001195416344603585
-    peak_cam: 0.0008842675904885358
+    max_cp_error_m: 0.00037941304440331696
+    rms_cp_error_m: 0.00024781032703166824
+    max_com_height_error_m: 3.753534388312163e-05
+    max_torso_tilt_deg: 0.03085527791588273
+    rms_cam: 0.0001195416344601745
+    peak_cam: 0.0008842675904887634
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
-    orientation_rms_deg: 0.06971604543053246
-    joint_tracking_rms_rad: 0.00046418862556920097
+    orientation_rms_deg: 0.06971604543051452
+    joint_tracking_rms_rad: 0.00046418862556906176
     switch_torque_jump_nm: null
   emulated_kick:ekf:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.05798295847233238
-    rms_cp_error_m: 0.012042998558372025
-    max_com_height_error_m: 0.00183042630928415
-    max_torso_tilt_deg: 15.823687814074475
-    rms_cam: 0.029018596345525494
-    peak_cam: 0.14939417772731822
-    swing_foot_rms_m: 0.016398202503699166
-    ball_distance_m: 1.7413163307408965
-    ball_speed_mps: 1.1740757787923275
-    orientation_rms_deg: 0.2025429107363054
-    joint_tracking_rms_rad: 0.010795439695409265
-    switch_torque_jump_nm: 0.5984629915654136
+    max_cp_error_m: 0.06177222093831519
+    rms_cp_error_m: 0.011792779138974412
+    max_com_height_error_m: 0.001782551795496523
+    max_torso_tilt_deg: 15.009502750275685
+    rms_cam: 0.02871423804777723
+    peak_cam: 0.14172911670838534
+    swing_foot_rms_m: 0.016585116274715535
+    ball_distance_m: 1.662448348568512
+    ball_speed_mps: 1.0975764689422436
+    orientation_rms_deg: 0.11023444346145636
+    joint_tracking_rms_rad: 0.010886595518925724
+    switch_torque_jump_nm: 0.5988959609841612
   emulated_balance:v6:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.0002934741177116441
-    rms_cp_error_m: 6.406856979444737e-05
+    max_cp_error_m: 0.00029347411771128815
+    rms_cp_error_m: 6.406856979440488e-05
     max_com_height_error_m: 4.359110195700788e-05
     max_torso_tilt_deg: 0.025910924688906198
-    rms_cam: 0.00012968216753183248
-    peak_cam: 0.0008993700324238467
+    rms_cam: 0.00012968216753179914
+    peak_cam: 0.0008993700324225682
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
-    orientation_rms_deg: 0.027853666091694502
-    joint_tracking_rms_rad: 0.00040727587096482567
+    orientation_rms_deg: 0.027853666091700233
+    joint_tracking_rms_rad: 0.0004072758709648047
     switch_torque_jump_nm: null

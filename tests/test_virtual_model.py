@@ -127,3 +127,30 @@ def test_commands_are_finite_and_inside_the_limits(setup):
     assert seen_clip and cmd.positions[knee] == lower[knee]
     with pytest.raises(DivergenceError):
         robot.integrate(np.full(nao.na, np.nan), ("left",), TICK_S)
+
+
+def test_frozen_closed_form_is_the_substep_loop(setup):
+    """The frozen integrator's closed form against the 70 semi-implicit Euler substeps it
+    stands for, from a state with a brisk base twist (0.3 rad/s, 0.3 m/s scale): joints and
+    velocities agree to round-off; the base differs at second order in its motion over
+    the tick (bound 1e-5, seen 2.5e-6), and the next sync overwrites it anyway."""
+    from naowbc.control.contact import contact_dynamics
+    from naowbc.control.robot_state import compute_robot_state
+
+    nao, q0, _ = setup
+    rng = np.random.default_rng(1)
+    v0 = np.zeros(nao.nv)
+    v0[6:], v0[:6] = 0.5 * rng.standard_normal(nao.na), 0.3 * rng.standard_normal(6)
+    tau, _ = balance_torque(nao, q0, v0, ("left",))
+    robot = VirtualRobot(nao, VirtualModelConfig(substeps=70, frozen_dynamics=True), q0)
+    robot.v = v0.copy()
+    robot.integrate(tau, ("left",), TICK_S)
+    state = compute_robot_state(nao, nao.create_data(), q0, v0, include_bias=False)
+    vdot = contact_dynamics(state, ("left",)).acceleration(tau)
+    q, v, h = q0.copy(), v0.copy(), TICK_S / 70
+    for _ in range(70):
+        v = v + h * vdot
+        q = pin.integrate(nao.model, q, h * v)
+    diff = pin.difference(nao.model, q, robot.q)
+    assert np.abs(diff[6:]).max() < 1e-12 and np.abs(v - robot.v).max() < 1e-12
+    assert np.abs(diff[:6]).max() < 1e-5

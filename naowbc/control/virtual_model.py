@@ -10,7 +10,8 @@ Two integrators:
 
 - ``frozen`` (default): A, h, J_c and γ_c are held at their values at the start of the tick
   (the paper updates the mass matrix "only occasionally", Sec. VII-B), so v̇ is constant
-  over the tick and each substep is one Lie-group integration (semi-implicit Euler).
+  over the tick and the N semi-implicit Euler substeps have a closed form (one Lie-group
+  integration of their summed displacement).
 - ``full``: every substep re-evaluates the model (the reference; ~70× the cost).
 
 Synchronization with the real robot (Sec. VII-C): the joints are the copy's own (the real
@@ -113,10 +114,16 @@ class VirtualRobot:
             if contact is None:
                 state = compute_robot_state(self.nao, self._data, q, v, self.config.include_bias)
                 contact = contact_dynamics(state, feet, held_joints)
+            # N semi-implicit Euler substeps with a constant v̇, in closed form: v_k =
+            # v₀ + k h v̇ and q_N = q₀ ⊕ h Σ_k v_k with h Σ_k v_k = N h v₀ + h² v̇ N(N+1)/2.
+            # Exact for the joints (to round-off); the base's N small SE(3) steps become
+            # one step along their sum, which differs at second order in the tick's base
+            # motion (2.5e-6 for a 0.3 rad/s, 0.3 m/s base twist) and is overwritten at
+            # the next sync anyway.
             vdot = contact.acceleration(tau)
-            for _ in range(self.config.substeps):
-                v = v + h * vdot
-                q = pin.integrate(model, q, h * v)
+            n = self.config.substeps
+            q = pin.integrate(model, q, h * (n * v + h * (n * (n + 1) / 2) * vdot))
+            v = v + n * h * vdot
         else:
             for _ in range(self.config.substeps):
                 state = compute_robot_state(self.nao, self._data, q, v, self.config.include_bias)
