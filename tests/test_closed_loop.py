@@ -106,7 +106,7 @@ def test_the_kick_holds_the_stance_hip_roll_at_its_limit_without_clipping(kick_r
 
 
 def test_the_v5_yaw_estimate_follows_the_robot_turning_on_its_slipping_foot(kick_run):
-    """The swing turns the whole robot ~9° about its stance foot (the sole slips): the
+    """The swing turns the whole robot ~11° about its stance foot (the sole slips): the
     EKF's yaw (gyro-integrated; yaw is not observable from a flat foot) follows the true
     change within 1° over the 6 s — an uncorrected gyro bias of 0.005 rad/s, the
     profile's initial σ, would alone drift 1.7°."""
