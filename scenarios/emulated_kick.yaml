@@ -7,9 +7,11 @@
 # Timing: the paper gives no hardware timing ("sinusoidal" CP and foot trajectories). Its
 # simulated swing (27 cm in 0.1 s, scenarios/kick.yaml) needs the hip pitch to turn at
 # ~16 rad/s; NAO's servos top out at 4-8 rad/s (B-Human's fits), and the robot falls
-# (variant paper_swing). This kick swings 18 cm in 0.3 s after a 6 cm wind-up and shifts
-# the CP over 1.5 s (a 1 s shift falls on the emulated robot), with the CP gain K = 1.0:
-# the largest kick found that stands (22 cm in 0.3 s falls; so does 18 cm at K = 0.5).
+# (variant paper_swing). This kick swings 16 cm in 0.3 s after a 5 cm wind-up and shifts
+# the CP over 1.5 s (a 1 s shift falls on the emulated robot), with the CP gain K = 1.0
+# (at K = 0.5 an 18 cm swing falls). It leaves a margin: every variant but the ablations
+# measured_state and paper_swing stands up to an 18 cm swing and falls at 19 cm
+# (python tools/kick_margin.py scenarios/emulated_kick.yaml ekf v6).
 # Ablations: --variant ekf / onboard_angles, --variant virtual_model / measured_state,
 # --variant paper_commands (no servo-delay compensation); robot versions: v4, v6.
 name: emulated_kick
@@ -49,8 +51,8 @@ kick:
   lift_duration: 0.4
   lift_height: 0.04
   windup_duration: 0.4
-  windup_back: 0.06
-  swing_distance: 0.18
+  windup_back: 0.05
+  swing_distance: 0.16
   swing_duration: 0.3
   recover_duration: 0.6
 variants:

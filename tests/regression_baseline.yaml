@@ -171,17 +171,17 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.06177222093831519
-    rms_cp_error_m: 0.011792779138974412
-    max_com_height_error_m: 0.001782551795496523
-    max_torso_tilt_deg: 15.009502750275685
-    rms_cam: 0.02871423804777723
-    peak_cam: 0.14172911670838534
-    swing_foot_rms_m: 0.016585116274715535
-    ball_distance_m: 1.662448348568512
-    ball_speed_mps: 1.0975764689422436
-    orientation_rms_deg: 0.11023444346145636
-    joint_tracking_rms_rad: 0.010886595518925724
+    max_cp_error_m: 0.02182985097311503
+    rms_cp_error_m: 0.004359933887919855
+    max_com_height_error_m: 0.001027337454446109
+    max_torso_tilt_deg: 14.682295079673786
+    rms_cam: 0.024866604933414884
+    peak_cam: 0.12443685536844624
+    swing_foot_rms_m: 0.004841132872830116
+    ball_distance_m: 1.6087798210840485
+    ball_speed_mps: 1.0905634670386288
+    orientation_rms_deg: 0.0963958816505606
+    joint_tracking_rms_rad: 0.0073742850762830055
     switch_torque_jump_nm: 0.5988959609841612
   emulated_balance:v6:
     status: ok

@@ -106,13 +106,14 @@ def test_the_kick_holds_the_stance_hip_roll_at_its_limit_without_clipping(kick_r
 
 
 def test_the_v5_yaw_estimate_follows_the_robot_turning_on_its_slipping_foot(kick_run):
-    """The swing turns the whole robot ~11° about its stance foot (the sole slips): the
+    """The swing turns the whole robot ~1.5° about its stance foot (the sole slips): the
     EKF's yaw (gyro-integrated; yaw is not observable from a flat foot) follows the true
-    change within 1° over the 6 s — an uncorrected gyro bias of 0.005 rad/s, the
-    profile's initial σ, would alone drift 1.7°."""
+    change within 0.6° over the 6 s (0.41° seen). The bound: a gyro bias left at 1.5e-3
+    rad/s (the prior is 5e-3) drifts 0.5° in 6 s; an estimate that ignored the turn would
+    be off by the whole 1.5°."""
     outcome, _ = kick_run
     ts = outcome.timeseries
     est = np.unwrap(ts["est_yaw"].to_numpy())
     true = np.unwrap(ts["true_yaw"].to_numpy())
-    assert np.ptp(true) > np.radians(3.0)  # it did turn
-    assert np.abs((est - est[0]) - (true - true[0])).max() < np.radians(1.0)
+    assert np.ptp(true) > np.radians(1.0)  # it did turn
+    assert np.abs((est - est[0]) - (true - true[0])).max() < np.radians(0.6)
