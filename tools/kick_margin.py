@@ -15,15 +15,9 @@ from __future__ import annotations
 import argparse
 from concurrent.futures import ProcessPoolExecutor
 
+from naowbc.experiment.behaviour import KickTiming
 from naowbc.experiment.runner import simulate
 from naowbc.experiment.scenario import load_scenario_file
-
-
-def _kick_end_s(sc) -> float:
-    k = sc.kick
-    phases = (k.shift_duration, k.settle_duration, k.switch_duration, k.lift_duration,
-              k.windup_duration, k.swing_duration, k.recover_duration)  # fmt: skip
-    return k.shift_start + sum(phases)
 
 
 def stands(path: str, variant: str | None, scale: float, after_s: float) -> bool:
@@ -34,7 +28,9 @@ def stands(path: str, variant: str | None, scale: float, after_s: float) -> bool
             "swing_distance": sc.kick.swing_distance * scale,
         }
     )
-    sc = sc.model_copy(update={"kick": kick, "duration": _kick_end_s(sc) + after_s})
+    sc = sc.model_copy(
+        update={"kick": kick, "duration": KickTiming.from_spec(sc.kick).hold + after_s}
+    )
     return simulate(sc).status == "ok"
 
 

@@ -97,6 +97,7 @@ class PositionControlLoop:
         self._previous_joints: np.ndarray | None = None
         self._stiffness = np.full(nao.na, config.stiffness)
         self._lead = np.broadcast_to(np.asarray(config.command_lead_s, dtype=float), (nao.na,))
+        self._lower, self._upper = nao.position_limits
 
     # --- estimation -----------------------------------------------------------------------
     def _foot_imu_rotation(self, joints: np.ndarray, stance: str) -> np.ndarray:
@@ -177,7 +178,7 @@ class PositionControlLoop:
                                    held_joints=tick.contact.held_joints)  # fmt: skip
         virtual_positions = command.positions
         if np.any(self._lead):
-            lower, upper = self.nao.position_limits
-            led = np.clip(command.positions + self._lead * command.velocities, lower, upper)
+            led = np.clip(command.positions + self._lead * command.velocities, self._lower,
+                          self._upper)  # fmt: skip
             command = dataclasses.replace(command, positions=led)
         return LoopTick(command, virtual_positions, self._stiffness.copy(), tick, rotation)

@@ -117,6 +117,16 @@ class KickTiming:
     recover: float
     hold: float
 
+    @classmethod
+    def from_spec(cls, spec) -> KickTiming:
+        """Each phase starts when the one before it ends, from ``spec.shift_start``."""
+        starts = [spec.shift_start]
+        for duration in (spec.shift_duration, spec.settle_duration, spec.switch_duration,
+                         spec.lift_duration, spec.windup_duration, spec.swing_duration,
+                         spec.recover_duration):  # fmt: skip
+            starts.append(starts[-1] + duration)
+        return cls(*starts)
+
 
 class Kick:
     """The dynamic kick: double support → CP shift → settle → contact switch → lift → wind-up →
@@ -135,17 +145,8 @@ class Kick:
         self.swing_task = f"foot_pose_{self.swing_side}"
         both = ("left", "right")
         feet_pos, feet_rot, targets = _initial_targets(initial, both, com_height_m, None)
-        t = spec.shift_start
-        t_settle = t + spec.shift_duration
-        t_switch = t_settle + spec.settle_duration
-        t_lift = t_switch + spec.switch_duration
-        t_windup = t_lift + spec.lift_duration
-        t_swing = t_windup + spec.windup_duration
-        t_recover = t_swing + spec.swing_duration
-        t_hold = t_recover + spec.recover_duration
-        self.timing = KickTiming(
-            t, t_settle, t_switch, t_lift, t_windup, t_swing, t_recover, t_hold
-        )
+        self.timing = KickTiming.from_spec(spec)
+        t = self.timing.shift
         stance_centre = support_centre_world(feet_pos, feet_rot, (self.stance,))
         self.cp_shift = Segment(t, spec.shift_duration, targets["capture_point"].position_xy,
                                 stance_centre)  # fmt: skip

@@ -107,18 +107,33 @@ def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, float]:
     return out
 
 
+def tilt_estimate_error_rad(ts: pd.DataFrame) -> np.ndarray | None:
+    """Per tick, the torso tilt estimate's error: roll and pitch against the truth (yaw is
+    unobservable from a flat foot and not used); None without estimator columns."""
+    if "est_roll" not in ts:
+        return None
+    return np.hypot(ts["est_roll"] - ts["true_roll"], ts["est_pitch"] - ts["true_pitch"]).to_numpy()
+
+
+def joint_tracking_error_rad(ts: pd.DataFrame) -> tuple[list[str], np.ndarray] | None:
+    """The joints with virtual-model and measured columns, and per tick and joint the
+    virtual model's angle minus the encoder's (the paper's Fig. 7(d)); None if none."""
+    joints = [str(c)[len("vm_q_") :] for c in ts.columns if str(c).startswith("vm_q_")]
+    joints = [j for j in joints if f"meas_q_{j}" in ts.columns]
+    if not joints:
+        return None
+    vm = ts[[f"vm_q_{j}" for j in joints]].to_numpy()
+    return joints, vm - ts[[f"meas_q_{j}" for j in joints]].to_numpy()
+
+
 def _estimation_metrics(until: pd.DataFrame) -> dict[str, float]:
-    """Position-controlled runs: the torso tilt estimate against the truth (roll and pitch;
-    yaw is unobservable from a flat foot and not used), and the virtual model's joints
-    against the measured ones (the paper's Fig. 7(d)), RMS over joints and ticks."""
+    """Position-controlled runs: RMS over ticks of :func:`tilt_estimate_error_rad` and RMS
+    over joints and ticks of :func:`joint_tracking_error_rad`."""
     out: dict[str, float] = {}
-    if "est_roll" in until:
-        err = np.hypot(until["est_roll"] - until["true_roll"],
-                       until["est_pitch"] - until["true_pitch"])  # fmt: skip
-        out["orientation_rms_deg"] = float(np.degrees(np.sqrt(np.mean(err**2))))
-    vm = [c for c in until if c.startswith("vm_q_")]
-    if vm:
-        meas = ["meas_q_" + c[len("vm_q_") :] for c in vm]
-        diff = until[vm].to_numpy() - until[meas].to_numpy()
-        out["joint_tracking_rms_rad"] = float(np.sqrt(np.mean(diff**2)))
+    tilt = tilt_estimate_error_rad(until)
+    if tilt is not None:
+        out["orientation_rms_deg"] = float(np.degrees(np.sqrt(np.mean(tilt**2))))
+    tracking = joint_tracking_error_rad(until)
+    if tracking is not None:
+        out["joint_tracking_rms_rad"] = float(np.sqrt(np.mean(tracking[1] ** 2)))
     return out

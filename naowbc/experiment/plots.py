@@ -19,6 +19,8 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from naowbc.experiment.metrics import joint_tracking_error_rad, tilt_estimate_error_rad
+
 __all__ = ["comparison_figure", "run_figure"]
 
 Run = tuple[str, pd.DataFrame, float | None]
@@ -89,10 +91,9 @@ def _until_fall(t: np.ndarray, y: np.ndarray, fall_time_s: float | None) -> np.n
 def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
     """Position-controlled runs: the tilt estimate's error, what orientation_rms_deg
     averages, until a fall."""
-    parts = [_col(ts, c) for c in ("est_roll", "true_roll", "est_pitch", "true_pitch")]
-    if all(p is not None for p in parts):
-        error = np.degrees(np.hypot(parts[0] - parts[1], parts[2] - parts[3]))
-        ax.plot(t, _until_fall(t, error, fall_time_s), color="tab:blue", lw=1.2,
+    error = tilt_estimate_error_rad(ts)
+    if error is not None:
+        ax.plot(t, _until_fall(t, np.degrees(error), fall_time_s), color="tab:blue", lw=1.2,
                 label="roll/pitch estimate error")  # fmt: skip
     ax.set_ylabel("tilt estimate error (deg)")
 
@@ -100,12 +101,10 @@ def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None
 def _draw_tracking(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
     """Position-controlled runs: the rms distance of the joints from the virtual model
     (joint_tracking_rms_rad, the paper's Fig. 7(d)), until a fall."""
-    joints = [str(c)[len("vm_q_") :] for c in ts.columns if str(c).startswith("vm_q_")]
-    joints = [j for j in joints if f"meas_q_{j}" in ts.columns]
-    if joints:
-        diff = np.column_stack([_col(ts, f"vm_q_{j}") - _col(ts, f"meas_q_{j}") for j in joints])
-        tracking = np.sqrt(np.mean(diff**2, axis=1))
-        ax.plot(t, _until_fall(t, tracking, fall_time_s), color="tab:orange", lw=1.2,
+    tracking = joint_tracking_error_rad(ts)
+    if tracking is not None:
+        rms = np.sqrt(np.mean(tracking[1] ** 2, axis=1))
+        ax.plot(t, _until_fall(t, rms, fall_time_s), color="tab:orange", lw=1.2,
                 label="joints − virtual model, rms")  # fmt: skip
     ax.set_ylabel("joint tracking (rad)")
     ax.set_xlabel("time (s)")
@@ -119,7 +118,7 @@ def _figure(runs: Sequence[Run]) -> Figure:
     if not runs:
         raise ValueError("comparison_figure needs at least one run (label, ts, fall_time_s)")
     ncols = len(runs)
-    position = any("meas_q_" in str(c) for _, ts, _ in runs for c in ts.columns)
+    position = any(joint_tracking_error_rad(ts) is not None for _, ts, _ in runs)
     rows = _POSITION_ROWS if position else _ROWS
     fig = Figure(figsize=(max(4.0, 4.2 * ncols), 2.7 * len(rows)), dpi=110, layout="constrained")
     FigureCanvasAgg(fig)

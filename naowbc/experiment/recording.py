@@ -41,6 +41,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from naowbc.errors import NaowbcError
+from naowbc.experiment.metrics import joint_tracking_error_rad
 from naowbc.model import load_model
 
 __all__ = ["APPLICATION_ID", "TIMELINE", "LinkShape", "urdf_link_shapes", "write_recording"]
@@ -423,8 +424,8 @@ def write_recording(
         groups.append("push")
     if any(_has(ts, c) for c in ("est_roll", "est_pitch", "true_roll", "true_pitch")):
         groups.append("estimator")
-    tracked = [str(c)[len("vm_q_") :] for c in ts.columns if str(c).startswith("vm_q_")]
-    tracked = [j for j in tracked if _has(ts, f"meas_q_{j}")]
+    tracking = joint_tracking_error_rad(ts)
+    tracked = [] if tracking is None else tracking[0]
     if tracked:
         groups.append("joints")
 
