@@ -34,3 +34,18 @@ class DivergenceError(NaowbcError):
     """The simulation produced non-finite or exploding state or torques (exit code 3)."""
 
     exit_code = 3
+
+
+class RobotFault(NaowbcError):
+    """A real (or served) robot misbehaved: a sensor value non-finite or out of range, a
+    malformed, truncated or incomplete message, no message within the watchdog, frozen
+    sensors, a lost connection, a joint's temperature status at 2 or above. Exit code 4;
+    the run is kept in a folder labelled ``robot_fault``. ``kind`` names the fault in one
+    word (``watchdog``, ``malformed``, ``missing_key``, ``non_finite``, ``out_of_range``,
+    ``frozen``, ``connection``, ``temperature``)."""
+
+    exit_code = 4
+
+    def __init__(self, kind: str, message: str):
+        self.kind = kind
+        super().__init__(f"robot fault ({kind}): {message}")

@@ -12,6 +12,7 @@ from __future__ import annotations
 import abc
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -152,6 +153,12 @@ class NaoSensors:
     - ``angle_xy_rad``: (2,) the on-board torso tilt estimate (AngleX = roll about x,
       AngleY = pitch about y, positive when leaning forward).
     - ``stiffness``: (na,) the stiffness the servos currently apply, in [0, 1].
+    - ``temperature_status``: (na,) ints, each joint's temperature status (0 normal, 1 hot,
+      2 stiffness reduced by the firmware, 3 stiffness 0), or None when not reported.
+    - ``temperature_c``: (na,) °C, or None when not reported.
+    - ``battery_charge``: the battery's charge as a fraction in [0, 1], NaN when not
+      reported.
+    - ``chest_button``: the chest button is pressed.
     """
 
     time_s: float
@@ -161,6 +168,10 @@ class NaoSensors:
     fsr_kg: Mapping[str, np.ndarray]
     angle_xy_rad: np.ndarray
     stiffness: np.ndarray
+    temperature_status: np.ndarray | None = None
+    temperature_c: np.ndarray | None = None
+    battery_charge: float = float("nan")
+    chest_button: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -171,6 +182,49 @@ class PositionCommand:
 
     positions: np.ndarray
     stiffness: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class TorqueCommand:
+    """Joint torques ``torques`` (na,) in N·m, in :attr:`NaoModel.joint_names` order, held
+    for the step (a torque-controlled robot: the paper's Sec. VI)."""
+
+    torques: np.ndarray
+
+
+Command = TorqueCommand | PositionCommand
+
+
+@dataclass(frozen=True)
+class BackendInfo:
+    """What a backend declares, so that the runner picks its loop from capabilities, never
+    from a type name.
+
+    - ``actuation``: ``"torque"`` (takes :class:`TorqueCommand`) or ``"position"``
+      (takes :class:`PositionCommand`).
+    - ``control_period_s``: the cycle the robot imposes (10 ms DCM, 12 ms LoLA, 10 ms the
+      emulated V5), or None when any multiple of ``physics_dt_s`` is accepted.
+    - ``physics_dt_s``: the simulation's internal step, None on a real robot.
+    - ``has_yaw_gyro``: the IMU measures the yaw rate (V5, NAO6; not V4).
+    - ``has_ground_truth``: observations carry the true state (simulation); a real robot
+      reports its sensors only (:class:`RobotReading`).
+    """
+
+    actuation: Literal["torque", "position"]
+    control_period_s: float | None
+    physics_dt_s: float | None
+    has_yaw_gyro: bool
+    has_ground_truth: bool
+
+
+@dataclass(frozen=True, eq=False)
+class RobotReading:
+    """What a robot without ground truth reports each cycle: its sensors, and the
+    warnings (``"temperature LKneePitch hot"``, ``"battery 12 %"``) seen this cycle."""
+
+    time_s: float
+    sensors: NaoSensors
+    warnings: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, eq=False, kw_only=True)
