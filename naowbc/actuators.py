@@ -14,7 +14,7 @@ beside the motor torque and are not part of the envelope. ``ω_0 = ∞`` is an i
 source limited at its stall torque (the paper's Sec. VI assumption).
 
 The numbers per robot version and their sources are in
-:mod:`naowbc.backends.nao_profiles` (docs/nao-hardware.md §4).
+:mod:`naowbc.robot_description` (docs/nao-hardware.md §4).
 """
 
 from __future__ import annotations

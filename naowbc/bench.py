@@ -140,7 +140,7 @@ RTF_RUNS = (
 
 def bench_simulation(repeats: int) -> dict[str, np.ndarray]:
     """µs per DART physics step and per emulated cycle, both for a standing robot."""
-    from naowbc.backends.base import PositionCommand
+    from naowbc.backends.base import PositionCommand, TorqueCommand
     from naowbc.backends.dart import DartBackend
     from naowbc.backends.emulated import EmulatedBackend
 
@@ -152,8 +152,8 @@ def bench_simulation(repeats: int) -> dict[str, np.ndarray]:
     zero = np.zeros(nao.na)
     out = {}
     for name, backend, step in (
-        ("dart_physics_step", dart, lambda: dart.step(zero, 0.001)),
-        ("emulated_cycle", emulated, lambda: emulated.step_command(hold)),
+        ("dart_physics_step", dart, lambda: dart.step(TorqueCommand(zero), 0.001)),
+        ("emulated_cycle", emulated, lambda: emulated.step(hold)),
     ):
         samples = []
         for _ in range(max(repeats // 200, 3)):  # short runs from standing: no fall yet

@@ -10,13 +10,14 @@ import numpy as np
 import pytest
 
 from naowbc.actuators import JointMotors
+from naowbc.backends.base import TorqueCommand
 from naowbc.backends.dart import DartBackend
-from naowbc.backends.nao_profiles import COULOMB_FRACTION_OF_STALL, PROFILES, joint_motors
 from naowbc.control.controller import WboscController
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.stance import standing_configuration
 from naowbc.control.tasks import ComHeightTarget, ComHeightTask, PostureTarget, PostureTask
 from naowbc.model import load_model
+from naowbc.robot_description import COULOMB_FRACTION_OF_STALL, PROFILES, joint_motors
 from tests.conftest import URDF
 from tests.test_dynamics import kkt_acceleration
 
@@ -114,7 +115,8 @@ def test_a_motor_spins_its_joint_up_to_the_envelope_s_free_speed(head):
         backend = stand(head, m)
         steps = 100 if kind == "motor" else 20  # ideal: 20 ms, before its ±2.09 rad stops
         for _ in range(steps):
-            obs = backend.step(np.array([100.0]), DT)  # N·m: far outside the envelope
+            # N·m: far outside the envelope
+            obs = backend.step(TorqueCommand(np.array([100.0])), DT)
         speed = obs.v[6]
         b, d = m.back_emf_damping_nms[0], m.viscous_friction_nms[0]
         if kind == "motor":
@@ -146,7 +148,7 @@ def test_gearbox_friction_holds_a_joint_below_coulomb_and_takes_its_share_above(
         backend = stand(head, motors)
         tau = factor * coulomb
         for _ in range(200):
-            obs = backend.step(np.array([tau]), DT)
+            obs = backend.step(TorqueCommand(np.array([tau])), DT)
         turned = obs.q[7]
         if factor < 1.0:
             assert abs(turned) < 1e-4

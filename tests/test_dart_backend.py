@@ -16,7 +16,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from naowbc.backends.base import ExternalForce, Observation
+from naowbc.backends.base import ExternalForce, Observation, TorqueCommand
 from naowbc.backends.dart import COLLISION_DETECTORS, DartBackend, damping_rate
 from naowbc.errors import DivergenceError, ModelError, NaowbcError
 from naowbc.model import FOOT_FRAMES, GRAVITY_MPS2, load_model
@@ -105,7 +105,7 @@ def test_free_fall_matches_the_integrator(nao):
     backend.reset(q, np.zeros(nao.nv))
     n = 100
     for _ in range(n):
-        obs = backend.step(np.zeros(nao.na), DT)
+        obs = backend.step(TorqueCommand(np.zeros(nao.na)), DT)
     t = obs.time_s
     assert t == pytest.approx(0.1, abs=1e-12)
     assert obs.q[2] == pytest.approx(q[2] - GRAVITY_MPS2 * DT**2 * n * (n + 1) / 2, abs=1e-12)
@@ -152,7 +152,7 @@ def momentum_identity_run(nao, q, v, steps, torques, push_body=None, push=None, 
         lever = model.inertias[torso].lever if point is None else point
         body_com = data.oMi[torso].act(lever)
         external = () if push_body is None else [ExternalForce(push_body, push, point)]
-        backend.step(torques[k], DT, external)
+        backend.step(TorqueCommand(torques[k]), DT, external)
         _, v_plus = state_map.from_dart(positions, skeleton.getVelocities())
         h_after = pin.computeCentroidalMomentum(model, data, q_k, v_plus).np
         measured += h_after - h_before + DT * drift
@@ -206,19 +206,19 @@ def test_one_long_step_equals_many_physics_steps(nao):
     push = [ExternalForce("torso", np.array([10.0, -5.0, 3.0]))]
     one = DartBackend(nao, physics_dt=DT)
     one.reset(q, v)
-    long_obs = one.step(tau, 0.05, push)
+    long_obs = one.step(TorqueCommand(tau), 0.05, push)
     many = DartBackend(nao, physics_dt=DT)
     many.reset(q, v)
     for _ in range(50):
-        short_obs = many.step(tau, DT, push)
+        short_obs = many.step(TorqueCommand(tau), DT, push)
     assert long_obs.time_s == pytest.approx(0.05, abs=1e-12)
     assert np.abs(long_obs.q - short_obs.q).max() < 1e-12
     assert np.abs(long_obs.v - short_obs.v).max() < 1e-12
     # ... and the push is over when the step is: the next step feels only gravity.
-    after = one.step(np.zeros(nao.na), DT)
+    after = one.step(TorqueCommand(np.zeros(nao.na)), DT)
     unpushed = DartBackend(nao, physics_dt=DT)
     unpushed.reset(long_obs.q, long_obs.v)
-    reference = unpushed.step(np.zeros(nao.na), DT)
+    reference = unpushed.step(TorqueCommand(np.zeros(nao.na)), DT)
     assert np.abs(after.v - reference.v).max() < 1e-9
 
 
@@ -246,7 +246,7 @@ def test_torque_is_applied_unclipped(nao):
     q, _ = in_air(nao, seed=4)
     backend.reset(q, np.zeros(nao.nv))
     tau = 3.0 * nao.effort_limits * np.where(np.arange(nao.na) % 2, 1.0, -1.0)
-    obs = backend.step(tau, DT)
+    obs = backend.step(TorqueCommand(tau), DT)
     accel = pin.aba(nao.model, nao.create_data(), q, np.zeros(nao.nv), np.r_[np.zeros(6), tau])
     expected = DT * accel[6:]
     assert np.abs(obs.v[6:] - expected).max() < 1e-9 * np.abs(expected).max()
@@ -263,7 +263,7 @@ def test_joint_position_limits_are_enforced(nao):
     direction = np.where(np.arange(nao.na) % 2, 1.0, -1.0)
     tau = 0.3 * nao.effort_limits * direction
     for _ in range(300):
-        obs = backend.step(tau, DT)
+        obs = backend.step(TorqueCommand(tau), DT)
     lower, upper = nao.position_limits
     joints = obs.q[7:]
     assert np.all(joints >= lower - 0.01) and np.all(joints <= upper + 0.01)
@@ -283,7 +283,7 @@ def test_locked_joints_hold(nao):
     rng = np.random.default_rng(7)
     for _ in range(200):
         tau = rng.uniform(-0.3, 0.3, reduced.na) * reduced.effort_limits
-        backend.step(tau, DT, [ExternalForce("l_wrist", np.array([0.0, 3.0, 2.0]))])
+        backend.step(TorqueCommand(tau), DT, [ExternalForce("l_wrist", np.array([0.0, 3.0, 2.0]))])
     skeleton = backend.skeleton
     for name, angle in locked.items():
         joint = skeleton.getJoint(name)
@@ -300,7 +300,7 @@ def test_landing_flat_contacts_both_feet_and_statics():
     backend.reset(configuration(nao, {}, sole_height=0.01), np.zeros(6))
     first = None
     for _ in range(100):
-        obs = backend.step(np.zeros(0), DT)
+        obs = backend.step(TorqueCommand(np.zeros(0)), DT)
         if any(obs.foot_contact.values()):
             first = obs
             break
@@ -309,7 +309,7 @@ def test_landing_flat_contacts_both_feet_and_statics():
     # Free fall over 1 cm takes sqrt(2 h / g) = 45 ms.
     assert first.time_s == pytest.approx(np.sqrt(2 * 0.01 / GRAVITY_MPS2), abs=3 * DT)
     for _ in range(500):
-        obs = backend.step(np.zeros(0), DT)
+        obs = backend.step(TorqueCommand(np.zeros(0)), DT)
     check_statics(nao, obs)
     assert obs.non_foot_ground_contact == ()
     # Symmetric posture: both feet carry half the weight (1 %: the LCP's split is not unique
@@ -323,7 +323,7 @@ def test_standing_on_one_foot_statics():
     backend = DartBackend(nao, physics_dt=DT)
     backend.reset(configuration(nao, {}, sole_height=0.0), np.zeros(6))
     for _ in range(500):
-        obs = backend.step(np.zeros(0), DT)
+        obs = backend.step(TorqueCommand(np.zeros(0)), DT)
     assert obs.foot_contact == {"left": True, "right": False}
     assert np.all(obs.foot_wrench_world["right"] == 0.0)
     check_statics(nao, obs)
@@ -331,7 +331,7 @@ def test_standing_on_one_foot_statics():
     # Now lean on it: a steady 5 N forward push on the torso, held by static friction.
     push = np.array([5.0, 0.0, 0.0])
     for _ in range(300):
-        obs = backend.step(np.zeros(0), DT, [ExternalForce("torso", push)])
+        obs = backend.step(TorqueCommand(np.zeros(0)), DT, [ExternalForce("torso", push)])
     assert np.abs(obs.v).max() < 1e-3
     wrench = obs.foot_wrench_world["left"]
     weight = nao.total_mass_kg * GRAVITY_MPS2
@@ -371,7 +371,7 @@ def test_contact_forces_with_every_detector(detector):
     backend = DartBackend(nao, physics_dt=DT, collision_detector=detector)
     backend.reset(configuration(nao, {}), np.zeros(6))
     for _ in range(300):
-        obs = backend.step(np.zeros(0), DT)
+        obs = backend.step(TorqueCommand(np.zeros(0)), DT)
     assert obs.foot_contact == {"left": True, "right": True}
     check_statics(nao, obs)
 
@@ -383,7 +383,7 @@ def test_unactuated_robot_falls(nao):
     backend.reset(configuration(nao, standing_angles()), np.zeros(nao.nv))
     fell_at = None
     for _ in range(200):
-        obs = backend.step(np.zeros(nao.na), 0.01)
+        obs = backend.step(TorqueCommand(np.zeros(nao.na)), 0.01)
         if obs.fell:
             fell_at = obs.time_s
             break
@@ -398,20 +398,20 @@ def test_divergence_is_reported(nao):
     tau = np.zeros(nao.na)
     tau[nao.joint_index("LKneePitch")] = np.nan
     with pytest.raises(DivergenceError, match="non-finite joint torque.*LKneePitch"):
-        backend.step(tau, DT)
+        backend.step(TorqueCommand(tau), DT)
     tau[:] = 0.0
     tau[nao.joint_index("HeadYaw")] = 1e4  # ~1e7 rad/s² on the head: 1e4 rad/s in 1 ms
     with pytest.raises(DivergenceError, match="speed"):
-        backend.step(tau, 0.01)
+        backend.step(TorqueCommand(tau), 0.01)
 
 
 def test_bad_arguments(nao):
     backend = DartBackend(nao, physics_dt=DT)
     backend.reset(configuration(nao, standing_angles(), sole_height=1.0), np.zeros(nao.nv))
     with pytest.raises(NaowbcError, match="multiple of physics_dt"):
-        backend.step(np.zeros(nao.na), 0.0015)
+        backend.step(TorqueCommand(np.zeros(nao.na)), 0.0015)
     with pytest.raises(ModelError, match="cannot push 'pelvis'"):
-        backend.step(np.zeros(nao.na), DT, [ExternalForce("pelvis", np.zeros(3))])
+        backend.step(TorqueCommand(np.zeros(nao.na)), DT, [ExternalForce("pelvis", np.zeros(3))])
     with pytest.raises(NaowbcError, match="collision_detector"):
         DartBackend(nao, collision_detector="havok")
 
@@ -431,7 +431,7 @@ def test_ball_slides_then_rolls_at_five_sevenths(nao, friction):
     backend.ball.setVelocities(np.array([0.0, 0.0, 0.0, v0, 0.0, 0.0]))
     t_roll = 2 * v0 / (7 * friction * GRAVITY_MPS2)
     while backend.time_s < t_roll + 0.05:
-        obs = backend.step(np.zeros(nao.na), DT)
+        obs = backend.step(TorqueCommand(np.zeros(nao.na)), DT)
     speed = np.linalg.norm(ball.getLinearVelocity())
     assert speed == pytest.approx(5 / 7 * v0, rel=0.01)
     # Rolling without slipping: ω r = v.
@@ -455,7 +455,7 @@ def test_a_rolling_ball_slows_at_the_webots_damping_rate(nao, c_lin, c_ang):
     backend.reset(configuration(nao, standing_angles(), sole_height=1.0), np.zeros(nao.nv))
     backend.ball.setVelocities(np.array([0.0, v0 / radius, 0.0, v0, 0.0, 0.0]))  # rolling
     while backend.time_s < 1.0 - 1e-9:
-        backend.step(np.zeros(nao.na), DT)
+        backend.step(TorqueCommand(np.zeros(nao.na)), DT)
     ball = backend.ball.getBodyNode(0)
     speed = np.linalg.norm(ball.getLinearVelocity())
     rate = (damping_rate(c_lin) + 0.4 * damping_rate(c_ang)) / 1.4
@@ -483,7 +483,7 @@ def test_step_time(nao, capsys):
         tau = np.zeros(model.na)
         start = time.perf_counter()
         for _ in range(50):
-            backend.step(tau, DT)
+            backend.step(TorqueCommand(tau), DT)
         lines.append(
             f"DartBackend.step, {label}: {(time.perf_counter() - start) / 50 * 1e3:.3f} ms"
         )

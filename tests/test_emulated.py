@@ -18,7 +18,13 @@ import pinocchio as pin
 import pytest
 from scipy.integrate import solve_ivp
 
-from naowbc.backends.base import EmulatedObservation, ExternalForce, NaoSensors, PositionCommand
+from naowbc.backends.base import (
+    EmulatedObservation,
+    ExternalForce,
+    NaoSensors,
+    PositionCommand,
+    TorqueCommand,
+)
 from naowbc.backends.emulated import (
     EmulatedBackend,
     FsrCells,
@@ -31,7 +37,11 @@ from naowbc.backends.emulated import (
     quantize_angle,
     step_response_metrics,
 )
-from naowbc.backends.nao_profiles import (
+from naowbc.control.stance import standing_configuration
+from naowbc.errors import ModelError, NaowbcError
+from naowbc.model import FOOT_FRAMES, GRAVITY_MPS2, load_model
+from naowbc.paths import models_dir
+from naowbc.robot_description import (
     PROFILES,
     NaoProfile,
     ProfileError,
@@ -39,10 +49,6 @@ from naowbc.backends.nao_profiles import (
     joint_motors,
     profile_with_overrides,
 )
-from naowbc.control.stance import standing_configuration
-from naowbc.errors import ModelError, NaowbcError
-from naowbc.model import FOOT_FRAMES, GRAVITY_MPS2, load_model
-from naowbc.paths import models_dir
 
 URDF = models_dir() / "nao_h25_v50.urdf"
 REDUCED_LOCK_NAMES = ("LWristYaw", "RWristYaw")  # as tests/conftest.py
@@ -79,7 +85,7 @@ def command(nao, q, stiffness=1.0, **angles):
 
 
 def run(backend, cmd, cycles):
-    return [backend.step_command(cmd) for _ in range(cycles)]
+    return [backend.step(cmd) for _ in range(cycles)]
 
 
 # --- profiles -------------------------------------------------------------------------
@@ -139,7 +145,7 @@ def test_profile_errors_name_the_key_and_what_is_allowed(name, overrides, key_pa
 @pytest.mark.parametrize("name, cycle, steps", [("v5", 0.010, 10), ("v6", 0.012, 12)])
 def test_one_command_is_one_cycle(nao, q_stand, name, cycle, steps):
     backend, q, obs0 = bench(nao, q_stand, profile=name)
-    assert backend.control_period_s == cycle
+    assert backend.info.control_period_s == cycle
     assert isinstance(obs0, EmulatedObservation) and isinstance(obs0.sensors, NaoSensors)
     times = [obs.time_s for obs in run(backend, command(nao, q), 3)]
     np.testing.assert_allclose(times, [cycle, 2 * cycle, 3 * cycle], atol=1e-12)
@@ -163,11 +169,11 @@ def test_a_command_acts_after_the_latency(nao, q_stand, latency):
     knee = nao.joint_index("LKneePitch")
     for _ in range(3):
         for backend, _, _ in robots:
-            backend.step_command(hold)
+            backend.step(hold)
     traces = []
     for k in range(latency + 1):
-        robots[0][0].step_command(hold)
-        robots[1][0].step_command(step if k == 0 else hold)
+        robots[0][0].step(hold)
+        robots[1][0].step(step if k == 0 else hold)
         traces.append([b.last_cycle.joint_positions[:, knee] for b, _, _ in robots])
     for k in range(latency):  # cycles k .. k + latency - 1: no difference at all
         np.testing.assert_array_equal(traces[k][0], traces[k][1])
@@ -185,10 +191,10 @@ def sampled_step(backend, q, joint, delta, cycles=20, stiffness=1.0):
     cmd = command(backend.nao, q, **{joint: delta})
     if stiffness != 1.0:
         cmd.stiffness[index] = stiffness
-    t0 = backend.step_command(cmd).time_s  # the step acts from the next cycle
+    t0 = backend.step(cmd).time_s  # the step acts from the next cycle
     t, y = [0.0], [q[7 + index]]
     for _ in range(cycles):
-        backend.step_command(cmd)
+        backend.step(cmd)
         t.extend(backend.last_cycle.time_s - t0)
         y.extend(backend.last_cycle.joint_positions[:, index])
     return np.array(t), np.array(y)
@@ -251,10 +257,10 @@ def test_a_long_step_cruises_at_the_motor_s_free_speed(nao, q_stand):
     free = (motors.stall_torque_nm[index] - motors.coulomb_friction_nm[index]) / (b + d)
     assert free < 0.95 * backend.profile.pt2["LKneePitch"].V
     cmd = command(nao, q, LKneePitch=1.2)
-    backend.step_command(cmd)
+    backend.step(cmd)
     speeds = []
     for _ in range(30):
-        backend.step_command(cmd)
+        backend.step(cmd)
         speeds.append(np.abs(backend.last_cycle.joint_velocities[:, index]))
     cruise = np.concatenate(speeds[1:])
     assert cruise.max() == pytest.approx(free, rel=0.005)
@@ -277,10 +283,10 @@ def test_stiffness_is_a_torque_limit(nao, q_stand):
         cmd = command(nao, q, RHipRoll=-0.3)
         cmd.stiffness[index] = stiffness
         torques, speeds = [], [0.0]
-        backend.step_command(cmd)
+        backend.step(cmd)
         t, y = [], []
         for _ in range(30):
-            backend.step_command(cmd)
+            backend.step(cmd)
             torques.extend(backend.last_cycle.torques[:, index])
             speeds.extend(backend.last_cycle.joint_velocities[:, index])
             t.extend(backend.last_cycle.time_s)
@@ -307,12 +313,12 @@ def test_recorded_torques_are_what_the_physics_applied(nao, q_stand):
     backend, q, _ = bench(nao, q_stand)
     cmd = command(nao, q, LKneePitch=0.4, RHipPitch=-0.3, LShoulderRoll=0.5, HeadYaw=0.8)
     cmd.stiffness[nao.joint_index("RHipPitch")] = 0.1  # saturates
-    backend.step_command(cmd)
+    backend.step(cmd)
     prev_q, prev_v = backend.last_cycle.joint_positions[-1], backend.last_cycle.joint_velocities[-1]
     model, data = nao.model, nao.create_data()
     saturated = 0
     for _ in range(3):
-        backend.step_command(cmd)
+        backend.step(cmd)
         trace = backend.last_cycle
         for k in range(len(trace.time_s)):
             qk = q.copy()
@@ -352,7 +358,7 @@ def test_servo_torques_of_a_one_legged_robot_are_its_statics(nao):
     backend = make(nao, q0)
     backend.reset(q0, np.zeros(nao.nv))
     run(backend, command(nao, q0), 60)
-    obs = backend.step_command(command(nao, q0))
+    obs = backend.step(command(nao, q0))
     model, data = nao.model, nao.create_data()
     g = pin.computeGeneralizedGravity(model, data, obs.q)
     pin.computeJointJacobians(model, data, obs.q)
@@ -381,10 +387,10 @@ def test_an_overloaded_servo_pushes_at_its_limit_and_yields(nao, q_stand):
     weak = command(nao, q, **horizontal)
     weak.stiffness[index] = limit / backend.servos.stall[index]
 
-    backend.step_command(weak)  # the new stiffness acts from the next cycle (latency)
+    backend.step(weak)  # the new stiffness acts from the next cycle (latency)
     torques, positions, speeds = [], [], [backend.last_cycle.joint_velocities[-1, index]]
     for _ in range(6):
-        backend.step_command(weak)
+        backend.step(weak)
         torques.extend(backend.last_cycle.torques[:, index])
         positions.extend(backend.last_cycle.joint_positions[:, index])
         speeds.extend(backend.last_cycle.joint_velocities[:, index])
@@ -408,7 +414,7 @@ def test_stiffness_zero_leaves_the_joint_free(nao, q_stand):
         cmd.stiffness[knee] = stiffness
         trace, speed = [], [np.zeros(1)]
         for _ in range(20):
-            backend.step_command(cmd)
+            backend.step(cmd)
             trace.append(backend.last_cycle.torques[:, knee])
             speed.append(backend.last_cycle.joint_velocities[:, knee])
         if stiffness == 0.0:  # from the 2nd cycle (latency): friction at each start speed
@@ -456,20 +462,20 @@ def test_position_commands_are_clipped_to_the_joint_limits(nao, q_stand):
 def test_bad_commands(nao, q_stand):
     backend = make(nao, q_stand)
     with pytest.raises(NaowbcError, match="reset"):
-        backend.step_command(command(nao, q_stand))
+        backend.step(command(nao, q_stand))
     backend.reset(q_stand, np.zeros(nao.nv))
     with pytest.raises(NaowbcError, match="position controlled"):
-        backend.step(np.zeros(nao.na), 0.01)
+        backend.step(TorqueCommand(np.zeros(nao.na)), 0.01)
     with pytest.raises(NaowbcError, match="shape"):
-        backend.step_command(PositionCommand(np.zeros(3), np.ones(3)))
+        backend.step(PositionCommand(np.zeros(3), np.ones(3)))
     bad = command(nao, q_stand, stiffness=1.0)
     bad.stiffness[nao.joint_index("HeadYaw")] = 1.5
     with pytest.raises(NaowbcError, match="HeadYaw = 1.5"):
-        backend.step_command(bad)
+        backend.step(bad)
     bad = command(nao, q_stand)
     bad.positions[0] = np.nan
     with pytest.raises(NaowbcError, match="non-finite position command on HeadYaw"):
-        backend.step_command(bad)
+        backend.step(bad)
 
 
 # --- encoders -------------------------------------------------------------------------
@@ -512,7 +518,7 @@ def test_gyro_bias_random_walk(nao, q_stand):
     backend, q, _ = bench(nao, q_stand, gyro_bias_walk=walk)
     biases = [backend.gyro_bias]
     for _ in range(n):
-        backend.step_command(command(nao, q))
+        backend.step(command(nao, q))
         biases.append(backend.gyro_bias)
     increments = np.diff(biases, axis=0).ravel()
     expected = walk * math.sqrt(backend.profile.cycle_s)
@@ -522,7 +528,7 @@ def test_gyro_bias_random_walk(nao, q_stand):
 def test_v4_has_no_yaw_gyro(nao, q_stand):
     for name, has_z in (("v4", False), ("v5", True), ("v6", True)):
         backend, q, obs = bench(nao, q_stand, profile=name)
-        gyro = backend.step_command(command(nao, q)).sensors.gyro_rad_s
+        gyro = backend.step(command(nao, q)).sensors.gyro_rad_s
         assert np.isfinite(gyro[:2]).all()
         assert np.isfinite(gyro[2]) == has_z and np.isfinite(obs.sensors.gyro_rad_s[2]) == has_z
 
@@ -685,8 +691,8 @@ def test_fsr_saturate_at_their_range(nao, q_stand):
     backend.reset(q_stand, np.zeros(nao.nv))
     cmd = command(nao, q_stand)
     run(backend, cmd, 20)
-    obs = backend.step_command(cmd, [ExternalForce("torso", np.array([0.0, 0.0, -400.0]))])
-    obs = backend.step_command(cmd, [ExternalForce("torso", np.array([0.0, 0.0, -400.0]))])
+    obs = backend.step(cmd, external_forces=[ExternalForce("torso", np.array([0.0, 0.0, -400.0]))])
+    obs = backend.step(cmd, external_forces=[ExternalForce("torso", np.array([0.0, 0.0, -400.0]))])
     readings = np.concatenate([obs.sensors.fsr_kg[s] for s in ("left", "right")])
     assert np.all(readings <= backend.profile.fsr_range_kg)
     assert np.sum(readings == backend.profile.fsr_range_kg) >= 4
@@ -751,7 +757,7 @@ def test_servos_hold_a_standing_robot(nao, q_stand, name, capsys):
     assert np.abs(last.q[7:] - q_stand[7:]).max() < math.radians(2)
     with capsys.disabled():
         print(
-            f"\nEmulatedBackend.step_command ({name}, standing, {backend.profile.cycle_s * 1e3:.0f}"
+            f"\nEmulatedBackend.step ({name}, standing, {backend.profile.cycle_s * 1e3:.0f}"
             f" ms cycle): {wall * 1e3:.2f} ms wall per cycle"
         )
 
@@ -762,7 +768,7 @@ def test_pushes_and_the_ball_reach_the_world(nao, q_stand):
     cmd = command(nao, q_stand)
     quiet = run(backend, cmd, 30)[-1]
     pushed = [
-        backend.step_command(cmd, [ExternalForce("torso", np.array([4.0, 0.0, 0.0]))])
+        backend.step(cmd, external_forces=[ExternalForce("torso", np.array([4.0, 0.0, 0.0]))])
         for _ in range(30)
     ]
     assert pushed[-1].cop_world[0] > quiet.cop_world[0] + 0.01
@@ -774,14 +780,14 @@ def test_servo_delay_is_latency_plus_the_pt2_ramp_lag(nao, q_stand):
     (0.3 s, > 10 T), the joint runs the ramp ``servo_delays_s`` behind. The command is held
     over each 10 ms cycle (a staircase, on average half a cycle behind the ramp it
     samples), so the lag is compared with that added; 1 ms of tolerance."""
-    from naowbc.backends.nao_profiles import servo_delays_s
+    from naowbc.robot_description import servo_delays_s
 
     backend, q, _ = bench(nao, q_stand, gravity=False)
     index = nao.joint_index("LKneePitch")
     start, rate, cycle = q[7 + index], 1.0, backend.profile.cycle_s
     times, angles = [], []
     for k in range(40):
-        backend.step_command(command(nao, q, LKneePitch=rate * k * cycle))
+        backend.step(command(nao, q, LKneePitch=rate * k * cycle))
         times.extend(backend.last_cycle.time_s)
         angles.extend(backend.last_cycle.joint_positions[:, index])
     times, angles = np.array(times), np.array(angles)

@@ -93,7 +93,7 @@ def test_the_emulated_backend_reports_every_physics_step(nao):
     q = standing_configuration(nao, "double")
     backend = EmulatedBackend(nao, "v5")
     backend.reset(q, np.zeros(nao.nv))
-    obs = backend.step_command(PositionCommand(q[7:].copy(), np.ones(nao.na)))
+    obs = backend.step(PositionCommand(q[7:].copy(), np.ones(nao.na)))
     s = obs.physics_steps
     np.testing.assert_allclose(s.time_s, backend.last_cycle.time_s, rtol=0, atol=1e-12)
     assert len(s.time_s) == 10 and len(s.non_foot_ground_contact) == 10

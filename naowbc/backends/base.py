@@ -1,8 +1,9 @@
 """The backend interface (docs/design.md §6): what every simulated or real robot offers the runner.
 
 A backend is driven in ticks: :meth:`Backend.reset` puts the robot in a state, then each
-:meth:`Backend.step` holds a joint-torque vector constant for a duration (an integer number
-of physics steps) and returns an :class:`Observation`. Conventions (docs/design.md §4): world frame
+:meth:`Backend.step` holds a command (joint torques, or joint positions and stiffness) for
+a duration and returns an :class:`Observation` (ground truth) or, on a robot without
+ground truth, a :class:`RobotReading`. Conventions (docs/design.md §4): world frame
 z up, x forward, y left; SI units; ``q, v`` in Pinocchio's convention for the controller's
 (possibly reduced) model, ``tau`` ordered as :attr:`NaoModel.joint_names`.
 """
@@ -90,35 +91,42 @@ class Observation:
 
 
 class Backend(abc.ABC):
-    """A robot the runner can reset and step. Use as a context manager to close it."""
+    """A robot the runner can reset and step (docs/design.md §6): one contract for simulated
+    and real robots. Use as a context manager to close it.
+
+    A backend declares what it is (:attr:`info`: actuation, control period, physics step,
+    yaw gyro, ground truth) and the runner picks its loop from that, never from a type
+    name. :meth:`step` takes the :data:`Command` of its actuation; a backend with ground
+    truth returns an :class:`Observation` (an :class:`EmulatedObservation` when it also
+    reports a NAO's sensors), one without returns a :class:`RobotReading`. A backend that
+    meets a robot fault raises :class:`naowbc.errors.RobotFault`.
+    """
 
     @property
     @abc.abstractmethod
-    def physics_dt(self) -> float:
-        """The backend's internal step in s; ``step`` durations are multiples of it."""
-
-    @property
-    def control_period_s(self) -> float | None:
-        """The control period the robot imposes (10 ms on NAO V5 hardware), or None when
-        any multiple of :attr:`physics_dt` is accepted (simulation)."""
-        return None
+    def info(self) -> BackendInfo:
+        """What this backend is (:class:`BackendInfo`)."""
 
     @abc.abstractmethod
-    def reset(self, q: np.ndarray, v: np.ndarray) -> Observation:
-        """Put the robot in state ``(q, v)`` at time 0 with no forces; return what it sees."""
+    def reset(self, q: np.ndarray, v: np.ndarray) -> Observation | RobotReading:
+        """Put the robot in state ``(q, v)`` at time 0 with no forces; return what it sees.
+        A real robot connects and returns its first reading; it ignores ``q, v``."""
 
     @abc.abstractmethod
     def step(
         self,
-        tau: np.ndarray,
+        command: Command,
         duration_s: float,
         external_forces: Sequence[ExternalForce] = (),
-    ) -> Observation:
-        """Apply joint torques ``tau`` (na,) constantly for ``duration_s``.
+    ) -> Observation | RobotReading:
+        """Apply ``command`` (a :class:`TorqueCommand` or a :class:`PositionCommand`, as
+        :attr:`info` says) for ``duration_s``.
 
-        ``external_forces`` (pushes) act for this whole step. ``duration_s`` must be
-        a positive integer multiple of :attr:`physics_dt` (to within 1e-9 of a step).
-        Raises :class:`naowbc.errors.DivergenceError` when the state blows up.
+        ``external_forces`` (pushes, simulation only) act for this whole step.
+        ``duration_s`` must be a positive integer multiple of ``info.physics_dt_s`` (to
+        within 1e-9 of a step), and equal ``info.control_period_s`` when that is set.
+        Raises :class:`naowbc.errors.DivergenceError` when a simulated state blows up and
+        :class:`naowbc.errors.RobotFault` when a robot misbehaves.
         """
 
     def close(self) -> None:  # noqa: B027 - a no-op is a valid default

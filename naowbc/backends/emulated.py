@@ -1,11 +1,13 @@
-"""The ``emulated`` backend: the DART world of :mod:`naowbc.backends.dart`, but the robot is
-a NAO as a controller meets it (docs/design.md §6). Numbers come from a :class:`NaoProfile`
-(:mod:`naowbc.backends.nao_profiles`, every value with its source).
+"""The ``emulated`` backend: the DART world of the ``dart`` backend
+(:class:`~naowbc.backends.dart_world.DartWorld`, by composition), but the robot is a NAO as
+a controller meets it (docs/design.md §6). Numbers come from a :class:`NaoProfile`
+(:mod:`naowbc.robot_description`, every value with its source).
 
 The controller sends one :class:`PositionCommand` (joint angles and stiffness) per low-level
-cycle (10 ms V4/V5, 12 ms NAO6) with :meth:`EmulatedBackend.step_command` and gets back an
+cycle (10 ms V4/V5, 12 ms NAO6) with :meth:`EmulatedBackend.step` and gets back an
 :class:`EmulatedObservation`: ground truth in the base fields (for metrics only) and
-``sensors``, the :class:`NaoSensors` a real NAO reports. Torque control (:meth:`step`) is
+``sensors``, the :class:`NaoSensors` a real NAO reports. With ``ground_truth=False`` it
+returns only a :class:`RobotReading`, as a real robot does. A :class:`TorqueCommand` is
 refused: this robot takes positions only.
 
 What happens in one cycle, and the assumptions behind it:
@@ -104,22 +106,26 @@ from scipy.linalg import expm
 from naowbc.actuators import JointMotors
 from naowbc.backends.base import (
     FOOT_SIDES,
+    Backend,
+    BackendInfo,
+    Command,
     EmulatedObservation,
     ExternalForce,
     NaoSensors,
     Observation,
     PositionCommand,
+    RobotReading,
 )
-from naowbc.backends.dart import COLLISION_DETECTORS, MAX_SPEED, DartBackend
-from naowbc.backends.nao_profiles import (
+from naowbc.backends.dart_world import COLLISION_DETECTORS, MAX_SPEED, DartWorld
+from naowbc.errors import ModelError, NaowbcError
+from naowbc.model import FOOT_BODIES, FOOT_FRAMES, FSR_FRAMES, GRAVITY_MPS2, NaoModel
+from naowbc.robot_description import (
     PROFILES,
     NaoProfile,
     PT2Target,
     joint_motors,
     profile_with_overrides,
 )
-from naowbc.errors import ModelError, NaowbcError
-from naowbc.model import FOOT_BODIES, FOOT_FRAMES, FSR_FRAMES, GRAVITY_MPS2, NaoModel
 
 __all__ = [
     "CycleTrace",
@@ -369,20 +375,23 @@ class CycleTrace:
     targets: np.ndarray
 
 
-class EmulatedBackend(DartBackend):
+class EmulatedBackend(Backend):
     """A position-controlled NAO in the DART world (see the module docstring).
 
     Args:
         nao: the controller's model (possibly reduced: its locked joints stay locked).
         profile: a :class:`NaoProfile` or a name in :data:`PROFILES` ("v4", "v5", "v6").
         seed: seeds every noise source; re-applied at each :meth:`reset`.
-        physics_dt, ground_friction, ball, collision_detector, ball_damping: as
-            :class:`DartBackend`;
-            the cycle must be a whole number of physics steps.
+        physics_dt, ground_friction, ball, collision_detector, ball_damping: the world's
+            (:class:`~naowbc.backends.dart_world.DartWorld`); the cycle must be a whole
+            number of physics steps.
         fixed_base: weld the torso where :meth:`reset` puts it (a test stand).
         plant_error: how far the plant's links and encoders differ from ``nao``
             (:class:`PlantError`), drawn from ``seed`` once, here; the controller's model
             stays nominal.
+        ground_truth: return :class:`EmulatedObservation` (truth and sensors, the
+            default) or, when False, only a :class:`RobotReading` (the sensors), as a
+            real robot does.
     """
 
     def __init__(
@@ -397,6 +406,7 @@ class EmulatedBackend(DartBackend):
         ball_damping: tuple[float, float] = (0.0, 0.0),
         fixed_base: bool = False,
         plant_error: PlantError | None = None,
+        ground_truth: bool = True,
     ):
         if isinstance(profile, str):
             profile = profile_with_overrides(profile)
@@ -406,9 +416,12 @@ class EmulatedBackend(DartBackend):
             )
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
             raise NaowbcError(f"seed = {seed!r}: must be an integer")
-        super().__init__(
+        self.nao = nao
+        self.sim = DartWorld(
             nao, physics_dt, ground_friction, ball, collision_detector, ball_damping=ball_damping
         )
+        self.physics_dt = self.sim.dt
+        self.ground_truth = bool(ground_truth)
         self._collision_detector = collision_detector
         self.profile = profile
         self.seed = int(seed)
@@ -449,6 +462,7 @@ class EmulatedBackend(DartBackend):
             data.oMf[nao.frame_id(ACCELEROMETER_FRAME)]
         ).translation.copy()
         self._torso = self.skeleton.getRootBodyNode()
+        self._bodies = self.sim.bodies
         self._fsr = {side: FsrCells(p) for side, p in fsr_cell_positions(nao).items()}
 
         self.fixed_base = bool(fixed_base)
@@ -510,12 +524,40 @@ class EmulatedBackend(DartBackend):
     # --- Backend interface -----------------------------------------------------------------
 
     @property
-    def control_period_s(self) -> float:
-        return self.profile.cycle_s
+    def world(self) -> dart.simulation.World:
+        return self.sim.world
+
+    @property
+    def skeleton(self) -> dart.dynamics.Skeleton:
+        return self.sim.skeleton
+
+    @property
+    def ball(self) -> dart.dynamics.Skeleton | None:
+        return self.sim.ball
+
+    @property
+    def state_map(self):
+        return self.sim.state_map
+
+    @property
+    def time_s(self) -> float:
+        return self.sim.time_s
+
+    @property
+    def info(self) -> BackendInfo:
+        """Position actuation at the profile's cycle; the profile's gyro; ground truth unless
+        built with ``ground_truth=False``."""
+        return BackendInfo(
+            actuation="position",
+            control_period_s=self.profile.cycle_s,
+            physics_dt_s=self.physics_dt,
+            has_yaw_gyro=self.profile.has_yaw_gyro,
+            has_ground_truth=self.ground_truth,
+        )
 
     @property
     def last_cycle(self) -> CycleTrace | None:
-        """The physics steps of the last :meth:`step_command` (None after a reset)."""
+        """The physics steps of the last :meth:`step` (None after a reset)."""
         return self._trace
 
     @property
@@ -531,18 +573,12 @@ class EmulatedBackend(DartBackend):
         na = self.nao.na
         return PositionCommand(u[:na].copy(), s[:na].copy())
 
-    def step(self, tau, duration_s, external_forces=None) -> Observation:
-        raise NaowbcError(
-            "the emulated NAO is position controlled: it takes joint positions and "
-            "stiffness, not torques; use step_command(PositionCommand(positions, stiffness))"
-        )
-
     def reset(
         self,
         q: np.ndarray,
         v: np.ndarray,
         initial_command: PositionCommand | None = None,
-    ) -> EmulatedObservation:
+    ) -> EmulatedObservation | RobotReading:
         """Put the robot in state ``(q, v)`` at time 0; return ground truth and sensors.
 
         Until the first command takes effect (``latency_cycles``), the servos follow
@@ -555,7 +591,7 @@ class EmulatedBackend(DartBackend):
         # A fresh collision detector: Bullet keeps contact caches across steps, and a run
         # after a reset would differ from the first one in the last digits (then more).
         self.world.setCollisionDetector(COLLISION_DETECTORS[self._collision_detector]())
-        obs = super().reset(q, v)
+        obs = self.sim.reset(q, v)
         na = self.nao.na
         if initial_command is None:
             initial_command = PositionCommand(obs.q[7:].copy(), np.ones(na))
@@ -581,16 +617,23 @@ class EmulatedBackend(DartBackend):
         specific_force = imu_world.T @ np.array([0.0, 0.0, GRAVITY_MPS2])
         return self._with_sensors(obs, specific_force, dt=0.0)
 
-    def step_command(
+    def step(
         self,
-        command: PositionCommand,
+        command: Command,
+        duration_s: float | None = None,
         external_forces: Sequence[ExternalForce] = (),
-    ) -> EmulatedObservation:
-        """Advance exactly one low-level cycle. ``command`` acts from the next cycle (after
-        ``latency_cycles``); this cycle runs the command latched earlier. ``external_forces``
-        (pushes, as :meth:`DartBackend.step`) act for this cycle."""
+    ) -> EmulatedObservation | RobotReading:
+        """Advance exactly one low-level cycle (``duration_s``, if given, must be the
+        profile's cycle). ``command``, a :class:`PositionCommand`, acts from the next cycle
+        (after ``latency_cycles``); this cycle runs the command latched earlier.
+        ``external_forces`` (pushes, as on the ``dart`` backend) act for this cycle."""
         if self._rng is None:
             raise NaowbcError("reset the emulated backend before stepping it")
+        if duration_s is not None and abs(duration_s - self.profile.cycle_s) > 1e-9:
+            raise NaowbcError(
+                f"step duration {duration_s!r} s: the emulated {self.profile.name} takes one "
+                f"command per cycle of {self.profile.cycle_s} s"
+            )
         latched = self._latch(command)
         if self.profile.latency_cycles == 0:
             self._applied = latched
@@ -599,7 +642,7 @@ class EmulatedBackend(DartBackend):
             self._queue.append(latched)
         u, s = self._applied
         limit = s * self.servos.stall
-        pushes = self._resolve_pushes(external_forces)
+        pushes = self.sim.resolve_pushes(external_forces)
 
         h = self.physics_dt
         idx = self._plant_dofs
@@ -625,23 +668,18 @@ class EmulatedBackend(DartBackend):
             self._force_upper[idx] = np.clip(upper, -limit, limit) + friction + stiction
             self.skeleton.setForceLowerLimits(self._force_lower)
             self.skeleton.setForceUpperLimits(self._force_upper)
-            for body, force, point in pushes:
-                body.addExtForce(force, point, False, True)
-            self.world.step()
-            self._n_steps += 1
+            self.sim.advance(pushes)
             self._positions = self.skeleton.getPositions()
             self._velocities = self.skeleton.getVelocities()
             if not (
                 np.isfinite(self._positions).all() and np.abs(self._velocities).max() <= MAX_SPEED
             ):
-                self._check_divergence()  # raises, naming the offending dof
+                self.sim.check_divergence()  # raises, naming the offending dof
             # the drive train's torque (motor and gearbox friction: one constraint), and the
             # motor's share for the envelope (a joint that was at rest held partly by
             # stiction, a share we cannot tell apart: all of it counts as the motor's)
             tau = np.asarray(self.skeleton.getJointConstraintImpulses())[idx] / h
-            self._record_physics_step(
-                self.world.getLastCollisionResult().getContacts(), (tau - friction)[:na]
-            )
+            self.sim.record_physics_step(self.sim.last_contacts(), (tau - friction)[:na])
             point_velocity = np.asarray(self._torso.getLinearVelocity(self._accel_offset))
             rotation = np.asarray(self._torso.getTransform().rotation())
             specific_force_sum += rotation.T @ (
@@ -652,7 +690,7 @@ class EmulatedBackend(DartBackend):
             trace_q[k], trace_v[k] = self._positions[idx[:na]], self._velocities[idx[:na]]
             trace_tau[k], trace_target[k] = tau[:na], target[:na]
         self._trace = CycleTrace(times, trace_q, trace_v, trace_tau, trace_target)
-        obs = self._observe(self.world.getLastCollisionResult().getContacts(), with_forces=True)
+        obs = self.sim.observe(self.sim.last_contacts(), with_forces=True)
         specific_force = self._imu_rotation.T @ (specific_force_sum / n)
         return self._with_sensors(obs, specific_force, dt=self.profile.cycle_s)
 
@@ -662,7 +700,10 @@ class EmulatedBackend(DartBackend):
         """Validate a command; return (positions clipped to the limits, stiffness), with the
         right hip yaw-pitch following the left one."""
         if not isinstance(command, PositionCommand):
-            raise NaowbcError(f"expected a PositionCommand, got {type(command).__name__}")
+            raise NaowbcError(
+                "the emulated NAO is position controlled: it takes a PositionCommand (joint "
+                f"positions and stiffness), got {type(command).__name__}"
+            )
         na = self.nao.na
         positions = np.array(command.positions, dtype=float)
         stiffness = np.array(command.stiffness, dtype=float)
@@ -725,7 +766,7 @@ class EmulatedBackend(DartBackend):
 
     def _with_sensors(
         self, obs: Observation, specific_force: np.ndarray, dt: float
-    ) -> EmulatedObservation:
+    ) -> EmulatedObservation | RobotReading:
         profile, rng = self.profile, self._rng
         if dt > 0.0:
             walk = profile.gyro_bias_walk * math.sqrt(dt) * rng.standard_normal(3)
@@ -768,6 +809,8 @@ class EmulatedBackend(DartBackend):
             angle_xy_rad=self._angles.copy(),
             stiffness=self._applied[1][: self.nao.na].copy(),
         )
+        if not self.ground_truth:
+            return RobotReading(obs.time_s, sensors)
         base = {f.name: getattr(obs, f.name) for f in dataclasses.fields(Observation)}
         return EmulatedObservation(**base, sensors=sensors)
 

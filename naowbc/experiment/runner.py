@@ -20,8 +20,15 @@ import numpy as np
 import pandas as pd
 
 from naowbc.actuators import JointMotors
-from naowbc.backends.base import Backend, ExternalForce, Observation, PositionCommand
-from naowbc.backends.nao_profiles import joint_motors, profile_with_overrides, servo_delays_s
+from naowbc.backends.base import (
+    BackendInfo,
+    ExternalForce,
+    Observation,
+    PositionCommand,
+    RobotReading,
+    TorqueCommand,
+)
+from naowbc.backends.registry import actuator_motors, make_backend, plant_profile
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.robot_state import RobotState, compute_robot_state
@@ -35,10 +42,16 @@ from naowbc.control.tasks import (
     PostureTask,
     Task,
 )
-from naowbc.errors import DivergenceError, NaowbcError
+from naowbc.errors import DivergenceError, NaowbcError, RobotFault
 from naowbc.experiment.behaviour import Balance, Kick
 from naowbc.experiment.scenario import Scenario
-from naowbc.model import NaoModel, load_model
+from naowbc.model import FSR_FRAMES, GRAVITY_MPS2, NaoModel, load_model
+from naowbc.robot_description import (
+    NaoProfile,
+    joint_motors,
+    profile_with_overrides,
+    servo_delays_s,
+)
 
 FALL_TILT_DEG = 45.0  # docs/design.md §3 fall criteria
 FALL_COM_HEIGHT_FRACTION = 0.6
@@ -52,17 +65,24 @@ GROUND_Z_M = 0.0  # every backend's floor is the plane z = 0
 
 @dataclass(frozen=True, eq=False)
 class RunOutcome:
-    """What a run produced, before it is written to a run folder."""
+    """What a run produced, before it is written to a run folder.
+
+    ``metrics_source``: ``"truth"`` when the backend has ground truth, ``"estimate"`` when
+    the metrics come from the controller's belief (docs/design.md §3). ``fault``: the
+    :class:`RobotFault`'s message of a run that ended with status ``robot_fault``.
+    """
 
     scenario: Scenario
     joint_names: tuple[str, ...]
     timeseries: pd.DataFrame
-    status: str  # ok | fell | diverged | interrupted
+    status: str  # ok | fell | diverged | interrupted | robot_fault
     fall_time_s: float | None
     fall_reason: str | None
     divergence: str | None
     wall_time_s: float
     simulated_s: float
+    metrics_source: str = "truth"
+    fault: str | None = None
 
 
 def build_tasks(scenario: Scenario) -> list[Task]:
@@ -101,57 +121,17 @@ def build_model(scenario: Scenario) -> NaoModel:
     )
 
 
-def _ball_damping(ball) -> tuple[float, float]:
-    return (0.0, 0.0) if ball is None else (ball.linear_damping, ball.angular_damping)
-
-
 def robot_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
     """The motors of the scenario's robot version for ``nao``'s joints."""
-    return joint_motors(_profile(scenario), nao.joint_names)
+    return joint_motors(plant_profile(scenario), nao.joint_names)
 
 
-def actuator_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
-    """The motors as the torque-controlled simulation plays them: the robot's
-    (``backend.actuators: motor``) or ideal sources at their stall torques (``ideal``)."""
-    motors = robot_motors(scenario, nao)
-    return motors if scenario.backend.actuators == "motor" else motors.ideal()
-
-
-def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
-    kind = scenario.backend.type
-    if kind == "dart":
-        from naowbc.backends.dart import DartBackend
-
-        ball = scenario.ball
-        return DartBackend(
-            nao,
-            physics_dt=scenario.backend.physics_dt,
-            ground_friction=scenario.backend.ground_friction,
-            ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
-            ball_damping=_ball_damping(ball),
-            motors=actuator_motors(scenario, nao),
-        )
-    if kind == "emulated":
-        from naowbc.backends.emulated import EmulatedBackend, PlantError
-
-        ball = scenario.ball
-        error = scenario.backend.plant_error
-        return EmulatedBackend(
-            nao,
-            profile=_profile(scenario),
-            seed=scenario.seed,
-            physics_dt=scenario.backend.physics_dt,
-            ground_friction=scenario.backend.ground_friction,
-            ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
-            ball_damping=_ball_damping(ball),
-            plant_error=PlantError(
-                error.mass_fraction, error.com_offset_m, error.encoder_offset_rad
-            ),
-        )
-    raise NaowbcError(
-        f"backend {kind!r} (a real robot) is not available yet in this version; "
-        "use backend.type: dart or emulated"
-    )
+def controller_robot(scenario: Scenario) -> NaoProfile:
+    """The robot description the controller assumes (docs/design.md §6): ``backend.profile``
+    with ``controller.robot_overrides``. ``backend.profile_overrides`` changes the robot
+    (the plant) only, never this."""
+    overrides = getattr(scenario.controller, "robot_overrides", None)
+    return profile_with_overrides(scenario.backend.profile, overrides)
 
 
 def make_behaviour(scenario: Scenario, initial: RobotState, controller: WboscController):
@@ -245,8 +225,8 @@ class TorqueDriver:
             raise DivergenceError(f"non-finite controller torque at t = {obs.time_s:.3f} s")
         applied = self.motors.clip(torque, obs.v[6:])
         saturated = np.array([np.count_nonzero(applied != torque)], dtype=float)
-        return DriverStep(tick, torque, applied, {"saturated_joints": (("saturated_joints",),
-                                                                       saturated)})  # fmt: skip
+        return DriverStep(tick, torque, TorqueCommand(applied),
+                          {"saturated_joints": (("saturated_joints",), saturated)})  # fmt: skip
 
     def truth(self, obs: Observation, step: DriverStep) -> RobotState:
         return step.tick.state  # the controller saw the true state
@@ -259,13 +239,18 @@ class PositionDriver:
     """A position-controlled NAO (the paper's Sec. VII): sensors → estimator → virtual
     model → WBOSC → joint positions. Ground truth is used for metrics only."""
 
-    def __init__(self, nao, controller, scenario: Scenario, q0):
+    def __init__(self, nao, controller, scenario: Scenario, q0, info: BackendInfo | None = None):
         from naowbc.control.ekf import EkfParams
         from naowbc.control.nao_loop import LoopConfig, PositionControlLoop
         from naowbc.control.virtual_model import VirtualModelConfig
 
         c = scenario.controller
-        profile = _profile(scenario)
+        profile = controller_robot(scenario)  # the description, not the plant
+        if info is not None and profile.has_yaw_gyro and not info.has_yaw_gyro:
+            raise NaowbcError(
+                f"the controller's robot ({profile.name}) has a yaw gyro, the backend's has "
+                "none: set controller.robot_overrides: {has_yaw_gyro: false}"
+            )
         config = LoopConfig(
             estimator=c.estimator,
             feedback=c.feedback,
@@ -293,7 +278,10 @@ class PositionDriver:
                              sensors.angle_xy_rad, refs)  # fmt: skip
 
         est = quat.roll_pitch_yaw(quat.from_rotation_matrix(out.torso_rotation_estimate))
-        true = quat.roll_pitch_yaw(quat.from_xyzw(obs.q[3:7]))
+        if isinstance(obs, Observation):
+            true = quat.roll_pitch_yaw(quat.from_xyzw(obs.q[3:7]))
+        else:  # no ground truth
+            true = np.full(3, np.nan)
         extra = {
             "vm": (self._names["vm"], out.virtual_positions),
             "meas": (self._names["meas"], sensors.joint_positions),
@@ -312,50 +300,58 @@ class PositionDriver:
         return compute_robot_state(self._plant, self._data, obs.q, obs.v)
 
     def apply(self, backend, step: DriverStep, dt: float, forces) -> Observation:
-        return backend.step_command(step.command, forces)
-
-
-def _profile(scenario: Scenario):
-    return profile_with_overrides(scenario.backend.profile, scenario.backend.profile_overrides)
+        return backend.step(step.command, dt, forces)
 
 
 def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None) -> RunOutcome:
-    """Run ``scenario`` to the end (or a fall, divergence or Ctrl-C) and return the log."""
+    """Run ``scenario`` to the end (or a fall, divergence, robot fault or Ctrl-C) and return
+    the log.
+
+    The loop follows what the backend declares (:class:`BackendInfo`, docs/design.md §6),
+    never its type name: ``actuation`` picks the driver (torque: WBOSC torques; position:
+    estimator → virtual model → WBOSC → joint positions); without ``has_ground_truth``
+    the metrics and falls come from the controller's belief (:class:`_Estimate`) and the
+    run is labelled ``metrics_source = "estimate"``. A :class:`RobotFault` ends the run
+    with status ``robot_fault``; everything up to it is kept.
+    """
     nao = build_model(scenario)
     q0 = standing_configuration(nao, scenario.initial.support, scenario.initial.posture)
     v0 = np.zeros(nao.nv)
-    include_bias = scenario.controller.gravity_compensation
-    position_controlled = scenario.backend.type == "emulated"
-    motors = actuator_motors(scenario, nao)
-    speed_limits = SPEED_LIMIT_FRACTION * motors.no_load_speed_rad_s
-    controller = WboscController(
-        nao,
-        build_tasks(scenario),
-        include_bias=include_bias,
-        hold_limits=scenario.controller.hold_joint_limits,
-        speed_limits=None if position_controlled else speed_limits,
-    )
-    initial_state = compute_robot_state(nao, nao.create_data(), q0, v0)
-    behaviour = make_behaviour(scenario, initial_state, controller)
-    driver = (
-        PositionDriver(nao, controller, scenario, q0)
-        if position_controlled
-        else TorqueDriver(controller, motors)
-    )
-    motor_monitor = _MotorMonitor(robot_motors(scenario, nao))
     dt = scenario.controller.dt
     n_ticks = round(scenario.duration / dt)
     log = _Log(n_ticks + 1)
     joints = nao.joint_names
-    com_start_z = float(initial_state.com_world[2])
-    status, fall_time, fall_reason, divergence = "ok", None, None, None
-    controller_state = initial_state  # what the controller saw last tick
+    status, fall_time, fall_reason, divergence, fault = "ok", None, None, None, None
+    source = "truth"
     wall_start = time.perf_counter()
-    with make_backend(scenario, nao) as backend:
-        if position_controlled:
-            driver.measure_on(backend.plant_model())
-        obs = backend.reset(q0, v0)
-        try:
+    try:
+        with make_backend(scenario, nao) as backend:
+            info = backend.info
+            source = "truth" if info.has_ground_truth else "estimate"
+            position_controlled = info.actuation == "position"
+            motors = actuator_motors(scenario, nao)
+            speed_limits = SPEED_LIMIT_FRACTION * motors.no_load_speed_rad_s
+            controller = WboscController(
+                nao,
+                build_tasks(scenario),
+                include_bias=scenario.controller.gravity_compensation,
+                hold_limits=scenario.controller.hold_joint_limits,
+                speed_limits=None if position_controlled else speed_limits,
+            )
+            initial_state = compute_robot_state(nao, nao.create_data(), q0, v0)
+            behaviour = make_behaviour(scenario, initial_state, controller)
+            driver = (
+                PositionDriver(nao, controller, scenario, q0, info)
+                if position_controlled
+                else TorqueDriver(controller, motors)
+            )
+            estimate = None if info.has_ground_truth else _Estimate(nao)
+            if position_controlled and info.has_ground_truth and hasattr(backend, "plant_model"):
+                driver.measure_on(backend.plant_model())  # a simulated plant's own inertias
+            motor_monitor = _MotorMonitor(robot_motors(scenario, nao))
+            com_start_z = float(initial_state.com_world[2])
+            controller_state = initial_state  # what the controller saw last tick
+            obs = backend.reset(q0, v0)
             for k in range(n_ticks):
                 t = k * dt
                 refs = behaviour.references(t, controller_state)
@@ -363,13 +359,25 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
                 step = driver.compute(obs, refs)
                 tick_ms = (time.perf_counter() - t0) * 1e3
                 controller_state = step.tick.state
-                truth = driver.truth(obs, step)
+                if estimate is None:
+                    truth = driver.truth(obs, step)
+                    seen = obs
+                else:  # no ground truth: the controller's belief, named as an estimate
+                    truth = step.tick.state
+                    seen = estimate.observation(obs, truth)
                 true_terms = _true_task_terms(controller, step.tick, truth, refs)
                 forces = _active_pushes(scenario, t)
-                _record(log, t, obs, truth, step, true_terms, joints, forces, refs.phase, tick_ms)
-                motor_monitor.record(log, obs)
+                _record(log, t, seen, truth, step, true_terms, joints, forces, refs.phase, tick_ms)
+                if estimate is not None:
+                    estimate.record(log, obs, step)
+                if seen.physics_steps is not None:
+                    motor_monitor.record(log, seen)
                 log.rows += 1
-                fall = _first_fall(obs, com_start_z)
+                fall = (
+                    _first_fall(seen, com_start_z)
+                    if estimate is None
+                    else _estimated_fall(truth, com_start_z, seen.time_s)
+                )
                 if fall and fall_time is None:
                     status = "fell"
                     fall_time, fall_reason = fall
@@ -378,12 +386,14 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
                 obs = driver.apply(backend, step, dt, forces)
                 if progress is not None:
                     progress(obs.time_s)
-        except DivergenceError as exc:
-            divergence = str(exc)
-            if fall_time is None:  # a controller that blows up after a fall: still a fall
-                status = "diverged"
-        except KeyboardInterrupt:
-            status = "interrupted"
+    except DivergenceError as exc:
+        divergence = str(exc)
+        if fall_time is None:  # a controller that blows up after a fall: still a fall
+            status = "diverged"
+    except RobotFault as exc:
+        status, fault = "robot_fault", str(exc)
+    except KeyboardInterrupt:
+        status = "interrupted"
     wall = time.perf_counter() - wall_start
     ts = log.frame()
     simulated = float(ts["time_s"].iloc[-1] + dt) if len(ts) else 0.0
@@ -397,7 +407,80 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
         divergence=divergence,
         wall_time_s=wall,
         simulated_s=simulated,
+        metrics_source=source,
+        fault=fault,
     )
+
+
+# FSR total (kg) above which a foot counts as touching the ground, without ground truth.
+CONTACT_FSR_KG = 0.5
+
+
+class _Estimate:
+    """A robot without ground truth (docs/design.md §3, ``metrics_source = estimate``):
+    what the metrics and the recording take in place of the truth, from the controller's
+    belief. The state is the WBOSC's input (the virtual model, its base oriented by the
+    EKF or the on-board angles); foot contacts and the CoP come from the FSRs at the
+    belief's foot poses; pushes and the ball are unknown. Also logs the sensors."""
+
+    def __init__(self, nao: NaoModel):
+        self.nao = nao
+        self._data = nao.create_data()
+        self._fsr_ids = {side: [nao.frame_id(f) for f in FSR_FRAMES[side]] for side in _SIDES}
+        self._cols: dict[str, tuple[str, ...]] = {
+            "gyro": _names("gyro_", _XYZ),
+            "accel": _names("accel_", _XYZ),
+            "fsr": tuple(f"fsr_{side}_{i}" for side in _SIDES for i in range(4)),
+            "cmd_q": _names("cmd_q_", nao.joint_names),
+            "cmd_stiffness": _names("cmd_stiffness_", nao.joint_names),
+        }
+
+    def observation(self, reading: RobotReading, belief: RobotState) -> Observation:
+        import pinocchio as pin
+
+        sensors = reading.sensors
+        pin.framesForwardKinematics(self.nao.model, self._data, belief.q)
+        contact, wrench, moment, force = {}, {}, np.zeros(2), 0.0
+        for side in _SIDES:
+            kg = np.asarray(sensors.fsr_kg[side], dtype=float)
+            newton = kg * GRAVITY_MPS2
+            contact[side] = bool(kg.sum() > CONTACT_FSR_KG)
+            wrench[side] = np.array([0.0, 0.0, float(newton.sum()), 0.0, 0.0, 0.0])
+            for f, frame in zip(newton, self._fsr_ids[side], strict=True):
+                moment += f * self._data.oMf[frame].translation[:2]
+                force += f
+        cop = np.array([*(moment / force), 0.0]) if force > 0.0 else np.full(3, np.nan)
+        return Observation(
+            time_s=reading.time_s,
+            q=belief.q,
+            v=belief.v,
+            foot_contact=contact,
+            foot_wrench_world=wrench,
+            cop_world=cop,
+        )
+
+    def record(self, log, reading: RobotReading, step: DriverStep) -> None:
+        """The sensors and the command sent, per tick."""
+        sensors, c = reading.sensors, self._cols
+        log.put("gyro", sensors.gyro_rad_s, c["gyro"])
+        log.put("accel", sensors.accel_mps2, c["accel"])
+        log.put("fsr", np.concatenate([sensors.fsr_kg[s] for s in _SIDES]), c["fsr"])
+        log.put("battery_charge", sensors.battery_charge)
+        command = step.command
+        if isinstance(command, PositionCommand):
+            log.put("cmd_q", command.positions, c["cmd_q"])
+            log.put("cmd_stiffness", command.stiffness, c["cmd_stiffness"])
+
+
+def _estimated_fall(belief: RobotState, com_start_z: float, time_s: float):
+    """The fall criteria (docs/design.md §3) on the controller's belief: the estimated torso
+    tilt and CoM height (a non-foot contact cannot be seen without ground truth)."""
+    tilt = torso_tilt_deg(belief.torso_rotation_world)
+    if tilt > FALL_TILT_DEG:
+        return time_s, f"estimated torso tilt {tilt:.0f}° > {FALL_TILT_DEG:.0f}°"
+    if belief.com_world[2] < FALL_COM_HEIGHT_FRACTION * com_start_z:
+        return time_s, f"estimated CoM height below {FALL_COM_HEIGHT_FRACTION:.0%} of its start"
+    return None
 
 
 def _active_pushes(scenario: Scenario, t: float) -> tuple[ExternalForce, ...]:

@@ -542,7 +542,7 @@ class BackendSpec(_Spec):
     profile_overrides: dict[str, Any] = Field(
         default_factory=dict,
         description="emulated backend: profile parameters to override, e.g. "
-        "{gyro_noise: 0.004, latency_cycles: 2} (see naowbc.backends.nao_profiles)",
+        "{gyro_noise: 0.004, latency_cycles: 2} (see naowbc.robot_description)",
     )
 
 
@@ -598,6 +598,11 @@ class ControllerSpec(_Spec):
     )
     virtual_model: VirtualModelSpec = Field(
         default_factory=VirtualModelSpec, description="virtual robot model settings"
+    )
+    robot_overrides: dict[str, Any] = Field(
+        default_factory=dict,
+        description="the robot description the controller assumes (cycle, latency, servo "
+        "fits, has_yaw_gyro), keyed as backend.profile_overrides, which changes the robot only",
     )
     locked_joints: tuple[JointName, ...] = Field(
         DEFAULT_LOCKED_JOINTS,
@@ -807,7 +812,7 @@ class Scenario(_Spec):
     def _consistent(self, info: ValidationInfo) -> Scenario:
         dt, physics_dt = self.controller.dt, self.backend.physics_dt
         if self.backend.type == "emulated":
-            from naowbc.backends.nao_profiles import ProfileError, profile_with_overrides
+            from naowbc.robot_description import ProfileError, profile_with_overrides
 
             try:
                 profile = profile_with_overrides(
@@ -816,6 +821,13 @@ class Scenario(_Spec):
             except ProfileError as exc:
                 raise _err(
                     exc.allowed, at=("backend", "profile_overrides", *exc.key_path.split(".")),
+                    value=exc.value,
+                ) from None  # fmt: skip
+            try:
+                profile_with_overrides(self.backend.profile, self.controller.robot_overrides)
+            except ProfileError as exc:
+                raise _err(
+                    exc.allowed, at=("controller", "robot_overrides", *exc.key_path.split(".")),
                     value=exc.value,
                 ) from None  # fmt: skip
             if abs(dt - profile.cycle_s) > 1e-9:

@@ -1,0 +1,116 @@
+"""Which backend a scenario's ``backend.type`` names (docs/design.md §6): a small registry.
+
+:data:`BACKENDS` maps a type to a factory ``(scenario, nao) -> Backend``. A factory imports
+its adapter (and so its SDK) only when called, so this module imports neither dartpy nor a
+robot library. A new adapter adds one line to :data:`BACKENDS` (or calls
+:func:`register_backend`); :func:`make_backend` refuses an unregistered type with a message
+that lists the registered ones.
+
+The scenario is read duck-typed (``scenario.backend.*``, ``scenario.ball``,
+``scenario.seed``): the backends layer does not import the experiment layer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from naowbc.actuators import JointMotors
+from naowbc.backends.base import Backend
+from naowbc.errors import NaowbcError
+from naowbc.model import NaoModel
+from naowbc.robot_description import NaoProfile, joint_motors, profile_with_overrides
+
+__all__ = [
+    "BACKENDS",
+    "BackendFactory",
+    "actuator_motors",
+    "make_backend",
+    "plant_profile",
+    "register_backend",
+]
+
+BackendFactory = Callable[[Any, NaoModel], Backend]
+
+# Types the scenario format knows but that no adapter serves yet (a real robot).
+PLANNED = ("lola", "naoqi")
+
+
+def plant_profile(scenario) -> NaoProfile:
+    """The robot as a simulated backend plays it: ``backend.profile`` with
+    ``backend.profile_overrides`` (the controller does not see these)."""
+    return profile_with_overrides(scenario.backend.profile, scenario.backend.profile_overrides)
+
+
+def actuator_motors(scenario, nao: NaoModel) -> JointMotors:
+    """The motors as the torque-controlled simulation plays them: the robot version's
+    (``backend.actuators: motor``) or ideal sources at their stall torques (``ideal``)."""
+    motors = joint_motors(plant_profile(scenario), nao.joint_names)
+    return motors if scenario.backend.actuators == "motor" else motors.ideal()
+
+
+def _ball(scenario):
+    ball = scenario.ball
+    if ball is None:
+        return None, (0.0, 0.0)
+    return (ball.mass, ball.radius, tuple(ball.position)), (
+        ball.linear_damping,
+        ball.angular_damping,
+    )
+
+
+def _dart(scenario, nao: NaoModel) -> Backend:
+    from naowbc.backends.dart import DartBackend
+
+    ball, damping = _ball(scenario)
+    return DartBackend(
+        nao,
+        physics_dt=scenario.backend.physics_dt,
+        ground_friction=scenario.backend.ground_friction,
+        ball=ball,
+        ball_damping=damping,
+        motors=actuator_motors(scenario, nao),
+    )
+
+
+def _emulated(scenario, nao: NaoModel) -> Backend:
+    from naowbc.backends.emulated import EmulatedBackend, PlantError
+
+    ball, damping = _ball(scenario)
+    error = scenario.backend.plant_error
+    return EmulatedBackend(
+        nao,
+        profile=plant_profile(scenario),
+        seed=scenario.seed,
+        physics_dt=scenario.backend.physics_dt,
+        ground_friction=scenario.backend.ground_friction,
+        ball=ball,
+        ball_damping=damping,
+        plant_error=PlantError(error.mass_fraction, error.com_offset_m, error.encoder_offset_rad),
+    )
+
+
+#: ``backend.type`` → factory. One line per adapter.
+BACKENDS: dict[str, BackendFactory] = {
+    "dart": _dart,
+    "emulated": _emulated,
+}
+
+
+def register_backend(kind: str, factory: BackendFactory) -> None:
+    """Make ``backend.type: kind`` build its backend with ``factory(scenario, nao)``."""
+    BACKENDS[kind] = factory
+
+
+def make_backend(scenario, nao: NaoModel) -> Backend:
+    """The backend ``scenario.backend.type`` names, for the controller's model ``nao``."""
+    kind = scenario.backend.type
+    factory = BACKENDS.get(kind)
+    if factory is not None:
+        return factory(scenario, nao)
+    if kind in PLANNED:
+        raise NaowbcError(
+            f"backend {kind!r} (a real robot) is not available yet in this version; "
+            "use backend.type: " + " or ".join(BACKENDS)
+        )
+    raise NaowbcError(f"backend {kind!r}: unknown; registered: " + ", ".join(BACKENDS))
