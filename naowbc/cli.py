@@ -3,7 +3,7 @@
 Adding a command: decorate a function with ``@main.command()``; raise a
 :class:`naowbc.errors.NaowbcError` subclass for anything the user must fix. The group
 turns it into one ``error: ...`` line on stderr and the error's exit code (2 bad input,
-3 diverged, 1 otherwise); ``--debug`` adds the traceback.
+3 diverged, 4 robot fault, 1 otherwise); ``--debug`` adds the traceback.
 """
 
 from __future__ import annotations
@@ -71,7 +71,8 @@ def main(ctx: click.Context, debug: bool) -> None:
       naowbc schema > scenario.schema.json JSON Schema for editor completion
       naowbc --debug validate my.yaml      same, with tracebacks on errors
 
-    Exit codes: 0 ok, 2 bad input, 3 simulation diverged, 1 anything else.
+    Exit codes: 0 ok (a fall is a result), 2 bad input, 3 simulation diverged,
+    4 robot fault (results written, status robot_fault), 130 interrupted, 1 anything else.
     """
     ctx.obj = CliState(debug=debug)
 
@@ -157,24 +158,35 @@ def _json_line(obj) -> str:
     return json.dumps({k: clean(v) for k, v in obj.items()})
 
 
-STATUS_EXIT = {"ok": 0, "fell": 0, "diverged": 3, "interrupted": 130}
+STATUS_EXIT = {"ok": 0, "fell": 0, "diverged": 3, "robot_fault": 4, "interrupted": 130}
 
 
 @main.command(short_help="Run one scenario and write its run folder.")
 @click.argument("scenario", type=click.Path(dir_okay=False, path_type=str))
 @click.option("--variant", default=None, help="Variant of the scenario to run.")
+@click.option(
+    "--check",
+    is_flag=True,
+    help="Connect, read one second of sensors, print the robot's state; send only "
+    "zero-stiffness holds (position backends). Writes no run folder.",
+)
 @_run_options
-def run(scenario, variant, out, seed, duration, no_recording, as_json) -> None:
+def run(scenario, variant, check, out, seed, duration, no_recording, as_json) -> None:
     """Run SCENARIO (YAML) on its backend and write results/<name>/<time>-<variant>-<id>/
     with metrics.csv, timeseries.parquet, recording.rrd, scenario.yaml, manifest.json.
 
-    A fall is a result (exit 0); a diverged simulation exits 3, Ctrl-C 130, bad input 2.
+    A fall is a result (exit 0); a diverged simulation exits 3, a robot fault 4 (the folder
+    is written up to the fault, status robot_fault), Ctrl-C 130, bad input 2.
+
+    --check reads the robot instead: one second of sensors at zero stiffness, printed as
+    a table (joint angles, IMU, FSRs, battery, temperatures); nothing is driven.
 
     \b
     Examples:
       naowbc run scenarios/balance_left.yaml
       naowbc run scenarios/push_15N_20N.yaml --variant cp+cam --duration 3
       naowbc run scenarios/balance_left.yaml --json | tail -1 | jq .status
+      naowbc run scenarios/emulated_balance.yaml --check
       rerun results/balance_left/*/recording.rrd     # open the recording
     """
     from naowbc.console import metrics_table, sim_progress, stdout
@@ -182,6 +194,15 @@ def run(scenario, variant, out, seed, duration, no_recording, as_json) -> None:
     from naowbc.experiment.scenario import load_scenario
 
     resolved = load_scenario(scenario, variant, seed=seed, duration=duration)
+    if check:
+        from naowbc.console import check_table
+        from naowbc.experiment.check import check_robot
+
+        report = check_robot(resolved)
+        stdout().print(check_table(report))
+        if as_json:
+            click.echo(_json_line(report.summary()))
+        return
     with sim_progress(resolved.duration, f"{resolved.name}:{resolved.variant}") as progress:
         result = run_scenario(resolved, out, recording=not no_recording, progress=progress)
     console = stdout()
@@ -191,6 +212,8 @@ def run(scenario, variant, out, seed, duration, no_recording, as_json) -> None:
     console.print(metrics_table([result.metrics], [resolved.variant], title))
     if result.outcome.divergence:
         click.echo(f"diverged: {result.outcome.divergence}", err=True)
+    if result.outcome.fault:
+        click.echo(result.outcome.fault, err=True)
     console.print(f"run folder: {result.folder}")
     if not no_recording:
         console.print(f"open the recording: rerun {result.folder / 'recording.rrd'}")

@@ -141,3 +141,46 @@ def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
         rtf.add_row(label, variant or "—", f"{duration:.1f}",
                     f"{figures[f'realtime_factor_{label}']:.2f}")  # fmt: skip
     return [tick, loop, sim, rtf]
+
+
+def check_table(report) -> Table:
+    """``run --check``: the robot's state as read (a
+    :class:`~naowbc.experiment.check.CheckReport`), joints first, then IMU, FSRs, battery."""
+    import math
+
+    s = report.sensors
+    table = Table(
+        title=f"{report.backend}: {report.cycles} cycles of {report.period_s * 1e3:.0f} ms "
+        "read, zero stiffness sent",
+        title_justify="left",
+    )
+    for col in ("sensor", "value", "moved / unit", "stiffness", "temp °C", "temp status"):
+        table.add_column(col, justify="left" if col == "sensor" else "right")
+
+    def num(v, fmt="{:.3f}") -> str:
+        return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
+
+    for i, name in enumerate(report.joint_names):
+        temp = None if s.temperature_c is None else float(s.temperature_c[i])
+        status = None if s.temperature_status is None else int(s.temperature_status[i])
+        table.add_row(
+            name,
+            f"{s.joint_positions[i]:+.3f} rad ({math.degrees(s.joint_positions[i]):+6.1f}°)",
+            f"{report.joint_span_rad[i]:.4f} rad",
+            num(float(s.stiffness[i]), "{:.2f}"),
+            num(temp, "{:.0f}"),
+            "—" if status is None else str(status),
+        )
+    for label, values, unit in (("gyro", s.gyro_rad_s, "rad/s"), ("accel", s.accel_mps2, "m/s²")):
+        for axis, v in zip("xyz", values, strict=True):
+            table.add_row(f"{label} {axis}", num(float(v), "{:+.3f}"), unit, "", "", "")
+    for axis, v in zip(("AngleX", "AngleY"), s.angle_xy_rad, strict=True):
+        table.add_row(axis, f"{math.degrees(float(v)):+.2f}°", "deg", "", "", "")
+    for side, cells in s.fsr_kg.items():
+        cells_text = " ".join(f"{float(c):.2f}" for c in cells)
+        table.add_row(f"FSR {side}", f"{float(sum(cells)):.2f}", f"kg ({cells_text})", "", "", "")
+    table.add_row("battery", num(float(s.battery_charge) * 100, "{:.0f} %"), "charge", "", "", "")
+    table.add_row("chest button", "pressed" if s.chest_button else "up", "", "", "", "")
+    for warning in report.warnings:
+        table.add_row("warning", warning, "", "", "", "")
+    return table

@@ -87,6 +87,7 @@ def _emulated(scenario, nao: NaoModel) -> Backend:
         ball=ball,
         ball_damping=damping,
         plant_error=PlantError(error.mass_fraction, error.com_offset_m, error.encoder_offset_rad),
+        ground_truth=getattr(scenario.backend, "ground_truth", True),
     )
 
 

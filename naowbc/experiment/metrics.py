@@ -17,8 +17,10 @@ METRIC_COLUMNS = (
     "rms_cam", "peak_cam", "swing_foot_rms_m", "ball_distance_m", "ball_speed_mps",
     "ball_at_rest", "tick_ms_p50", "tick_ms_p99", "realtime_factor", "orientation_rms_deg",
     "joint_tracking_rms_rad", "switch_torque_jump_nm", "peak_speed_ratio",
-    "peak_envelope_excess_nm",
+    "peak_envelope_excess_nm", "metrics_source",
 )  # fmt: skip
+# metrics_source: "truth" (the robot's true state, a simulation) or "estimate" (a robot
+# without ground truth: every metric is taken on the controller's belief, docs/design.md §3).
 SWING_PHASES = ("lift", "windup", "swing", "recover")
 # At rest below this speed: with the Webots damping (a rolling ball slows at 0.477 /s) a
 # ball this slow rolls 4 cm further, under 1 % of the kicks' travel.
@@ -40,6 +42,7 @@ def compute_metrics(outcome) -> dict[str, object]:
         scenario=sc.name, variant=sc.variant, backend=sc.backend.type, seed=sc.seed,
         status=outcome.status, fell=outcome.status == "fell",
         fall_time_s=NAN if outcome.fall_time_s is None else float(outcome.fall_time_s),
+        metrics_source=getattr(outcome, "metrics_source", "truth"),
     )  # fmt: skip
     if len(until):
         if "cp_x" in until:

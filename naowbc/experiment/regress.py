@@ -53,7 +53,7 @@ from naowbc.experiment.scenario import Scenario, load_scenario_file
 
 EXACT = ("status", "fell")
 NOT_COMPARED = ("scenario", "variant", "backend", "seed", "tick_ms_p50", "tick_ms_p99",
-                "realtime_factor")  # fmt: skip
+                "realtime_factor", "metrics_source")  # fmt: skip
 DEFAULT_TOLERANCE = {"abs": 1e-4, "rel": 0.02}
 PRE_PUSH = "pre_push."
 # The measured range is widened by this many of its own widths on each side: a handful of

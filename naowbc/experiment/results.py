@@ -2,7 +2,8 @@
 
 Every file is written atomically (a temporary name in the same folder, then ``os.replace``),
 so a reader never sees half a file. The manifest is written first with status ``running``
-and rewritten last with the final status (``ok``, ``fell``, ``diverged``, ``interrupted``).
+and rewritten last with the final status (``ok``, ``fell``, ``diverged``, ``interrupted``,
+``robot_fault``: a real or served robot misbehaved, the manifest's ``fault`` names it).
 """
 
 from __future__ import annotations
