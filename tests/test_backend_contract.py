@@ -272,3 +272,21 @@ def test_check_reads_the_robot_and_sends_only_zero_stiffness_holds(tmp_path, mon
 def test_check_refuses_a_torque_controlled_simulation(tmp_path):
     res = CliRunner().invoke(main, ["run", str(scenarios_dir() / "balance_left.yaml"), "--check"])
     assert res.exit_code == 1 and "torque controlled" in res.output
+
+
+def test_the_recording_of_a_run_without_ground_truth_says_so_and_shows_the_sensors(
+    tmp_path, monkeypatch
+):
+    from naowbc.experiment.run import run_scenario
+    from tests.test_recording import read_chunks
+
+    _blind(monkeypatch)
+    result = run_scenario(load_scenario(EMULATED, duration=0.1), tmp_path)
+    assert pd.read_csv(result.folder / "metrics.csv")["metrics_source"].iloc[0] == "estimate"
+    chunks = read_chunks(result.folder / "recording.rrd")
+    sensors = ("plots/sensors/gyro/0", "plots/sensors/fsr_left/3")
+    joints = ("plots/joints/LKneePitch/command", "plots/joints/LKneePitch/measured")
+    for entity in (*sensors, *joints):
+        assert entity in chunks, entity
+    (info,) = [c for c in chunks["info"] if c.is_static]
+    assert "No ground truth" in str(info.to_record_batch().to_pydict())

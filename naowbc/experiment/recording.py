@@ -15,8 +15,10 @@
   ``plots/angular_momentum/x|y|z|norm`` (CAM), ``plots/torso_tilt_deg``,
   ``plots/contact/left|right``, ``plots/push/x|y|z``,
   ``plots/estimator/roll_deg|pitch_deg|yaw_deg/est|true``, and
-  ``plots/joints/<joint>/virtual|measured`` (position-controlled runs: the virtual model's
-  joints against the encoders, the paper's Fig. 7(d)) at ``plot_hz``;
+  ``plots/joints/<joint>/virtual|measured|command`` (position-controlled runs: the virtual
+  model's joints against the encoders, the paper's Fig. 7(d), and the position sent where
+  logged), ``plots/sensors/gyro|accel|fsr_left|fsr_right/<i>`` (a robot without ground
+  truth: what it reported) at ``plot_hz``;
 - ``info`` (a text document naming the scenario) and ``log/phase`` (phase changes).
 
 The default blueprint opens on the robot, seen from about 1.5 m and followed, beside tabs
@@ -376,6 +378,7 @@ def _blueprint(
     look_target: tuple[float, float, float] = (0.0, 0.0, _LOOK_HEIGHT),
     estimator_angles: Iterable[str] = (),
     joints: Iterable[str] = (),
+    estimate: bool = False,
 ) -> rrb.Blueprint:
     """The default layout: the robot in 3-D, framed from about 1.5 m and following the
     torso, with the run's info and phases below it; beside it, one tab per group of plots
@@ -397,7 +400,7 @@ def _blueprint(
     if "torso_tilt_deg" in groups:
         balance.append(plot("plots/torso_tilt_deg", "torso tilt (deg)"))
     if balance:
-        tabs.append(rrb.Vertical(*balance, name="balance"))
+        tabs.append(rrb.Vertical(*balance, name="balance (estimate)" if estimate else "balance"))
     components = [
         plot(f"plots/{task}/{i}", f"{task}[{i}]: {_KEY_TASK}")
         for task, idx in tasks.items()
@@ -436,6 +439,17 @@ def _blueprint(
     if joint_views:
         tabs.append(
             rrb.Grid(*joint_views, grid_columns=3, name="joints: blue measured, grey virtual")
+        )
+
+    if "sensors" in groups:
+        tabs.append(
+            rrb.Vertical(
+                plot("plots/sensors/gyro", "gyro (rad/s): x red, y green, z blue"),
+                plot("plots/sensors/accel", "accelerometer (m/s²): x red, y green, z blue"),
+                plot("plots/sensors/fsr_left", "left FSRs (kg): FL, FR, RL, RR"),
+                plot("plots/sensors/fsr_right", "right FSRs (kg): FL, FR, RL, RR"),
+                name="sensors",
+            )
         )
 
     eye = rrb.EyeControls3D(
@@ -484,6 +498,7 @@ def write_recording(
     plot_hz: float = 200.0,
     ground_friction_note: str | None = None,
     ball_radius_m: float | None = None,
+    metrics_source: str = "truth",
 ) -> Path:
     """Write the rerun recording of one run to ``path`` (atomically) and return ``path``.
 
@@ -492,6 +507,8 @@ def write_recording(
     interrupted run) — the file is valid anyway. Joints absent from ``ts`` (locked ones)
     are drawn at ``locked_positions`` (default 0 rad). ``ball_radius_m`` defaults to the
     lowest height of the ball's centre (it rests on the ground), else 5 cm.
+    ``metrics_source = "estimate"`` (a robot without ground truth) says in the run's info
+    and the balance tab that the robot, CoM, CP, CoP and tasks are the controller's belief.
     """
     path = Path(path)
     urdf_path = Path(urdf_path)
@@ -527,12 +544,20 @@ def write_recording(
     tracked = [] if tracking is None else tracking[0]
     if tracked:
         groups.append("joints")
+    if _has(ts, "gyro_x"):
+        groups.append("sensors")
 
     info = f"# {scenario_name} / {variant}\n\n{n} control ticks"
     if n:
         info += f", {t[0]:.3f} s to {t[-1]:.3f} s"
     if ground_friction_note:
         info += f"\n\nground: {ground_friction_note}"
+    if metrics_source == "estimate":
+        info += (
+            "\n\n**No ground truth** (metrics_source = estimate): the robot, CoM, CP, CoP, "
+            "tilt and tasks shown are the controller's belief (EKF or on-board angles, "
+            "virtual model, FSRs); the sensors tab shows what the robot reported."
+        )
 
     rec = rr.RecordingStream(APPLICATION_ID, send_properties=True)
     if not rec.is_enabled():
@@ -549,6 +574,7 @@ def write_recording(
                 a for a in ("roll", "pitch", "yaw") if _has(ts, f"est_{a}") or _has(ts, f"true_{a}")
             ],
             joints=tracked,
+            estimate=metrics_source == "estimate",
         )
         rec.save(tmp, default_blueprint=blueprint)
         rec.send_recording_name(f"{scenario_name}/{variant}")
@@ -739,7 +765,10 @@ def write_recording(
                     )
         for joint in tracked:
             for kind, column, color in (("virtual", "vm_q", _C_DESIRED),
-                                        ("measured", "meas_q", _C_ACTUAL)):  # fmt: skip
+                                        ("measured", "meas_q", _C_ACTUAL),
+                                        ("command", "cmd_q", _C_CP_TARGET)):  # fmt: skip
+                if not _has(ts, f"{column}_{joint}"):
+                    continue
                 w.scalars(
                     f"plots/joints/{joint}/{kind}",
                     prows,
@@ -747,6 +776,16 @@ def write_recording(
                     colors=[color],
                     names=[f"{joint} {kind} (rad)"],
                 )
+
+        sensors = (("gyro", [f"gyro_{a}" for a in _XYZ]), ("accel", [f"accel_{a}" for a in _XYZ]),
+                   *((f"fsr_{side}", [f"fsr_{side}_{i}" for i in range(4)])
+                     for side in ("left", "right")))  # fmt: skip
+        colors = (_C_CP, _C_CP_TARGET, _C_COP, _C_PUSH)
+        for name, columns in sensors:
+            for i, column in enumerate(columns):
+                if _has(ts, column):
+                    w.scalars(f"plots/sensors/{name}/{i}", prows, _column(ts, column),
+                              colors=[colors[i]], names=[column])  # fmt: skip
 
         rec.flush()
         rec.disconnect()

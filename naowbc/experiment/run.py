@@ -49,6 +49,7 @@ def run_scenario(
             scenario_name=scenario.name,
             variant=scenario.variant,
             locked_positions=locked_positions(scenario),
+            metrics_source=outcome.metrics_source,
         )
     manifest.finish(
         outcome.status,
