@@ -20,7 +20,6 @@ Pinocchio's, so everything is mapped by joint name.
 
 from __future__ import annotations
 
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import dartpy as dart
@@ -29,6 +28,7 @@ import pinocchio as pin
 
 from naowbc.errors import ModelError
 from naowbc.model import NaoModel
+from naowbc.urdf import parse_urdf
 
 __all__ = ["DartStateMap", "load_dart_skeleton", "strip_massless_fixed_links"]
 
@@ -42,30 +42,19 @@ def strip_massless_fixed_links(urdf_text: str) -> str:
     here). Their joints go too. A massless link that carries children or hangs on a moving
     joint is a modelling error and is refused.
     """
-    root = ET.fromstring(urdf_text)
-    massive = {
-        link.get("name") for link in root.findall("link") if link.find("inertial") is not None
-    }
-    parents = {j.find("parent").get("link") for j in root.findall("joint")}
+    urdf = parse_urdf(urdf_text)
+    parents = {j.parent for j in urdf.joints}
     drop_links: set[str] = set()
-    drop_joints = []
-    for joint in root.findall("joint"):
-        child = joint.find("child").get("link")
-        if child in massive:
+    for joint in urdf.joints:
+        if joint.child in urdf.massive_links:
             continue
-        if joint.get("type") != "fixed" or child in parents:
+        if joint.type != "fixed" or joint.child in parents:
             raise ModelError(
-                f"link {child!r} has no <inertial> but hangs on a {joint.get('type')} joint "
+                f"link {joint.child!r} has no <inertial> but hangs on a {joint.type} joint "
                 "or carries children; only leaf frames on fixed joints may be massless"
             )
-        drop_links.add(child)
-        drop_joints.append(joint)
-    for joint in drop_joints:
-        root.remove(joint)
-    for link in root.findall("link"):
-        if link.get("name") in drop_links:
-            root.remove(link)
-    return ET.tostring(root, encoding="unicode")
+        drop_links.add(joint.child)
+    return urdf.without_links(drop_links)
 
 
 def load_dart_skeleton(urdf_path: str | Path) -> dart.dynamics.Skeleton:

@@ -33,7 +33,6 @@ from __future__ import annotations
 import contextlib
 import os
 import re
-import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -47,6 +46,7 @@ import rerun.blueprint as rrb
 from naowbc.errors import NaowbcError
 from naowbc.experiment.metrics import joint_tracking_error_rad
 from naowbc.model import load_model
+from naowbc.urdf import read_urdf
 
 __all__ = ["APPLICATION_ID", "TIMELINE", "LinkShape", "urdf_link_shapes", "write_recording"]
 
@@ -82,60 +82,28 @@ class LinkShape:
     rgba: tuple[float, float, float, float]
 
 
-def _floats(text: str | None, default: tuple[float, ...]) -> tuple[float, ...]:
-    return tuple(float(x) for x in text.split()) if text else default
+def _quat_xyzw(rpy: tuple[float, float, float]) -> tuple[float, float, float, float]:
+    x, y, z, w = (float(c) for c in pin.Quaternion(pin.rpy.rpyToMatrix(*rpy)).coeffs())
+    return x, y, z, w
 
 
 def urdf_link_shapes(urdf_path: str | Path) -> dict[str, list[LinkShape]]:
     """The primitive ``<visual>`` shapes of each link (``<collision>`` ones for links without
-    visuals). Meshes are skipped; links without shapes are left out."""
-    root = ET.parse(str(urdf_path)).getroot()
-    materials: dict[str, tuple[float, ...]] = {}
-    for mat in root.iter("material"):
-        color = mat.find("color")
-        if mat.get("name") and color is not None and color.get("rgba"):
-            materials[mat.get("name", "")] = _floats(color.get("rgba"), _DEFAULT_RGBA)
-    shapes: dict[str, list[LinkShape]] = {}
-    for link in root.findall("link"):
-        elements = link.findall("visual") or link.findall("collision")
-        found: list[LinkShape] = []
-        for element in elements:
-            geometry = element.find("geometry")
-            if geometry is None:
-                continue
-            origin = element.find("origin")
-            xyz = _floats(origin.get("xyz") if origin is not None else None, (0.0, 0.0, 0.0))
-            rpy = _floats(origin.get("rpy") if origin is not None else None, (0.0, 0.0, 0.0))
-            quat = pin.Quaternion(pin.rpy.rpyToMatrix(*rpy)).coeffs()  # x, y, z, w
-            rgba = _DEFAULT_RGBA
-            mat = element.find("material")
-            if mat is not None:
-                color = mat.find("color")
-                if color is not None and color.get("rgba"):
-                    rgba = _floats(color.get("rgba"), _DEFAULT_RGBA)
-                else:
-                    rgba = materials.get(mat.get("name", ""), _DEFAULT_RGBA)
-            for prim in geometry:
-                if prim.tag == "box":
-                    size: tuple[float, ...] = _floats(prim.get("size"), (0.0, 0.0, 0.0))
-                elif prim.tag == "cylinder":
-                    size = (float(prim.get("radius", 0)), float(prim.get("length", 0)))
-                elif prim.tag == "sphere":
-                    size = (float(prim.get("radius", 0)),)
-                else:  # mesh or unknown: not a primitive
-                    continue
-                found.append(
-                    LinkShape(
-                        prim.tag,
-                        size,
-                        tuple(xyz),  # type: ignore[arg-type]
-                        tuple(float(c) for c in quat),  # type: ignore[arg-type]
-                        tuple(rgba),  # type: ignore[arg-type]
-                    )
-                )
-        if found:
-            shapes[link.get("name", "")] = found
-    return shapes
+    visuals), as :meth:`naowbc.urdf.Urdf.link_shapes` reads them, with their orientation as
+    a quaternion. Meshes are skipped; links without shapes are left out."""
+    return {
+        link: [
+            LinkShape(
+                shape.kind,
+                shape.size,
+                shape.xyz,
+                _quat_xyzw(shape.rpy),
+                shape.rgba or _DEFAULT_RGBA,  # type: ignore[arg-type]
+            )
+            for shape in shapes
+        ]
+        for link, shapes in read_urdf(urdf_path).link_shapes().items()
+    }
 
 
 def _rgba8(rgba: tuple[float, ...]) -> list[int]:
