@@ -166,8 +166,8 @@ def bench_simulation(repeats: int) -> dict[str, np.ndarray]:
 def bench_realtime_factors() -> dict[str, float]:
     """Simulated time over wall time of :data:`RTF_RUNS`."""
     from naowbc.experiment.runner import simulate
-    from naowbc.experiment.scenario import load_scenario
     from naowbc.paths import scenarios_dir
+    from naowbc.scenario import load_scenario
 
     factors = {}
     for label, file, variant, duration in RTF_RUNS:

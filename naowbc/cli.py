@@ -91,7 +91,7 @@ def validate(scenarios: tuple[str, ...]) -> None:
       naowbc validate scenarios/balance_left.yaml
       naowbc validate scenarios/*.yaml
     """
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     bad = 0
     for file in scenarios:
@@ -119,7 +119,7 @@ def schema() -> None:
       # then, first line of a scenario, for the YAML language server:
       # yaml-language-server: $schema=scenario.schema.json
     """
-    from naowbc.experiment.scenario import scenario_json_schema
+    from naowbc.scenario import scenario_json_schema
 
     click.echo(json.dumps(scenario_json_schema(), indent=2))
 
@@ -179,7 +179,7 @@ def run(scenario, variant, out, seed, duration, no_recording, as_json) -> None:
     """
     from naowbc.console import metrics_table, sim_progress, stdout
     from naowbc.experiment.run import run_scenario
-    from naowbc.experiment.scenario import load_scenario
+    from naowbc.scenario import load_scenario
 
     resolved = load_scenario(scenario, variant, seed=seed, duration=duration)
     with sim_progress(resolved.duration, f"{resolved.name}:{resolved.variant}") as progress:
@@ -218,7 +218,7 @@ def compare(scenarios, variants, out, seed, duration, no_recording, as_json) -> 
     from naowbc.console import metrics_table, sim_progress, stdout
     from naowbc.experiment.compare import compare as run_compare
     from naowbc.experiment.compare import run_label
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     if variants and len(scenarios) != 1:
         raise click.UsageError("--variant compares variants of ONE scenario file")
@@ -333,7 +333,7 @@ def map_command(scenario, variants, directions, tolerance_n, max_force_n, worker
     from naowbc.console import map_progress, map_table, stdout
     from naowbc.experiment.balance_map import MapSpec, make_map, resolve_for_map
     from naowbc.experiment.engines import make_engine
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     if ray_address is not None and engine != "ray":
         raise click.UsageError("--ray-address needs --engine ray")

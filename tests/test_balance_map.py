@@ -25,8 +25,8 @@ from naowbc.experiment.balance_map import (
     region_area_n2,
 )
 from naowbc.experiment.engines import LocalEngine, RayEngine
-from naowbc.experiment.scenario import load_scenario_file
 from naowbc.paths import scenarios_dir
+from naowbc.scenario import load_scenario_file
 
 FIG4 = scenarios_dir() / "push_15N_20N.yaml"
 

@@ -8,8 +8,8 @@ import pytest
 
 from naowbc.experiment.metrics import compute_metrics
 from naowbc.experiment.runner import build_model, simulate
-from naowbc.experiment.scenario import load_scenario_file
 from naowbc.paths import scenarios_dir
+from naowbc.scenario import load_scenario_file
 
 BALANCE = scenarios_dir() / "emulated_balance.yaml"
 

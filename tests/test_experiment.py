@@ -15,8 +15,8 @@ from naowbc.cli import main
 from naowbc.experiment.metrics import METRIC_COLUMNS, compute_metrics
 from naowbc.experiment.run import run_scenario
 from naowbc.experiment.runner import simulate
-from naowbc.experiment.scenario import load_scenario, load_scenario_file
 from naowbc.paths import scenarios_dir
+from naowbc.scenario import load_scenario, load_scenario_file
 
 SCENARIOS = sorted(scenarios_dir().glob("*.yaml"))
 TIMING = ("tick_ms_p50", "tick_ms_p99", "realtime_factor")

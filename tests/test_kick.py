@@ -10,8 +10,8 @@ from naowbc.control.stance import standing_configuration
 from naowbc.experiment.behaviour import Kick
 from naowbc.experiment.metrics import compute_metrics
 from naowbc.experiment.runner import build_model, simulate
-from naowbc.experiment.scenario import load_scenario
 from naowbc.paths import scenarios_dir
+from naowbc.scenario import load_scenario
 
 KICK = scenarios_dir() / "kick.yaml"
 # Every kick phase has ended by 3.65 s with the shipped timings; 4 s shows the hold.

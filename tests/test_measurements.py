@@ -13,8 +13,8 @@ from naowbc.backends.emulated import EmulatedBackend
 from naowbc.control.stance import standing_configuration
 from naowbc.experiment.metrics import BALL_REST_MPS, ball_metrics, compute_metrics
 from naowbc.experiment.runner import _first_fall, simulate
-from naowbc.experiment.scenario import load_scenario
 from naowbc.paths import scenarios_dir
+from naowbc.scenario import load_scenario
 
 
 def rolling_ball(v0: float, rate: float, t_launch: float, duration: float, dt: float):

@@ -9,8 +9,8 @@ import pytest
 
 from naowbc.experiment.metrics import compute_metrics
 from naowbc.experiment.runner import simulate
-from naowbc.experiment.scenario import load_scenario_file
 from naowbc.paths import scenarios_dir
+from naowbc.scenario import load_scenario_file
 
 BALANCE = scenarios_dir() / "emulated_balance.yaml"
 DURATION_S = 2.0  # ~0.3 s of wall time per run; past the start transient (peak tilt)

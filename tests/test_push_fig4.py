@@ -21,8 +21,8 @@ from __future__ import annotations
 import pytest
 
 from naowbc.experiment.runner import simulate
-from naowbc.experiment.scenario import load_scenario_file
 from naowbc.paths import scenarios_dir
+from naowbc.scenario import load_scenario_file
 
 FIG4 = scenarios_dir() / "push_15N_20N.yaml"
 PUSH_END_S = 1.1

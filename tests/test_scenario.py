@@ -6,29 +6,36 @@ import json
 import math
 import textwrap
 from pathlib import Path
+from typing import Literal
 
 import click
 import pytest
 import yaml
 from click.testing import CliRunner
-from pydantic import ValidationError
+from pydantic import Field, ValidationError
 
 from naowbc.cli import main
+from naowbc.control.tasks import CapturePointTask, ComHeightTask, PostureTask, Task
 from naowbc.errors import ScenarioError
-from naowbc.experiment.scenario import (
+from naowbc.paths import models_dir, scenarios_dir
+from naowbc.scenario import (
     DEFAULT_LOCKED_JOINTS,
     CapturePointSpec,
     ComHeightSpec,
     FootPoseSpec,
     ModelNames,
     Scenario,
+    TaskSpecBase,
     load_scenario,
     load_scenario_file,
     merge_overrides,
     model_names,
+    register_task,
     scenario_json_schema,
+    task_types,
+    unregister_task,
 )
-from naowbc.paths import models_dir, scenarios_dir
+from naowbc.scenario.fields import Gain
 
 TINY_URDF = """\
 <?xml version="1.0"?>
@@ -524,16 +531,88 @@ def test_emulated_controller_dt_must_be_the_profile_cycle(tmp_path) -> None:
     assert f"{path}: variants.four: controller.dt = 0.012: the v4 cycle, 0.01 s" in result.output
 
 
-def test_locked_angles_follow_the_runner_rule() -> None:
+def test_the_runner_locks_joints_at_locked_angles() -> None:
     if not (models_dir() / "nao_h25_v50.urdf").is_file():
         pytest.skip("models/nao_h25_v50.urdf not there yet")
-    from naowbc.experiment.runner import locked_positions
+    from naowbc.experiment.runner import build_model
 
+    built: dict[tuple, dict[str, float]] = {}
     for path in SHIPPED:
         loaded = load_scenario_file(path)
         for variant in (None, *loaded.variant_names):
             scn = loaded.resolve(variant)
-            assert scn.locked_angles == locked_positions(scn), (path.name, variant)
+            key = (scn.urdf_path, tuple(scn.locked_angles.items()))
+            if key not in built:
+                built[key] = dict(build_model(scn).locked_joints)
+            assert built[key] == scn.locked_angles, (path.name, variant)
+
+
+# ------------------------------------------------------------------ the task registry
+
+
+class WaistSpec(TaskSpecBase):
+    """A task type defined outside naowbc.scenario: one spec class, one registry line."""
+
+    type: Literal["waist"] = "waist"
+    kp: Gain = Field(description="stiffness, 1/s^2; a finite number >= 0")
+
+    def build(self, scenario: Scenario) -> Task:
+        cp = scenario.task_spec(CapturePointSpec)  # another task's keys, typed
+        return PostureTask(self.kp, cp.k if cp is not None else 0.0)
+
+
+@pytest.fixture
+def waist_task():
+    register_task(WaistSpec)  # the one registry line
+    yield WaistSpec
+    unregister_task(WaistSpec)
+
+
+def test_a_registered_task_type_validates_and_builds(folder: Path, waist_task) -> None:
+    from naowbc.experiment.runner import build_tasks
+
+    text = replace_in_good("{type: cam, kd: 20.0}", "{type: waist, kp: 7.0}")
+    scn = load_scenario(write(folder, text))
+    assert [t.type for t in scn.controller.tasks][2] == "waist"
+    assert isinstance(scn.controller.tasks[2], WaistSpec)
+    assert scn.task_spec(WaistSpec) == WaistSpec(kp=7.0)
+    tasks = build_tasks(scn)
+    assert tasks[2] == PostureTask(7.0, 2.0)  # kd from the capture_point task's k
+    assert [type(t) for t in tasks] == [ComHeightTask, CapturePointTask, PostureTask, PostureTask]
+    assert "waist" in task_types()
+    # The messages and the JSON schema derive from the registry too.
+    bad = write(folder, replace_in_good("{type: cam, kd: 20.0}", "{type: waits, kp: 1.0}"))
+    with pytest.raises(ScenarioError) as info:
+        load_scenario_file(bad)
+    assert info.value.allowed == (
+        "a task type (did you mean 'waist'?): one of: com_height, capture_point, cam, "
+        "foot_pose, posture, waist"
+    )
+    tasks_schema = scenario_json_schema()["$defs"]["ControllerSpec"]["properties"]["tasks"]
+    assert tasks_schema["items"]["discriminator"]["mapping"]["waist"] == "#/$defs/WaistSpec"
+    assert tasks_schema["description"].endswith("foot_pose, posture, waist")
+
+
+def test_an_unregistered_task_type_is_unknown_again(folder: Path) -> None:
+    register_task(WaistSpec)
+    unregister_task(WaistSpec)
+    assert "waist" not in task_types()
+    text = replace_in_good("{type: cam, kd: 20.0}", "{type: waist, kp: 7.0}")
+    with pytest.raises(ScenarioError) as info:
+        load_scenario_file(write(folder, text))
+    assert info.value.key_path == "controller.tasks[2].type"
+    assert "waist" not in json.dumps(scenario_json_schema())
+
+
+def test_each_built_in_spec_builds_its_task(folder: Path) -> None:
+    from naowbc.control.tasks import FlywheelCamTask
+
+    text = replace_in_good("{type: cam, kd: 20.0}", "{type: cam, kd: 5.0, mode: flywheel}")
+    scn = load_scenario(write(folder, text))
+    cam = scn.controller.tasks[2].build(scn)
+    assert isinstance(cam, FlywheelCamTask)
+    assert cam.k == scn.task_spec(CapturePointSpec).k == 2.0
+    assert scn.task_spec(FootPoseSpec) is None
 
 
 # ------------------------------------------------------------------------------ CLI

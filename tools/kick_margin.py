@@ -17,7 +17,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 from naowbc.experiment.behaviour import KickTiming
 from naowbc.experiment.runner import simulate
-from naowbc.experiment.scenario import load_scenario_file
+from naowbc.scenario import load_scenario_file
 
 
 def stands(path: str, variant: str | None, scale: float, after_s: float) -> bool:

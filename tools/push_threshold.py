@@ -14,7 +14,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from naowbc.experiment.runner import simulate
-from naowbc.experiment.scenario import load_scenario_file
+from naowbc.scenario import load_scenario_file
 
 
 def falls(path: str, variant: str | None, scale: float) -> bool:

@@ -31,6 +31,9 @@ from naowbc.control.ekf import EkfParams, OrientationEkf
 from naowbc.control.virtual_model import JointCommand, VirtualModelConfig, VirtualRobot
 from naowbc.model import FOOT_FRAMES, NaoModel
 
+#: Where the torso orientation comes from, and what the WBOSC is fed: the one definition of
+#: both vocabularies (the scenario schema's controller.estimator and controller.feedback
+#: take these; docs/design.md §7: the lower layer owns them).
 ESTIMATORS = ("ekf", "onboard_angles")
 FEEDBACKS = ("virtual_model", "measured_state")
 

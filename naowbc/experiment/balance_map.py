@@ -30,7 +30,7 @@ from naowbc.errors import ScenarioError
 from naowbc.experiment.engines import Engine
 from naowbc.experiment.results import Manifest, atomic_write_text
 from naowbc.experiment.runner import simulate
-from naowbc.experiment.scenario import Scenario, ScenarioFile
+from naowbc.scenario import Scenario, ScenarioFile
 
 GROWTH = 1.5  # force factor per step while no fall has been seen
 MAP_COLUMNS = ("variant", "direction_deg", "max_force_n", "min_fall_force_n", "runs")

@@ -133,7 +133,7 @@ class KickTiming:
 
 class Kick:
     """The dynamic kick: double support → CP shift → settle → contact switch → lift → wind-up →
-    swing → recover → hold (see :class:`naowbc.experiment.scenario.KickSpec`).
+    swing → recover → hold (see :class:`naowbc.scenario.KickSpec`).
 
     Tasks: the swing foot's ``foot_pose_<side>`` task is active from the switch on; before,
     that foot is a contact. During the switch the torque blends from the double-support

@@ -13,7 +13,7 @@ import pandas as pd
 from naowbc.experiment.metrics import METRIC_COLUMNS, metrics_frame
 from naowbc.experiment.results import atomic_write_text
 from naowbc.experiment.run import RunResult, run_scenario
-from naowbc.experiment.scenario import Scenario
+from naowbc.scenario import Scenario
 
 
 @dataclass(frozen=True, eq=False)

@@ -17,7 +17,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from naowbc.experiment.plots import _save
-from naowbc.experiment.scenario import Scenario
+from naowbc.scenario import Scenario
 
 
 def balance_map_figure(table: pd.DataFrame, scenario: Scenario, path: str | Path) -> Path:

@@ -49,7 +49,7 @@ from naowbc.errors import ScenarioError
 from naowbc.experiment.metrics import METRIC_COLUMNS, compute_metrics
 from naowbc.experiment.results import atomic_write_text
 from naowbc.experiment.runner import RunOutcome, simulate
-from naowbc.experiment.scenario import Scenario, load_scenario_file
+from naowbc.scenario import Scenario, load_scenario_file
 
 EXACT = ("status", "fell")
 NOT_COMPARED = ("scenario", "variant", "backend", "seed", "tick_ms_p50", "tick_ms_p99",

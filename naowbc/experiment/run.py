@@ -9,8 +9,8 @@ from pathlib import Path
 
 from naowbc.experiment.metrics import compute_metrics, metrics_frame
 from naowbc.experiment.results import Manifest, atomic_write_bytes, atomic_write_text, new_run_dir
-from naowbc.experiment.runner import RunOutcome, locked_positions, simulate
-from naowbc.experiment.scenario import Scenario
+from naowbc.experiment.runner import RunOutcome, simulate
+from naowbc.scenario import Scenario
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,7 +46,7 @@ def run_scenario(
             scenario.urdf_path,
             scenario_name=scenario.name,
             variant=scenario.variant,
-            locked_positions=locked_positions(scenario),
+            locked_positions=scenario.locked_angles,
         )
     manifest.finish(
         outcome.status,

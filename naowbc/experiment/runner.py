@@ -25,20 +25,12 @@ from naowbc.backends.nao_profiles import joint_motors, profile_with_overrides, s
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.robot_state import RobotState, compute_robot_state
-from naowbc.control.stance import NOMINAL_POSTURE_RAD, standing_configuration
-from naowbc.control.tasks import (
-    CamTask,
-    CapturePointTask,
-    ComHeightTask,
-    FlywheelCamTask,
-    FootPoseTask,
-    PostureTask,
-    Task,
-)
+from naowbc.control.stance import standing_configuration
+from naowbc.control.tasks import CapturePointTask, Task
 from naowbc.errors import DivergenceError, NaowbcError
 from naowbc.experiment.behaviour import Balance, Kick
-from naowbc.experiment.scenario import Scenario
 from naowbc.model import NaoModel, load_model
+from naowbc.scenario import CapturePointSpec, ComHeightSpec, Scenario
 
 FALL_TILT_DEG = 45.0  # docs/design.md §3 fall criteria
 FALL_COM_HEIGHT_FRACTION = 0.6
@@ -67,38 +59,11 @@ class RunOutcome:
 
 def build_tasks(scenario: Scenario) -> list[Task]:
     """Task objects from the scenario's task specs, in priority order."""
-    tasks: list[Task] = []
-    for spec in scenario.controller.tasks:
-        if spec.type == "com_height":
-            tasks.append(ComHeightTask(spec.kp, spec.kd))
-        elif spec.type == "capture_point":
-            tasks.append(CapturePointTask(spec.k))
-        elif spec.type == "cam" and spec.mode == "flywheel":
-            cp_gain = _task_param(scenario, "capture_point", "k")
-            tasks.append(FlywheelCamTask(cp_gain, spec.kd, spec.max_moment, spec.max_momentum,
-                                         spec.cop_margin))  # fmt: skip
-        elif spec.type == "cam":
-            tasks.append(CamTask(spec.kd))
-        elif spec.type == "foot_pose":
-            tasks.append(FootPoseTask(spec.foot, spec.kp, spec.kd, spec.yaw, spec.roll))
-        elif spec.type == "posture":
-            tasks.append(PostureTask(spec.kp, spec.kd))
-        else:  # the schema forbids this; keep the failure loud
-            raise NaowbcError(f"unknown task type {spec.type!r}")
-    return tasks
-
-
-def locked_positions(scenario: Scenario) -> dict[str, float]:
-    """Locked joints are held at their initial angle (the nominal standing posture unless
-    ``initial.posture`` says otherwise), so locking never changes the stance."""
-    posture = {**NOMINAL_POSTURE_RAD, **scenario.initial.posture}
-    return {j: float(posture.get(j, 0.0)) for j in scenario.controller.locked_joints}
+    return [spec.build(scenario) for spec in scenario.controller.tasks]
 
 
 def build_model(scenario: Scenario) -> NaoModel:
-    return load_model(
-        scenario.urdf_path, scenario.controller.locked_joints, locked_positions(scenario)
-    )
+    return load_model(scenario.urdf_path, scenario.controller.locked_joints, scenario.locked_angles)
 
 
 def _ball_damping(ball) -> tuple[float, float]:
@@ -155,22 +120,17 @@ def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
 
 
 def make_behaviour(scenario: Scenario, initial: RobotState, controller: WboscController):
-    com_height = _task_param(scenario, "com_height", "height")
+    com_spec = scenario.task_spec(ComHeightSpec)
+    com_height = None if com_spec is None else com_spec.height
     if scenario.kick is not None:
         return Kick(initial, scenario.kick, [t.name for t in controller.tasks], com_height)
+    cp_spec = scenario.task_spec(CapturePointSpec)
     return Balance(
         initial,
         scenario.initial.support,
         com_height_m=com_height,
-        cp_target_xy=_task_param(scenario, "capture_point", "target"),
+        cp_target_xy=None if cp_spec is None else cp_spec.target,
     )
-
-
-def _task_param(scenario: Scenario, kind: str, key: str):
-    for spec in scenario.controller.tasks:
-        if spec.type == kind:
-            return getattr(spec, key)
-    return None
 
 
 def torso_tilt_deg(rotation_world: np.ndarray) -> float:
