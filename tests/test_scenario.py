@@ -615,6 +615,121 @@ def test_each_built_in_spec_builds_its_task(folder: Path) -> None:
     assert scn.task_spec(FootPoseSpec) is None
 
 
+# ------------------------------------------------------- backend: real-robot settings
+
+NEW_KEY_CASES = {
+    # id: (old, new, the message after "error: FILE: ")
+    "socket": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, socket: ''}",
+        "backend.socket = '': a path of LoLA's UNIX socket (a non-empty string), e.g. /tmp/robocup",
+    ),
+    "url": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, url: 'tcp://nao.local'}",
+        "backend.url = 'tcp://nao.local': a NAOqi address tcp://HOST:PORT (port 1-65535), "
+        "e.g. tcp://127.0.0.1:9559",
+    ),
+    "accel_sign": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, accel_sign: 2}",
+        "backend.accel_sign = 2: -1 or 1 (the factor on LoLA's raw accelerometer; B-Human "
+        "negates it: -1)",
+    ),
+    "start_ramp_s": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, start_ramp_s: -1}",
+        "backend.start_ramp_s = -1: a finite number >= 0 (s)",
+    ),
+    "stop_stiffness": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, stop_stiffness: 1.5}",
+        "backend.stop_stiffness = 1.5: a finite number >= 0 and <= 1",
+    ),
+    "stop_ramp_s": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, stop_ramp_s: .nan}",
+        "backend.stop_ramp_s = nan: a finite number >= 0 (s)",
+    ),
+    "watchdog_s": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, watchdog_s: 0}",
+        "backend.watchdog_s = 0: a finite number > 0 (s)",
+    ),
+    "lola_profile": (
+        "type: dart",
+        "type: lola",
+        "backend.profile = 'v5': one of: v6: the lola backend talks to a NAO6 through LoLA",
+    ),
+    "lola_cycle": (
+        "type: dart",
+        "type: lola, profile: v6",
+        "controller.dt = 0.002: the v6 cycle, 0.012 s: a NAO takes one command per low-level cycle",
+    ),
+    "naoqi_profile": (
+        "type: dart",
+        "type: naoqi, profile: v6",
+        "backend.profile = 'v6': one of: v4, v5: the naoqi backend talks to a NAO V4/V5 "
+        "through the DCM (NAOqi)",
+    ),
+    "naoqi_cycle": (
+        "type: dart",
+        "type: naoqi, profile: v4",
+        "controller.dt = 0.002: the v4 cycle, 0.01 s: a NAO takes one command per low-level cycle",
+    ),
+    "robot_overrides": (
+        "dt: 0.002",
+        "dt: 0.002\n  robot_overrides: {latency_cycles: -1}",
+        "controller.robot_overrides.latency_cycles = -1: ",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", list(NEW_KEY_CASES), ids=list(NEW_KEY_CASES))
+def test_backend_robot_keys_messages(folder: Path, case: str) -> None:
+    old, new, message = NEW_KEY_CASES[case]
+    path = write(folder, replace_in_good(old, new), name=f"{case}.yaml")
+    result = validate(path)
+    assert result.exit_code == 2, result.output
+    first = result.output.strip().splitlines()[0]
+    if message.endswith(": "):  # the profile's own words follow (naowbc.backends.nao_profiles)
+        assert first.startswith(f"error: {path}: {message}"), first
+    else:
+        assert first == f"error: {path}: {message}", first
+
+
+def test_robot_overrides_error_is_the_profile_overrides_error(folder: Path) -> None:
+    plant = "type: emulated, profile: v5, profile_overrides: {latency_cycles: -1}"
+    text = replace_in_good("type: dart", plant).replace("dt: 0.002", "dt: 0.01")
+    with pytest.raises(ScenarioError) as as_plant:
+        load_scenario_file(write(folder, text, "plant.yaml"))
+    text = replace_in_good("dt: 0.002", "dt: 0.002\n  robot_overrides: {latency_cycles: -1}")
+    with pytest.raises(ScenarioError) as as_belief:
+        load_scenario_file(write(folder, text, "belief.yaml"))
+    assert as_plant.value.key_path == "backend.profile_overrides.latency_cycles"
+    assert as_belief.value.key_path == "controller.robot_overrides.latency_cycles"
+    assert (as_belief.value.value, as_belief.value.allowed) == (
+        as_plant.value.value,
+        as_plant.value.allowed,
+    )
+
+
+def test_backend_robot_keys_defaults_and_a_valid_lola_scenario(folder: Path) -> None:
+    scn = load_scenario(write(folder, GOOD))
+    b = scn.backend
+    assert (b.socket, b.url, b.accel_sign) == ("/tmp/robocup", "tcp://127.0.0.1:9559", -1)
+    assert (b.start_ramp_s, b.stop_stiffness, b.stop_ramp_s, b.watchdog_s) == (1.0, 0.0, 1.0, 0.1)
+    assert scn.controller.robot_overrides == {}
+    lola = replace_in_good("type: dart", "type: lola, profile: v6, accel_sign: 1")
+    scn = load_scenario(write(folder, lola.replace("dt: 0.002", "dt: 0.012"), "lola.yaml"))
+    assert (scn.backend.type, scn.backend.accel_sign) == ("lola", 1)
+    naoqi = replace_in_good("type: dart", "type: naoqi, url: 'tcp://nao.local:9559'")
+    scn = load_scenario(write(folder, naoqi.replace("dt: 0.002", "dt: 0.01"), "naoqi.yaml"))
+    assert scn.backend.url == "tcp://nao.local:9559"
+    text = replace_in_good("dt: 0.002", "dt: 0.002\n  robot_overrides: {latency_cycles: 2}")
+    assert load_scenario(write(folder, text)).controller.robot_overrides == {"latency_cycles": 2}
+
+
 # ------------------------------------------------------------------------------ CLI
 
 

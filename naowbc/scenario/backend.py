@@ -1,22 +1,49 @@
-"""The ``backend`` mapping of a scenario: which world or robot the controller runs on, and
-the emulated plant's errors.
+"""The ``backend`` mapping of a scenario: which world or robot the controller runs on,
+the emulated plant's errors, and the real robots' link and safety settings.
 
-The profile checks (:func:`profile_for`, :func:`check_cycle`) read ``profile_overrides``
-with :func:`naowbc.backends.nao_profiles.profile_with_overrides`.
+The profile checks (:func:`profile_for`, :func:`check_cycle`) are shared with
+``controller.robot_overrides`` (:mod:`naowbc.scenario.schema`): both override mappings
+have the shape of :func:`naowbc.backends.nao_profiles.profile_with_overrides`.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
-from typing import Any
+from typing import Annotated, Any
 
-from pydantic import Field
+from pydantic import BeforeValidator, Field
 
 from naowbc.backends.nao_profiles import NaoProfile, ProfileError, profile_with_overrides
 from naowbc.scenario.fields import Spec, choice, err, fmt, number
 
+#: The NAO versions each real-robot backend talks to (docs/nao-hardware.md §8): LoLA runs on
+#: the NAO6, the DCM through NAOqi on V4/V5.
+ROBOT_PROFILES: Mapping[str, tuple[str, ...]] = {"lola": ("v6",), "naoqi": ("v4", "v5")}
+_ROBOT_LINKS = {"lola": "a NAO6 through LoLA", "naoqi": "a NAO V4/V5 through the DCM (NAOqi)"}
 #: Backends whose controller.dt must be the robot's low-level cycle (docs/nao-hardware.md §6).
-CYCLE_BACKENDS = ("emulated",)
+CYCLE_BACKENDS = ("emulated", "lola", "naoqi")
+_URL_RE = re.compile(r"^tcp://(?P<host>[^\s:/]+):(?P<port>[0-9]{1,5})$")
+_URL_ALLOWED = "a NAOqi address tcp://HOST:PORT (port 1-65535), e.g. tcp://127.0.0.1:9559"
+
+
+def _check_socket(value: Any) -> Any:
+    if not isinstance(value, str) or not value.strip():
+        raise err("a path of LoLA's UNIX socket (a non-empty string), e.g. /tmp/robocup")
+    return value
+
+
+def _check_url(value: Any) -> Any:
+    match = _URL_RE.match(value) if isinstance(value, str) else None
+    if match is None or not 1 <= int(match["port"]) <= 65535:
+        raise err(_URL_ALLOWED)
+    return value
+
+
+def _check_sign(value: Any) -> Any:
+    if isinstance(value, bool) or value not in (-1, 1) or not isinstance(value, (int, float)):
+        raise err("-1 or 1 (the factor on LoLA's raw accelerometer; B-Human negates it: -1)")
+    return int(value)
 
 
 class PlantErrorSpec(Spec):
@@ -66,7 +93,39 @@ class BackendSpec(Spec):
     profile_overrides: dict[str, Any] = Field(
         default_factory=dict,
         description="emulated backend: profile parameters to override, e.g. "
-        "{gyro_noise: 0.004, latency_cycles: 2} (see naowbc.backends.nao_profiles)",
+        "{gyro_noise: 0.004, latency_cycles: 2} (see naowbc.backends.nao_profiles); they "
+        "change only the plant (what the controller believes is controller.robot_overrides)",
+    )
+    socket: Annotated[str, BeforeValidator(_check_socket)] = Field(
+        "/tmp/robocup",
+        description="lola backend: path of LoLA's UNIX socket (docs/nao-hardware.md §8.2)",
+    )
+    url: Annotated[str, BeforeValidator(_check_url)] = Field(
+        "tcp://127.0.0.1:9559",
+        description="naoqi backend: NAOqi's address, tcp://HOST:PORT",
+        json_schema_extra={"pattern": _URL_RE.pattern},
+    )
+    accel_sign: Annotated[int, BeforeValidator(_check_sign)] = Field(
+        -1,
+        description="lola backend: -1 or 1, the factor on LoLA's raw accelerometer vector "
+        "(its sign is disputed; B-Human negates it: -1; docs/nao-hardware.md §7.2)",
+        json_schema_extra={"enum": [-1, 1]},
+    )
+    start_ramp_s: number(ge=0, unit="s") = Field(
+        1.0,
+        description="robot backends: stiffness ramp from 0 up at the start, s (>= 0), from "
+        "the measured positions",
+    )
+    stop_stiffness: number(ge=0, le=1) = Field(
+        0.0, description="robot backends: stiffness ramped to at the stop, in [0, 1]"
+    )
+    stop_ramp_s: number(ge=0, unit="s") = Field(
+        1.0, description="robot backends: duration of the stiffness ramp at the stop, s (>= 0)"
+    )
+    watchdog_s: number(gt=0, unit="s") = Field(
+        0.1,
+        description="robot backends: longest time without a sensor frame before the link "
+        "counts as lost (a robot fault), s (> 0; docs/nao-hardware.md §8.2)",
     )
 
 
@@ -81,9 +140,17 @@ def profile_for(profile: str, overrides: Mapping[str, Any], at: tuple[str, ...])
 
 def check_cycle(backend: BackendSpec, dt: float) -> None:
     """A robot (emulated or real) takes one command per low-level cycle: controller.dt
-    must be the cycle of the backend's profile (with its profile_overrides)."""
+    must be the cycle of the backend's profile (with its profile_overrides), and a real
+    robot's profile must be one its link talks to."""
     if backend.type not in CYCLE_BACKENDS:
         return
+    if backend.type in ROBOT_PROFILES and backend.profile not in ROBOT_PROFILES[backend.type]:
+        raise err(
+            f"one of: {', '.join(ROBOT_PROFILES[backend.type])}: the {backend.type} backend "
+            f"talks to {_ROBOT_LINKS[backend.type]}",
+            at=("backend", "profile"),
+            value=backend.profile,
+        )
     profile = profile_for(
         backend.profile, backend.profile_overrides, ("backend", "profile_overrides")
     )

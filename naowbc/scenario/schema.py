@@ -27,7 +27,7 @@ from naowbc.control.stance import NOMINAL_POSTURE_RAD
 from naowbc.errors import ModelError
 from naowbc.paths import models_dir
 from naowbc.scenario import tasks as task_registry
-from naowbc.scenario.backend import BackendSpec, check_cycle
+from naowbc.scenario.backend import BackendSpec, check_cycle, profile_for
 from naowbc.scenario.fields import (
     BASE_VARIANT,
     DEFAULT_MODEL,
@@ -126,6 +126,13 @@ class ControllerSpec(Spec):
     )
     virtual_model: VirtualModelSpec = Field(
         default_factory=VirtualModelSpec, description="virtual robot model settings"
+    )
+    robot_overrides: dict[str, Any] = Field(
+        default_factory=dict,
+        description="the controller's belief of the robot (cycle, latency, servo fits, "
+        "sensors) where it deliberately differs from the plant: profile parameters of "
+        "backend.profile to override, as backend.profile_overrides (which changes only the "
+        "plant), e.g. {latency_cycles: 2} (see naowbc.backends.nao_profiles)",
     )
     locked_joints: tuple[JointName, ...] = Field(
         DEFAULT_LOCKED_JOINTS,
@@ -303,6 +310,9 @@ class Scenario(Spec):
     def _consistent(self, info: ValidationInfo) -> Scenario:
         dt, physics_dt = self.controller.dt, self.backend.physics_dt
         check_cycle(self.backend, dt)
+        profile_for(
+            self.backend.profile, self.controller.robot_overrides, ("controller", "robot_overrides")
+        )
         ratio = dt / physics_dt
         n = round(ratio)
         if n < 1 or abs(ratio - n) > _DT_MULTIPLE_RTOL * ratio:
