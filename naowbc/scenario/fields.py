@@ -214,20 +214,18 @@ def did_you_mean(value: str, options: tuple[str, ...]) -> str:
     return f" (did you mean {close[0]!r}?)" if close else ""
 
 
-def _check_joint(value: str, info: ValidationInfo) -> str:
-    names, label = context_names(info)
-    if names is not None and value not in names.joints:
-        options = names.listed_joints()
-        raise err(f"a joint of {label}{did_you_mean(value, options)}: {', '.join(options)}")
-    return value
+def _in_model(kind: str) -> Any:
+    """An after-validator: the value is a ``kind`` (``joint`` or ``link``) of the model the
+    validation context names (not checked without a context)."""
 
+    def check(value: str, info: ValidationInfo) -> str:
+        names, label = context_names(info)
+        if names is not None and value not in getattr(names, f"{kind}s"):
+            options = getattr(names, f"listed_{kind}s")()
+            raise err(f"a {kind} of {label}{did_you_mean(value, options)}: {', '.join(options)}")
+        return value
 
-def _check_link(value: str, info: ValidationInfo) -> str:
-    names, label = context_names(info)
-    if names is not None and value not in names.links:
-        options = names.listed_links()
-        raise err(f"a link of {label}{did_you_mean(value, options)}: {', '.join(options)}")
-    return value
+    return check
 
 
 Name = Annotated[str, Field(pattern=NAME_PATTERN), BeforeValidator(_check_name)]
@@ -236,5 +234,5 @@ Bool = Annotated[bool, BeforeValidator(_check_bool)]
 Gain = number(ge=0)
 PositiveGain = number(gt=0)
 Angle = number(unit="rad")
-JointName = Annotated[str, AfterValidator(_check_joint)]
-LinkName = Annotated[str, AfterValidator(_check_link)]
+JointName = Annotated[str, AfterValidator(_in_model("joint"))]
+LinkName = Annotated[str, AfterValidator(_in_model("link"))]
