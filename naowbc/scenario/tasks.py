@@ -44,10 +44,10 @@ class TaskSpecBase(Spec):
         """The control task this spec describes (``scenario``: for keys of other tasks)."""
         raise NotImplementedError(f"{type(self).__name__}.build")
 
-    def check_in_stack(self, types: tuple[str, ...], index: int) -> None:
+    def check_in_stack(self, tasks: tuple[TaskSpecBase, ...], index: int) -> None:
         """Raise a validation error (:func:`naowbc.scenario.fields.err`, ``at`` relative
-        to the task list: ``(index, key)``) if this task, at ``index``, cannot run in a
-        task list of ``types``."""
+        to the task list: ``(index, key)``) if this task, ``tasks[index]``, cannot run in
+        the task list ``tasks``."""
 
 
 class ComHeightSpec(TaskSpecBase):
@@ -127,8 +127,8 @@ class CamSpec(TaskSpecBase):
             )
         return self
 
-    def check_in_stack(self, types: tuple[str, ...], index: int) -> None:
-        if self.mode == "flywheel" and "capture_point" not in types:
+    def check_in_stack(self, tasks: tuple[TaskSpecBase, ...], index: int) -> None:
+        if self.mode == "flywheel" and not any(isinstance(t, CapturePointSpec) for t in tasks):
             raise err(
                 "a task list with a capture_point task: the flywheel completes the CMP "
                 "of its CP law (eq. 25)",
@@ -282,7 +282,6 @@ def check_task_list(tasks: tuple[TaskSpecBase, ...]) -> tuple[TaskSpecBase, ...]
                 value=task.type,
             )
         seen[key] = i
-    types = tuple(t.type for t in tasks)
     for i, task in enumerate(tasks):
-        task.check_in_stack(types, i)
+        task.check_in_stack(tasks, i)
     return tasks
