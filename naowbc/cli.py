@@ -92,7 +92,7 @@ def validate(scenarios: tuple[str, ...]) -> None:
       naowbc validate scenarios/balance_left.yaml
       naowbc validate scenarios/*.yaml
     """
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     bad = 0
     for file in scenarios:
@@ -120,7 +120,7 @@ def schema() -> None:
       # then, first line of a scenario, for the YAML language server:
       # yaml-language-server: $schema=scenario.schema.json
     """
-    from naowbc.experiment.scenario import scenario_json_schema
+    from naowbc.scenario import scenario_json_schema
 
     click.echo(json.dumps(scenario_json_schema(), indent=2))
 
@@ -191,7 +191,7 @@ def run(scenario, variant, check, out, seed, duration, no_recording, as_json) ->
     """
     from naowbc.console import metrics_table, sim_progress, stdout
     from naowbc.experiment.run import run_scenario
-    from naowbc.experiment.scenario import load_scenario
+    from naowbc.scenario import load_scenario
 
     resolved = load_scenario(scenario, variant, seed=seed, duration=duration)
     if check:
@@ -241,7 +241,7 @@ def compare(scenarios, variants, out, seed, duration, no_recording, as_json) -> 
     from naowbc.console import metrics_table, sim_progress, stdout
     from naowbc.experiment.compare import compare as run_compare
     from naowbc.experiment.compare import run_label
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     if variants and len(scenarios) != 1:
         raise click.UsageError("--variant compares variants of ONE scenario file")
@@ -356,7 +356,7 @@ def map_command(scenario, variants, directions, tolerance_n, max_force_n, worker
     from naowbc.console import map_progress, map_table, stdout
     from naowbc.experiment.balance_map import MapSpec, make_map, resolve_for_map
     from naowbc.experiment.engines import make_engine
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     if ray_address is not None and engine != "ray":
         raise click.UsageError("--ray-address needs --engine ray")

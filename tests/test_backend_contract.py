@@ -33,9 +33,9 @@ from naowbc.experiment.runner import (
     controller_robot,
     simulate,
 )
-from naowbc.experiment.scenario import load_scenario
 from naowbc.model import load_model
 from naowbc.paths import models_dir, scenarios_dir
+from naowbc.scenario import load_scenario
 
 EMULATED = scenarios_dir() / "emulated_balance.yaml"
 

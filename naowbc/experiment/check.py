@@ -19,7 +19,7 @@ from naowbc.backends.registry import make_backend
 from naowbc.control.stance import standing_configuration
 from naowbc.errors import NaowbcError
 from naowbc.experiment.runner import build_model
-from naowbc.experiment.scenario import Scenario
+from naowbc.scenario import Scenario
 
 __all__ = ["CHECK_DURATION_S", "CheckReport", "check_robot"]
 
