@@ -472,5 +472,58 @@ def bench(repeats: int, as_json: bool) -> None:
         stdout().print(table)
 
 
+@main.group(short_help="Serve an emulated robot over a real low-level protocol.")
+def serve() -> None:
+    """Serve the emulated NAO over a robot's own protocol on a local socket, to test a
+    hardware backend without hardware. Ctrl-C stops the server (exit 0)."""
+
+
+@serve.command("lola", short_help="The emulated NAO6 over LoLA on a UNIX socket.")
+@click.option(
+    "--socket",
+    "socket_path",
+    required=True,
+    type=click.Path(dir_okay=False),
+    help="The socket to create (a NAO6 has /tmp/robocup).",
+)
+@click.option(
+    "--profile",
+    default="v6",
+    show_default=True,
+    type=click.Choice(["v4", "v5", "v6"]),
+    help="The emulated robot's profile.",
+)
+@click.option("--seed", type=int, default=0, show_default=True, help="Sensor-noise seed.")
+@click.option(
+    "--record",
+    "record_path",
+    default=None,
+    type=click.Path(dir_okay=False),
+    help="At stop, write the commands received and the robot's truth (.npz).",
+)
+def serve_lola_command(socket_path: str, profile: str, seed: int, record_path) -> None:
+    """Serve the emulated NAO6 (standing, stiff) over LoLA: a sensor map every 12 ms,
+    the newest command applied each cycle, one client at a time, the robot kept alive
+    between clients.
+
+    \b
+    Example:
+      naowbc serve lola --socket /tmp/naowbc-lola
+    """
+    from naowbc.serve.lola import serve_lola
+
+    def ready(server) -> None:
+        click.echo(f"serving the emulated NAO ({profile}) over LoLA on {socket_path}")
+        sys.stdout.flush()
+
+    server = serve_lola(socket_path, profile, seed, record_path=record_path, on_ready=ready)
+    if server.error is not None:
+        raise server.error
+    click.echo(
+        f"stopped: {len(server.send_times)} frames sent, {len(server.commands)} commands "
+        f"received, {server.clients_served} clients, {server.overruns} late cycles"
+    )
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()
