@@ -131,7 +131,7 @@ def _finite_floats(name: str, values, length: int) -> list[float]:
             f"{np.flatnonzero(~np.isfinite(array)).tolist()}"
         )
     # float32 of a finite float64 can overflow to inf: check what goes on the wire
-    if not np.isfinite(array.astype(np.float32)).all():
+    if np.abs(array).max(initial=0.0) > np.finfo(np.float32).max:
         raise NaowbcError(f"LoLA {name} values overflow float32: {array.tolist()}")
     return array.tolist()
 

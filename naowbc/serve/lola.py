@@ -251,10 +251,10 @@ class LolaServer:
                 readable = [self._listener] + ([client.sock] if client else [])
                 timeout = max(0.0, wake - time.monotonic())
                 ready, _, _ = select.select(readable, [], [], min(timeout, 0.05))
+                if client is not None and client.sock in ready:
+                    self._receive(client)  # first: it may have left, making room
                 if self._listener in ready:
                     self._accept()
-                if client is not None and client.sock in ready and client is self._client:
-                    self._receive(client)
                 self._flush()
                 now = time.monotonic()
                 if now >= next_tick:
@@ -267,6 +267,8 @@ class LolaServer:
                         self.overruns += 1
                         next_tick = time.monotonic() + CYCLE_S
         finally:
+            while self._client is not None and self._receive(self._client):
+                pass  # commands already sent are received (and recorded) before the end
             self._drop_client()
             if self._listener is not None:
                 self._listener.close()
@@ -301,29 +303,41 @@ class LolaServer:
             sock, _ = self._listener.accept()
         except (BlockingIOError, InterruptedError):
             return
+        if self._client is not None and self._client_gone(self._client):
+            self._drop_client()
         if self._client is not None:  # one client at a time
-            sock.close()
             self.rejected_clients += 1
+            sock.close()
             return
         sock.setblocking(False)
         self._client = _Client(sock)
         self.clients_served += 1
+
+    @staticmethod
+    def _client_gone(client: _Client) -> bool:
+        try:
+            return client.sock.recv(1, socket.MSG_PEEK) == b""
+        except (BlockingIOError, InterruptedError):
+            return False
+        except OSError:
+            return True
 
     def _drop_client(self) -> None:
         if self._client is not None:
             self._client.sock.close()
             self._client = None
 
-    def _receive(self, client: _Client) -> None:
+    def _receive(self, client: _Client) -> bool:
+        """Read what the client sent; False when nothing was there (or it left)."""
         try:
             data = client.sock.recv(65536)
         except (BlockingIOError, InterruptedError):
-            return
+            return False
         except OSError:
             data = b""
         if not data:
             self._drop_client()
-            return
+            return False
         now = time.monotonic()
         try:
             client.reader.feed(data)
@@ -333,6 +347,8 @@ class LolaServer:
         except (NaowbcError, RobotFault):
             self.bad_commands += 1  # LoLA's reaction is undocumented; ours: hang up
             self._drop_client()
+            return False
+        return True
 
     def _accept_command(self, positions: np.ndarray, stiffness: np.ndarray, answer_s) -> None:
         if self.record:
