@@ -517,8 +517,6 @@ def serve_lola_command(socket_path: str, profile: str, seed: int, record_path) -
         sys.stdout.flush()
 
     server = serve_lola(socket_path, profile, seed, record_path=record_path, on_ready=ready)
-    if server.error is not None:
-        raise server.error
     click.echo(
         f"stopped: {len(server.send_times)} frames sent, {len(server.commands)} commands "
         f"received, {server.clients_served} clients, {server.overruns} late cycles"

@@ -453,6 +453,13 @@ def test_one_client_at_a_time_and_the_robot_lives_on(nao, sock_path):
     assert server.clients_served == 2
 
 
+def test_a_second_server_on_a_live_socket_is_refused(sock_path):
+    with served(sock_path):
+        with pytest.raises(NaowbcError, match="already listens"):
+            LolaServer(sock_path).serve()
+        assert os.path.exists(sock_path)  # the first server's socket is left alone
+
+
 # --- the closed loop, the server in another process (through the CLI) -------------------
 
 

@@ -93,7 +93,9 @@ def reading_from_frame(
         if value >= 1 and name != "RHipYawPitch":  # one sensor: warn once, as LHipYawPitch
             warnings.append(f"temperature {name} {TEMPERATURE_STATUS.get(int(value), value)}")
     if charge > 1.0:
-        warnings.append(f"battery charge {charge:g} > 1: LoLA reports a fraction (§8.2)")
+        warnings.append(
+            f"battery charge {charge:g} > 1: LoLA reports a fraction (docs/nao-hardware.md §8.2.1)"
+        )
     elif charge < low_battery:
         warnings.append(f"battery {100.0 * charge:.0f} %")
     return RobotReading(time_s=time_s, sensors=sensors, warnings=tuple(warnings))
@@ -201,7 +203,10 @@ class LolaBackend(Backend):
         try:
             self._sock.sendall(packet)
         except OSError as exc:
-            self.close()
+            try:  # what the robot sent before it hung up says why (a truncated message?)
+                self._drain(None)
+            finally:
+                self.close()
             raise RobotFault("connection", f"LoLA socket {self.socket_path}: {exc}") from exc
         try:
             self._frame = self._wait_for_message()

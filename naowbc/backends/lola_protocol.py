@@ -80,7 +80,7 @@ SENSOR_LENGTHS: dict[str, int] = {
     "Gyroscope": 3,
     "Angles": 2,
     "Touch": 14,  # [0] is the chest button
-    "Battery": 4,  # [charge (a fraction), current, status, temperature], §8.2
+    "Battery": 4,  # [charge (a fraction), ...]: docs/nao-hardware.md §8.2.1
     "Sonar": 2,
     "RobotConfig": 4,  # strings: body id, body version, head id, head version
 }

@@ -61,7 +61,6 @@ __all__ = [
     "serve_lola",
 ]
 
-CYCLE_S = 0.012  # docs/nao-hardware.md §6
 FAULTS = (
     "garbage",
     "truncate",
@@ -172,6 +171,8 @@ class LolaServer:
         # every joint of the plant is a servo the client drives (nothing locked)
         self.nao = load_model(models_dir() / "nao_h25_v50.urdf")
         self.backend = EmulatedBackend(self.nao, profile, seed=seed)
+        # LoLA's 12 ms with "v6"; "v4"/"v5" (robots without LoLA) at their own 10 ms
+        self.cycle_s = self.backend.profile.cycle_s
         names = self.nao.joint_names
         self._slot_of_model = np.array(
             [LOLA_JOINTS.index("LHipYawPitch" if n == "RHipYawPitch" else n) for n in names]
@@ -262,10 +263,10 @@ class LolaServer:
                         self._cycle()
                     first = False
                     self._send_frame()
-                    next_tick += CYCLE_S
-                    if time.monotonic() > next_tick + CYCLE_S:  # far behind: do not burst
+                    next_tick += self.cycle_s
+                    if time.monotonic() > next_tick + self.cycle_s:  # far behind: no burst
                         self.overruns += 1
-                        next_tick = time.monotonic() + CYCLE_S
+                        next_tick = time.monotonic() + self.cycle_s
         finally:
             while self._client is not None and self._receive(self._client):
                 pass  # commands already sent are received (and recorded) before the end
