@@ -4,15 +4,16 @@ docs/nao-hardware.md §8.2, so that a LoLA client (ours, or any team's) can be t
 loopback against a robot that stands, falls and reports like one.
 
 Paced by the wall clock, every 12 ms the server advances the emulated robot by one cycle
-with the newest command a client sent (the last one when none came, as LoLA keeps it; at
-the start the standing posture at stiffness 1) and sends the sensor map of that cycle with
-every category LoLA sends (:data:`naowbc.backends.lola_protocol.SENSOR_LENGTHS`; the
-accelerometer in LoLA's raw sign, the negated specific force, docs/nao-hardware.md §7.2).
-One client at a time: a second connection is closed at once. The robot keeps living between
-clients, so a client that reconnects finds the same robot. Every command received is
-recorded (:attr:`LolaServer.commands`) with the server's ground truth
-(:attr:`LolaServer.truth`), so a test can check that none was non-finite or outside the
-joint limits and that the robot stood.
+with the newest command a client sent (the last one when none came, as LoLA is thought to
+do, docs/nao-hardware.md §8.2; at the start the standing posture at stiffness 1) and
+sends the sensor map of that cycle with every category LoLA sends
+(:data:`naowbc.backends.lola_protocol.SENSOR_LENGTHS`; the accelerometer in LoLA's raw
+sign, the negated specific force, docs/nao-hardware.md §7.2). One client at a time: a
+second connection is closed at once. The robot keeps living between clients, so a client
+that reconnects finds the same robot. Every command received is recorded
+(:attr:`LolaServer.commands`) with the server's ground truth (:attr:`LolaServer.truth`),
+so a test can check that none was non-finite or outside the joint limits and that the
+robot stood.
 
 What the emulator does not model is sent as a constant: currents 0 A, joint temperatures
 35 °C with status 0, the battery's charge ``battery_charge`` (a fraction, §8.2), sonar 2.55 m,
@@ -294,7 +295,11 @@ class LolaServer:
             finally:
                 probe.close()
         listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-        listener.bind(self.socket_path)
+        try:
+            listener.bind(self.socket_path)
+        except OSError as exc:
+            listener.close()
+            raise NaowbcError(f"cannot create the LoLA socket {path}: {exc}") from exc
         listener.listen(4)
         listener.setblocking(False)
         self._listener = listener
