@@ -212,6 +212,9 @@ def test_joint_map_both_ways(nao, nao_full):
         assert p[LOLA_JOINTS.index(wrist)] == 0.0 and s[LOLA_JOINTS.index(wrist)] == 0.75
     for hand in ("LHand", "RHand"):  # not in the model: measured angle, stiffness 0
         assert p[LOLA_JOINTS.index(hand)] == -0.5 and s[LOLA_JOINTS.index(hand)] == 0.0
+    measured[LOLA_JOINTS.index("LHand")] = math.nan  # a bad reading of a limp joint
+    p, _ = joints.to_lola(positions, stiffness, measured)
+    assert np.isfinite(p).all() and p[LOLA_JOINTS.index("LHand")] == 0.0
     full = JointMap(nao_full.joint_names)
     p, _ = full.to_lola(np.arange(nao_full.na, dtype=float), np.ones(nao_full.na), measured)
     assert p[LOLA_JOINTS.index("LWristYaw")] == nao_full.joint_index("LWristYaw")

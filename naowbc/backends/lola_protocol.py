@@ -362,8 +362,9 @@ class JointMap:
         if self._locked_slots.size:
             out_p[self._locked_slots] = self._locked_angles
             out_s[self._locked_slots] = float(np.max(stiffness)) if na else 0.0
-        measured = np.asarray(measured, dtype=float)
-        out_p[self._free_slots] = measured[self._free_slots]
+        measured = np.asarray(measured, dtype=float)[self._free_slots]
+        # a limp joint's target does not matter, a non-finite one must not be sent
+        out_p[self._free_slots] = np.where(np.isfinite(measured), measured, 0.0)
         out_s[self._free_slots] = 0.0
         return out_p, out_s
 
