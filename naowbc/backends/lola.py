@@ -156,15 +156,6 @@ class LolaBackend(Backend):
             has_ground_truth=False,
         )
 
-    @property
-    def physics_dt(self) -> float:
-        # a real robot has no physics step; a step is one LoLA cycle
-        return CYCLE_S
-
-    @property
-    def control_period_s(self) -> float:
-        return CYCLE_S
-
     def reset(self, q: np.ndarray | None = None, v: np.ndarray | None = None) -> RobotReading:
         """Connect (taking the lock) and return the first sensor message. ``q, v`` are
         ignored: a real robot is where it is."""

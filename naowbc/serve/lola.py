@@ -134,10 +134,8 @@ class _Client:
 
 
 def _emulated_step(backend, command: PositionCommand):
-    """The one call into the emulated backend's stepping API (it is being moved to the
-    ``Backend.step(command, duration_s, external_forces)`` contract: at that merge this
-    function body is the one line that changes)."""
-    return backend.step_command(command)
+    """One cycle of the emulated robot under ``command``."""
+    return backend.step(command, backend.info.control_period_s)
 
 
 class LolaServer:
