@@ -91,10 +91,20 @@ def _emulated(scenario, nao: NaoModel) -> Backend:
     )
 
 
+def _lola(scenario, nao: NaoModel) -> Backend:
+    from naowbc.backends.lola import LolaBackend
+
+    b = scenario.backend
+    return LolaBackend(
+        nao, socket_path=b.socket, watchdog_s=b.watchdog_s, accel_sign=float(b.accel_sign)
+    )
+
+
 #: ``backend.type`` → factory. One line per adapter.
 BACKENDS: dict[str, BackendFactory] = {
     "dart": _dart,
     "emulated": _emulated,
+    "lola": _lola,
 }
 
 
