@@ -23,6 +23,7 @@ import pinocchio as pin
 
 from naowbc.control.contact import contact_dynamics
 from naowbc.control.controller import WboscController
+from naowbc.control.references import References
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.stance import standing_configuration, support_feet
 from naowbc.control.tasks import (
@@ -32,7 +33,7 @@ from naowbc.control.tasks import (
     PostureTask,
 )
 from naowbc.control.wbosc import wbosc_torque
-from naowbc.experiment.behaviour import Balance, References
+from naowbc.experiment.behaviour import Balance
 from naowbc.model import load_model
 from naowbc.paths import models_dir
 
@@ -67,11 +68,11 @@ def bench_tick(support: str, repeats: int = 2000, warmup: int = 200) -> dict[str
     s = compute_robot_state(nao, data, q, v)
     targets = Balance(s, support).references(0.0).targets
     c = contact_dynamics(s, feet)
-    terms = tuple(t.evaluate(s, targets.get(t.name)) for t in tasks)
+    terms = controller.task_terms(s, feet, targets)
     parts = {
         "robot_state": lambda: compute_robot_state(nao, data, q, v),
         "contact": lambda: contact_dynamics(s, feet),
-        "tasks": lambda: tuple(t.evaluate(s, targets.get(t.name)) for t in tasks),
+        "tasks": lambda: controller.task_terms(s, feet, targets),
         "wbosc": lambda: wbosc_torque(c, terms),
         "tick": lambda: controller.tick(q, v, feet, targets),
     }

@@ -13,6 +13,7 @@ from naowbc.actuators import JointMotors
 from naowbc.backends.dart import DartBackend
 from naowbc.backends.nao_profiles import COULOMB_FRACTION_OF_STALL, PROFILES, joint_motors
 from naowbc.control.controller import WboscController
+from naowbc.control.references import Targets
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.stance import standing_configuration
 from naowbc.control.tasks import ComHeightTarget, ComHeightTask, PostureTarget, PostureTask
@@ -172,10 +173,8 @@ def test_the_controller_holds_a_joint_at_its_speed_limit(nao):
         s = compute_robot_state(nao, nao.create_data(), q, v)
         posture = q[7:].copy()
         posture[i] += 3.0  # kp 3 − kd v > 0: speeds up a joint moving at +5 rad/s
-        targets = {
-            "com_height": ComHeightTarget(float(s.com_world[2])),
-            "posture": PostureTarget(posture),
-        }
+        targets = Targets(com_height=ComHeightTarget(float(s.com_world[2])),
+                          posture=PostureTarget(posture))  # fmt: skip
         tick = WboscController(nao, tasks, speed_limits=limits).tick(q, v, ("left",), targets)
         assert (i in tick.contact.held_joints) is held, speed
         vdot = kkt_acceleration(

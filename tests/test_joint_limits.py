@@ -10,6 +10,7 @@ import pytest
 
 from naowbc.control.contact import contact_dynamics
 from naowbc.control.controller import LIMIT_MARGIN_RAD, WboscController
+from naowbc.control.references import Targets
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.stance import standing_configuration
 from naowbc.control.tasks import (
@@ -42,14 +43,14 @@ def _tasks():
 
 
 def _targets(s, posture):
-    return {
-        "com_height": ComHeightTarget(float(s.com_world[2]) - 0.005),
-        "capture_point": CapturePointTarget(s.com_world[:2] + 0.01),
-        "foot_pose_right": FootPoseTarget(
+    return Targets(
+        com_height=ComHeightTarget(float(s.com_world[2]) - 0.005),
+        capture_point=CapturePointTarget(s.com_world[:2] + 0.01),
+        foot_pose={"right": FootPoseTarget(
             s.feet["right"].position_world + [0.01, 0.0, 0.01], s.feet["right"].rotation_world
-        ),
-        "posture": PostureTarget(posture),
-    }
+        )},
+        posture=PostureTarget(posture),
+    )  # fmt: skip
 
 
 @pytest.mark.parametrize("support, feet", SUPPORTS)
@@ -63,7 +64,7 @@ def test_held_joints_do_not_move_and_the_tasks_are_met_with_the_others(nao, rng,
     np.testing.assert_allclose(c.phi_factor @ c.phi_factor.T, c.phi, atol=1e-10)
     np.testing.assert_allclose(c.phi[list(held)], 0.0, atol=1e-12)
     feet_only = [t for t in _tasks() if t.name != "foot_pose_right" or len(feet) == 1]
-    terms = [t.evaluate(s, _targets(s, q[7:] + 0.2).get(t.name)) for t in feet_only]
+    terms = [t.evaluate(s, t.target(_targets(s, q[7:] + 0.2), feet)) for t in feet_only]
     sol = wbosc_torque(c, terms)
     np.testing.assert_allclose(sol.torque[list(held)], 0.0, atol=1e-9)  # N·m, round-off
     # the independent KKT solve with the held joints as constraint rows

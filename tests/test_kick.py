@@ -40,8 +40,8 @@ def test_trajectories_are_continuous_in_position_and_velocity_at_every_boundary(
                                    err_msg=name)  # fmt: skip
         np.testing.assert_allclose(before.velocity_world, after.velocity_world, atol=1e-3,
                                    err_msg=name)  # fmt: skip
-        cp_before = kick.references(start - eps).targets["capture_point"].position_xy
-        cp_after = kick.references(start + eps).targets["capture_point"].position_xy
+        cp_before = kick.references(start - eps).targets.capture_point.position_xy
+        cp_after = kick.references(start + eps).targets.capture_point.position_xy
         np.testing.assert_allclose(cp_before, cp_after, atol=1e-6, err_msg=name)
     # and the swing covers the paper's 27 cm in 0.1 s
     t = kick.timing

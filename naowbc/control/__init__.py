@@ -3,6 +3,7 @@
 - :mod:`~naowbc.control.robot_state` — one tick's rigid-body quantities (Pinocchio).
 - :mod:`~naowbc.control.contact` — contact-constrained dynamics (paper eq. 2-6).
 - :mod:`~naowbc.control.tasks` — operational tasks (CoM height, CP, CAM, foot pose, posture).
+- :mod:`~naowbc.control.references` — their typed targets and the controller's input per tick.
 - :mod:`~naowbc.control.wbosc` — the prioritized closed-form torque recursion.
 - :mod:`~naowbc.control.controller` — one WBOSC tick from state, contact set and targets.
 - :mod:`~naowbc.control.stance` — standing configurations and support geometry.

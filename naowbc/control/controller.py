@@ -1,17 +1,19 @@
 """One WBOSC control tick: model quantities → contact model → task terms → torque.
 
-The controller is a pure function of model, state, contact set and task targets; its only
-state is a Pinocchio workspace (``pin.Data``), reused across ticks to avoid allocation.
+The controller is a pure function of model, state, contact set and task targets (typed,
+:mod:`naowbc.control.references`); its only state is a Pinocchio workspace (``pin.Data``),
+reused across ticks to avoid allocation.
 """
 
 from __future__ import annotations
 
-from collections.abc import Collection, Mapping, Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from naowbc.control.contact import ContactDynamics, contact_dynamics
+from naowbc.control.references import References, Targets
 from naowbc.control.robot_state import RobotState, compute_robot_state
 from naowbc.control.tasks import Task, TaskTerms
 from naowbc.control.wbosc import WboscSolution, wbosc_torque
@@ -75,11 +77,12 @@ class WboscController:
         q: np.ndarray,
         v: np.ndarray,
         feet: tuple[str, ...],
-        targets: Mapping[str, object],
+        targets: Targets,
         active: Collection[str] | None = None,
         state: RobotState | None = None,
     ) -> ControlTick:
-        """Torque for state ``(q, v)`` with ``feet`` in contact; ``targets`` by task name.
+        """Torque for state ``(q, v)`` with ``feet`` in contact; each task tracks its own
+        target in ``targets``.
 
         ``active``: the names of the tasks to use (default all), in their priority order.
         ``state``: reuse rigid-body quantities already computed at ``(q, v)`` (e.g. for a
@@ -87,8 +90,7 @@ class WboscController:
         """
         if state is None:
             state = compute_robot_state(self.nao, self._data, q, v, self.include_bias)
-        tasks = self.tasks if active is None else [t for t in self.tasks if t.name in active]
-        terms = tuple(task.evaluate(state, targets.get(task.name)) for task in tasks)
+        terms = self.task_terms(state, feet, targets, active)
         held: tuple[int, ...] = ()
         while True:  # the held set only grows, so at most na + 1 solves (1 away from limits)
             contact = contact_dynamics(state, feet, held)
@@ -101,6 +103,18 @@ class WboscController:
                 break
             held = held + new
         return ControlTick(solution.torque, state, contact, terms, solution)
+
+    def task_terms(
+        self,
+        state: RobotState,
+        feet: tuple[str, ...],
+        targets: Targets,
+        active: Collection[str] | None = None,
+    ) -> tuple[TaskTerms, ...]:
+        """The terms of the tasks named in ``active`` (default all), in priority order, at
+        ``state`` with ``feet`` in contact, each on its own target in ``targets``."""
+        tasks = self.tasks if active is None else [t for t in self.tasks if t.name in active]
+        return tuple(task.evaluate(state, task.target(targets, feet)) for task in tasks)
 
     def _driven_into_limits(self, q: np.ndarray, v: np.ndarray, v_dot: np.ndarray) -> np.ndarray:
         """Joints at a position or speed limit whose acceleration points through it."""
@@ -116,10 +130,9 @@ class WboscController:
         self,
         q: np.ndarray,
         v: np.ndarray,
-        refs,
+        refs: References,
     ) -> tuple[ControlTick, np.ndarray]:
-        """The tick for ``refs`` (an object with ``feet``, ``targets``, ``active`` and
-        ``blend``) and the torque to apply. During a contact switch, ``refs.blend =
+        """The tick for ``refs`` and the torque to apply. During a contact switch, ``refs.blend =
         (old, α)`` gives ``(1 − α) τ(old) + α τ(refs)``, both from the same rigid-body
         quantities, so the torque is continuous across the change of contact set."""
         tick = self.tick(q, v, refs.feet, refs.targets, refs.active)

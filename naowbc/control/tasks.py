@@ -3,18 +3,28 @@ actual value, error and desired acceleration u (docs/design.md §5).
 
 Tasks are small frozen values holding only gains; what they track arrives as a target
 value at each tick, so a trajectory (CP shift, kick swing) is just a sequence of targets.
+Each task takes its own typed target (:mod:`naowbc.control.references`) from a tick's
+:class:`~naowbc.control.references.Targets` with ``target(targets, feet)``.
 """
 
 from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
 from naowbc.control.flywheel import flywheel_moment, support_polygon_world
+from naowbc.control.references import (
+    CamTarget,
+    CapturePointTarget,
+    ComHeightTarget,
+    FootPoseTarget,
+    PostureTarget,
+    Targets,
+)
 from naowbc.control.robot_state import RobotState
 from naowbc.errors import DivergenceError
 from naowbc.model import GRAVITY_MPS2
@@ -38,34 +48,6 @@ class TaskTerms:
         return self.jacobian.shape[0]
 
 
-# ------------------------------------------------------------------------------ targets
-@dataclass(frozen=True)
-class ComHeightTarget:
-    height_m: float
-    velocity_mps: float = 0.0
-    acceleration_mps2: float = 0.0
-
-
-@dataclass(frozen=True, eq=False)
-class CapturePointTarget:
-    position_xy: np.ndarray  # world, m
-    ground_height_m: float = 0.0  # support-surface height: h = z_CoM − ground (eq. 23)
-
-
-@dataclass(frozen=True, eq=False)
-class FootPoseTarget:
-    position_world: np.ndarray
-    rotation_world: np.ndarray = field(default_factory=lambda: np.eye(3))
-    velocity_world: np.ndarray = field(default_factory=lambda: np.zeros(6))  # [ṗ; ω]
-    acceleration_world: np.ndarray = field(default_factory=lambda: np.zeros(6))
-
-
-@dataclass(frozen=True, eq=False)
-class PostureTarget:
-    positions: np.ndarray  # (na,) rad
-    velocities: np.ndarray | None = None
-
-
 # -------------------------------------------------------------------------------- tasks
 @dataclass(frozen=True)
 class ComHeightTask:
@@ -74,6 +56,9 @@ class ComHeightTask:
     kp: float
     kd: float
     name: str = "com_height"
+
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> ComHeightTarget | None:
+        return targets.com_height
 
     def evaluate(self, s: RobotState, target: ComHeightTarget) -> TaskTerms:
         jac = s.centroidal_map[2:3] / s.mass_kg
@@ -104,6 +89,9 @@ class CapturePointTask:
     k: float
     gravity_mps2: float = GRAVITY_MPS2
     name: str = "capture_point"
+
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> CapturePointTarget | None:
+        return targets.capture_point
 
     def capture_point(self, s: RobotState, ground_height_m: float) -> np.ndarray:
         omega0 = math.sqrt(self.gravity_mps2 / (float(s.com_world[2]) - ground_height_m))
@@ -142,18 +130,12 @@ class CamTask:
     kd: float
     name: str = "cam"
 
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> None:
+        return None  # damps the momentum to zero: nothing to track
+
     def evaluate(self, s: RobotState, target: None = None) -> TaskTerms:
         _, jac, omega_g, drift = _cam_rows(s)
         return TaskTerms(self.name, jac, drift, -self.kd * omega_g, omega_g, np.zeros(3), -omega_g)
-
-
-@dataclass(frozen=True, eq=False)
-class CamTarget:
-    """What the flywheel CAM task needs each tick: the CP target of the CP law whose CMP it
-    completes, and the feet in contact (their soles are the support polygon)."""
-
-    capture_point: CapturePointTarget
-    feet: tuple[str, ...]
 
 
 @dataclass(frozen=True)
@@ -175,6 +157,10 @@ class FlywheelCamTask:
     cop_margin_m: float
     gravity_mps2: float = GRAVITY_MPS2
     name: str = "cam"
+
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> CamTarget:
+        """The CP law's target and the support polygon of the feet in contact."""
+        return CamTarget(targets.capture_point, feet)
 
     def requested_moment(self, s: RobotState, target: CamTarget) -> np.ndarray:
         """k̇^d (3,), N·m, world axes at the CoM."""
@@ -210,6 +196,11 @@ def _cam_rows(s: RobotState) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
     return inertia_dot_omega, jac, omega_g, drift
 
 
+def foot_pose_task_name(foot: str) -> str:
+    """The name of ``foot``'s (``left``, ``right``) foot-pose task."""
+    return f"foot_pose_{foot}"
+
+
 @dataclass(frozen=True)
 class FootPoseTask:
     """6-D sole-frame pose in world axes (origin position and orientation), PD on the SE(3)
@@ -238,7 +229,10 @@ class FootPoseTask:
 
     @property
     def name(self) -> str:
-        return f"foot_pose_{self.foot}"
+        return foot_pose_task_name(self.foot)
+
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> FootPoseTarget | None:
+        return targets.foot_pose.get(self.foot)
 
     def evaluate(self, s: RobotState, target: FootPoseTarget) -> TaskTerms:
         frame = s.feet[self.foot]
@@ -270,6 +264,9 @@ class PostureTask:
     kp: float
     kd: float
     name: str = "posture"
+
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> PostureTarget | None:
+        return targets.posture
 
     def evaluate(self, s: RobotState, target: PostureTarget) -> TaskTerms:
         jac, zero = _joint_selection(s.nv)

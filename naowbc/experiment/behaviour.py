@@ -1,7 +1,8 @@
 """What the controller is asked to do at each tick: contact set, active tasks, targets.
 
-A behaviour maps time to :class:`References`. :class:`Balance` holds the initial stance;
-:class:`Kick` is the paper's dynamic kick (Sec. VI-B, VII-D) as explicit phases.
+A behaviour maps time to :class:`~naowbc.control.references.References`, the controller's
+typed input. :class:`Balance` holds the initial stance; :class:`Kick` is the paper's
+dynamic kick (Sec. VI-B, VII-D) as explicit phases.
 """
 
 from __future__ import annotations
@@ -12,29 +13,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naowbc.control.robot_state import RobotState
-from naowbc.control.stance import support_centre_world, support_feet
-from naowbc.control.tasks import (
-    CamTarget,
+from naowbc.control.references import (
     CapturePointTarget,
-    ComHeightTarget,
     FootPoseTarget,
     PostureTarget,
+    References,
+    Targets,
 )
+from naowbc.control.robot_state import RobotState
+from naowbc.control.stance import support_centre_world, support_feet
+from naowbc.control.tasks import foot_pose_task_name
 
 OTHER = {"left": "right", "right": "left"}
-
-
-@dataclass(frozen=True, eq=False)
-class References:
-    """One tick's references. ``active`` names the tasks in use (None: all); ``blend``
-    asks for ``(1 − α) τ(blend.refs) + α τ(self)`` during a contact switch."""
-
-    feet: tuple[str, ...]
-    targets: dict[str, object]
-    phase: str
-    active: frozenset[str] | None = None
-    blend: tuple[References, float] | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,32 +53,6 @@ class Segment:
         return pos, vel, acc
 
 
-def _initial_targets(initial: RobotState, feet: tuple[str, ...], com_height_m, cp_target_xy):
-    feet_pos = {k: f.position_world.copy() for k, f in initial.feet.items()}
-    feet_rot = {k: f.rotation_world.copy() for k, f in initial.feet.items()}
-    centre = support_centre_world(feet_pos, feet_rot, feet)
-    ground = float(np.mean([feet_pos[f][2] for f in feet]))
-    cp_target = CapturePointTarget(
-        centre if cp_target_xy is None else np.asarray(cp_target_xy, float), ground
-    )
-    return (
-        feet_pos,
-        feet_rot,
-        {
-            "com_height": ComHeightTarget(
-                float(initial.com_world[2]) if com_height_m is None else com_height_m
-            ),
-            "capture_point": cp_target,
-            "cam": CamTarget(cp_target, feet),  # read by the flywheel mode only
-            "posture": PostureTarget(initial.q[7:].copy()),
-            **{
-                f"foot_pose_{side}": FootPoseTarget(feet_pos[side], feet_rot[side])
-                for side in ("left", "right")
-            },
-        },
-    )
-
-
 class Balance:
     """Stand still on the initial support; a foot-pose task holds its foot's initial pose."""
 
@@ -100,7 +64,7 @@ class Balance:
         cp_target_xy: np.ndarray | None = None,
     ):
         feet = support_feet(support)
-        _, _, targets = _initial_targets(initial, feet, com_height_m, cp_target_xy)
+        targets = Targets.standing(initial, feet, com_height_m, cp_target_xy)
         self._refs = References(feet, targets, "balance")
 
     def references(self, time_s: float, state: RobotState | None = None) -> References:
@@ -145,13 +109,14 @@ class Kick:
         self.spec = spec
         self.stance = spec.stance
         self.swing_side = OTHER[self.stance]
-        self.swing_task = f"foot_pose_{self.swing_side}"
-        both = ("left", "right")
-        feet_pos, feet_rot, targets = _initial_targets(initial, both, com_height_m, None)
+        self.swing_task = foot_pose_task_name(self.swing_side)
+        targets = Targets.standing(initial, ("left", "right"), com_height_m, None)
+        feet_pos = {side: foot.position_world for side, foot in targets.foot_pose.items()}
+        feet_rot = {side: foot.rotation_world for side, foot in targets.foot_pose.items()}
         self.timing = KickTiming.from_spec(spec)
         t = self.timing.shift
         stance_centre = support_centre_world(feet_pos, feet_rot, (self.stance,))
-        self.cp_shift = Segment(t, spec.shift_duration, targets["capture_point"].position_xy,
+        self.cp_shift = Segment(t, spec.shift_duration, targets.capture_point.position_xy,
                                 stance_centre)  # fmt: skip
         self.ground = float(feet_pos[self.stance][2])
         self._build_swing(feet_pos[self.swing_side], feet_rot[self.swing_side])
@@ -215,18 +180,15 @@ class Kick:
             self._build_swing(foot.position_world.copy(), foot.rotation_world.copy())
             # hold the posture the robot has reached on the stance foot, not the initial
             # double-support one (0.4 rad away after the CP shift)
-            self.base_targets = {**self.base_targets, "posture": PostureTarget(state.q[7:].copy())}
+            self.base_targets = dataclasses.replace(
+                self.base_targets, posture=PostureTarget(state.q[7:].copy())
+            )
             self._rebased = True
-        targets = dict(self.base_targets)
-        cp_target = self._cp_target(time_s)
-        targets["capture_point"] = cp_target
-        targets["cam"] = CamTarget(cp_target, ("left", "right"))
+        targets = dataclasses.replace(self.base_targets, capture_point=self._cp_target(time_s))
         double = References(("left", "right"), targets, phase, self._double_support_tasks)
         if phase in ("balance", "shift", "settle"):
             return double
-        single_targets = dict(targets)
-        single_targets["cam"] = CamTarget(cp_target, (self.stance,))
-        single_targets[self.swing_task] = self.swing_foot_target(time_s)
+        single_targets = targets.with_foot_pose(self.swing_side, self.swing_foot_target(time_s))
         single = References((self.stance,), single_targets, phase, self.all_tasks)
         if phase == "switch":
             s = (time_s - self.timing.switch) / self.spec.switch_duration

@@ -24,6 +24,7 @@ from naowbc.backends.base import Backend, ExternalForce, Observation, PositionCo
 from naowbc.backends.nao_profiles import joint_motors, profile_with_overrides, servo_delays_s
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
+from naowbc.control.references import References
 from naowbc.control.robot_state import RobotState, compute_robot_state
 from naowbc.control.stance import NOMINAL_POSTURE_RAD, standing_configuration
 from naowbc.control.tasks import (
@@ -432,17 +433,17 @@ def _first_fall(obs: Observation, com_start_z: float) -> tuple[float, str] | Non
     return None
 
 
-def _true_task_terms(controller: WboscController, tick: ControlTick, truth: RobotState, refs):
+def _true_task_terms(
+    controller: WboscController, tick: ControlTick, truth: RobotState, refs: References
+):
     """The tick's operational tasks evaluated on the true state (the controller's own terms
     when it saw the true state), so that every task metric is the robot's, not the
     controller's belief."""
     if truth is tick.state:
         return tick.terms
-    tasks = {task.name: task for task in controller.tasks}
-    return tuple(
-        t if t.joint_space else tasks[t.name].evaluate(truth, refs.targets.get(t.name))
-        for t in tick.terms
-    )
+    operational = {t.name for t in tick.terms if not t.joint_space}
+    true = iter(controller.task_terms(truth, refs.feet, refs.targets, operational))
+    return tuple(t if t.joint_space else next(true) for t in tick.terms)
 
 
 class _MotorMonitor:
