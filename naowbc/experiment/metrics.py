@@ -11,6 +11,8 @@ import math
 import numpy as np
 import pandas as pd
 
+from naowbc.experiment import timeseries as tsc
+
 METRIC_COLUMNS = (
     "scenario", "variant", "backend", "seed", "status", "fell", "fall_time_s",
     "max_cp_error_m", "rms_cp_error_m", "max_com_height_error_m", "max_torso_tilt_deg",
@@ -26,15 +28,15 @@ BALL_REST_MPS = 0.02
 NAN = float("nan")
 
 
-def _norm_rows(ts: pd.DataFrame, columns: list[str]) -> np.ndarray:
-    return np.sqrt(np.sum(ts[columns].to_numpy() ** 2, axis=1))
+def _norm_rows(ts: pd.DataFrame, columns: tuple[str, ...]) -> np.ndarray:
+    return np.sqrt(np.sum(ts[list(columns)].to_numpy() ** 2, axis=1))
 
 
 def compute_metrics(outcome) -> dict[str, object]:
     """Metrics of a :class:`~naowbc.experiment.runner.RunOutcome`."""
     sc = outcome.scenario
     ts = outcome.timeseries
-    until = ts if outcome.fall_time_s is None else ts[ts["time_s"] <= outcome.fall_time_s]
+    until = tsc.until(ts, outcome.fall_time_s)
     m: dict[str, object] = dict.fromkeys(METRIC_COLUMNS, NAN)
     m.update(
         scenario=sc.name, variant=sc.variant, backend=sc.backend.type, seed=sc.seed,
@@ -42,27 +44,27 @@ def compute_metrics(outcome) -> dict[str, object]:
         fall_time_s=NAN if outcome.fall_time_s is None else float(outcome.fall_time_s),
     )  # fmt: skip
     if len(until):
-        if "cp_x" in until:
-            err = np.hypot(
-                until["cp_x"] - until["cp_target_x"], until["cp_y"] - until["cp_target_y"]
-            )
+        cp, target = tsc.CP, tsc.CP_TARGET
+        if cp["x"] in until:
+            err = np.hypot(until[cp["x"]] - until[target["x"]], until[cp["y"]] - until[target["y"]])
             m["max_cp_error_m"] = float(err.max())
             m["rms_cp_error_m"] = float(np.sqrt(np.mean(err**2)))
-        if "task_com_height_actual_0" in until:
-            err = until["task_com_height_desired_0"] - until["task_com_height_actual_0"]
+        actual, desired = (tsc.task_column("com_height", kind, 0) for kind in ("actual", "desired"))
+        if actual in until:
+            err = until[desired] - until[actual]
             m["max_com_height_error_m"] = float(np.abs(err).max())
-        m["max_torso_tilt_deg"] = float(until["torso_tilt_deg"].max())
-        cam = _norm_rows(until, ["cam_x", "cam_y", "cam_z"])
+        m["max_torso_tilt_deg"] = float(until[tsc.TORSO_TILT.name].max())
+        cam = _norm_rows(until, tsc.CAM.columns)
         m["rms_cam"] = float(np.sqrt(np.mean(cam**2)))
         m["peak_cam"] = float(cam.max())
         m.update(_kick_metrics(until, ts))
-        if "speed_ratio" in until:  # against the robot version's real motors
-            m["peak_speed_ratio"] = float(until["speed_ratio"].max())
-            m["peak_envelope_excess_nm"] = float(until["envelope_excess_nm"].max())
+        if tsc.SPEED_RATIO.name in until:  # against the robot version's real motors
+            m["peak_speed_ratio"] = float(until[tsc.SPEED_RATIO.name].max())
+            m["peak_envelope_excess_nm"] = float(until[tsc.ENVELOPE_EXCESS.name].max())
         m.update(_estimation_metrics(until))
     if len(ts):
-        m["tick_ms_p50"] = float(np.median(ts["tick_ms"]))
-        m["tick_ms_p99"] = float(np.percentile(ts["tick_ms"], 99))
+        m["tick_ms_p50"] = float(np.median(ts[tsc.TICK_MS.name]))
+        m["tick_ms_p99"] = float(np.percentile(ts[tsc.TICK_MS.name], 99))
     if outcome.wall_time_s > 0 and outcome.simulated_s > 0:
         m["realtime_factor"] = outcome.simulated_s / outcome.wall_time_s
     return m
@@ -111,22 +113,21 @@ def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, object]:
     """Swing-foot tracking (until a fall), the ball's launch speed and travel (whole run:
     a ball keeps rolling after a fall), the largest torque step across the contact switch."""
     out: dict[str, float] = {}
-    phase = until["phase"] if "phase" in until else None
-    foot_cols = [c for c in until if c.startswith("task_foot_pose_") and "_actual_" in c]
-    if phase is not None and foot_cols:
+    phase = until[tsc.PHASE.name] if tsc.PHASE.name in until else None
+    side = tsc.foot_pose_side(until.columns)
+    if phase is not None and side is not None:
         swinging = until[phase.isin(SWING_PHASES)]
-        side = foot_cols[0].split("_")[3]
         if len(swinging):
-            err = np.sqrt(sum(
-                (swinging[f"task_foot_pose_{side}_desired_{i}"]
-                 - swinging[f"task_foot_pose_{side}_actual_{i}"]) ** 2
-                for i in range(3)
-            ))  # fmt: skip
+            desired, actual = (tsc.foot_position_columns(side, k) for k in ("desired", "actual"))
+            err = np.sqrt(sum((swinging[d] - swinging[a]) ** 2
+                              for d, a in zip(desired, actual, strict=True)))  # fmt: skip
             out["swing_foot_rms_m"] = float(np.sqrt(np.mean(err**2)))
-    if "ball_x" in ts and len(ts) > 1:
-        out.update(ball_metrics(ts["time_s"].to_numpy(), ts[["ball_x", "ball_y"]].to_numpy()))
+    ball = tsc.BALL
+    if ball["x"] in ts and len(ts) > 1:
+        xy = ts[[ball["x"], ball["y"]]].to_numpy()
+        out.update(ball_metrics(ts[tsc.TIME.name].to_numpy(), xy))
     if phase is not None and (phase == "switch").any():
-        tau = until[[c for c in until if c.startswith("tau_")]].to_numpy()
+        tau = until[tsc.JOINT_TORQUE.present(until.columns)].to_numpy()
         idx = np.flatnonzero(phase.to_numpy() == "switch")
         window = slice(max(idx[0] - 1, 0), min(idx[-1] + 2, len(tau)))
         out["switch_torque_jump_nm"] = float(np.abs(np.diff(tau[window], axis=0)).max())
@@ -136,20 +137,22 @@ def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, object]:
 def tilt_estimate_error_rad(ts: pd.DataFrame) -> np.ndarray | None:
     """Per tick, the torso tilt estimate's error: roll and pitch against the truth (yaw is
     unobservable from a flat foot and not used); None without estimator columns."""
-    if "est_roll" not in ts:
+    est, true = tsc.ESTIMATE, tsc.TRUTH
+    if est["roll"] not in ts:
         return None
-    return np.hypot(ts["est_roll"] - ts["true_roll"], ts["est_pitch"] - ts["true_pitch"]).to_numpy()
+    roll, pitch = (ts[est[a]] - ts[true[a]] for a in ("roll", "pitch"))
+    return np.hypot(roll, pitch).to_numpy()
 
 
 def joint_tracking_error_rad(ts: pd.DataFrame) -> tuple[list[str], np.ndarray] | None:
     """The joints with virtual-model and measured columns, and per tick and joint the
     virtual model's angle minus the encoder's (the paper's Fig. 7(d)); None if none."""
-    joints = [str(c)[len("vm_q_") :] for c in ts.columns if str(c).startswith("vm_q_")]
-    joints = [j for j in joints if f"meas_q_{j}" in ts.columns]
+    vm, meas = tsc.VIRTUAL_POSITION, tsc.MEASURED_POSITION
+    joints = [j for j in vm.joints(ts.columns) if meas[j] in ts.columns]
     if not joints:
         return None
-    vm = ts[[f"vm_q_{j}" for j in joints]].to_numpy()
-    return joints, vm - ts[[f"meas_q_{j}" for j in joints]].to_numpy()
+    virtual = ts[list(vm.columns(joints))].to_numpy()
+    return joints, virtual - ts[list(meas.columns(joints))].to_numpy()
 
 
 def _estimation_metrics(until: pd.DataFrame) -> dict[str, float]:

@@ -37,6 +37,7 @@ from naowbc.control.tasks import (
     Task,
 )
 from naowbc.errors import DivergenceError, NaowbcError
+from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.behaviour import Balance, Kick
 from naowbc.experiment.scenario import Scenario
 from naowbc.model import NaoModel, load_model
@@ -179,47 +180,6 @@ def torso_tilt_deg(rotation_world: np.ndarray) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, float(rotation_world[2, 2])))))
 
 
-class _Log:
-    """Preallocated per-tick blocks of columns, turned into a DataFrame at the end.
-
-    A block is a 2-D array with named columns, filled one row per tick with a single
-    slice assignment (per-column writes cost more than the physics step).
-    """
-
-    def __init__(self, n: int):
-        self.n = n
-        self.rows = 0
-        self.blocks: dict[str, tuple[tuple[str, ...], np.ndarray]] = {}
-        self.text: dict[str, list[str]] = {}
-        self.flags: set[str] = set()
-
-    def put(self, name: str, values, columns: tuple[str, ...] | None = None) -> None:
-        """Row values of block ``name`` (columns default to ``(name,)``, a scalar)."""
-        block = self.blocks.get(name)
-        if block is None:
-            block = self.blocks[name] = (
-                columns or (name,),
-                np.full((self.n, len(columns or (name,))), np.nan),
-            )
-        block[1][self.rows] = values
-
-    def put_flags(self, name: str, values, columns: tuple[str, ...]) -> None:
-        self.flags.update(columns)
-        self.put(name, values, columns)
-
-    def put_text(self, name: str, value: str) -> None:
-        self.text.setdefault(name, []).append(value)
-
-    def frame(self) -> pd.DataFrame:
-        data: dict[str, np.ndarray | list[str]] = {}
-        for columns, values in self.blocks.values():
-            for k, col in enumerate(columns):
-                v = values[: self.rows, k]
-                data[col] = v > 0.5 if col in self.flags else v
-        data.update({k: v[: self.rows] for k, v in self.text.items()})
-        return pd.DataFrame(data)
-
-
 @dataclass(frozen=True, eq=False)
 class DriverStep:
     """One control tick's output: the WBOSC tick, the torque it asked for, the command the
@@ -246,7 +206,8 @@ class TorqueDriver:
             raise DivergenceError(f"non-finite controller torque at t = {obs.time_s:.3f} s")
         applied = self.motors.clip(torque, obs.v[6:])
         saturated = np.array([np.count_nonzero(applied != torque)], dtype=float)
-        return DriverStep(tick, torque, applied, {"saturated_joints": (("saturated_joints",),
+        saturated_joints = tsc.SATURATED_JOINTS.columns
+        return DriverStep(tick, torque, applied, {"saturated_joints": (saturated_joints,
                                                                        saturated)})  # fmt: skip
 
     def truth(self, obs: Observation, step: DriverStep) -> RobotState:
@@ -283,9 +244,9 @@ class PositionDriver:
         self.loop = PositionControlLoop(nao, controller, config, q0, c.dt)
         self.measure_on(nao)
         self._names = {
-            "vm": tuple(f"vm_q_{j}" for j in nao.joint_names),
-            "meas": tuple(f"meas_q_{j}" for j in nao.joint_names),
-            "est": ("est_roll", "est_pitch", "est_yaw", "true_roll", "true_pitch", "true_yaw"),
+            "vm": tsc.VIRTUAL_POSITION.columns(nao.joint_names),
+            "meas": tsc.MEASURED_POSITION.columns(nao.joint_names),
+            "est": tsc.ESTIMATE.columns + tsc.TRUTH.columns,
         }
 
     def compute(self, obs, refs) -> DriverStep:
@@ -299,7 +260,7 @@ class PositionDriver:
             "vm": (self._names["vm"], out.virtual_positions),
             "meas": (self._names["meas"], sensors.joint_positions),
             "est": (self._names["est"], np.array([*est, *true])),
-            "vm_clipped": (("vm_clipped",), np.array([out.command.clipped], dtype=float)),
+            "vm_clipped": (tsc.VM_CLIPPED.columns, np.array([out.command.clipped], dtype=float)),
         }
         command = PositionCommand(out.command.positions, out.stiffness)
         return DriverStep(out.control, out.control.torque, command, extra)
@@ -346,7 +307,7 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
     motor_monitor = _MotorMonitor(robot_motors(scenario, nao))
     dt = scenario.controller.dt
     n_ticks = round(scenario.duration / dt)
-    log = _Log(n_ticks + 1)
+    log = tsc.TimeSeriesLog(n_ticks + 1)
     joints = nao.joint_names
     com_start_z = float(initial_state.com_world[2])
     status, fall_time, fall_reason, divergence = "ok", None, None, None
@@ -387,7 +348,7 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
             status = "interrupted"
     wall = time.perf_counter() - wall_start
     ts = log.frame()
-    simulated = float(ts["time_s"].iloc[-1] + dt) if len(ts) else 0.0
+    simulated = float(ts[tsc.TIME.name].iloc[-1] + dt) if len(ts) else 0.0
     return RunOutcome(
         scenario=scenario,
         joint_names=joints,
@@ -463,69 +424,67 @@ class _MotorMonitor:
             speed_ratio = max(speed_ratio, self.motors.speed_ratio(v))
             excess = max(excess, self.motors.envelope_excess_nm(tau, start, v))
             self._last_speed = v
-        log.put("speed_ratio", speed_ratio)
-        log.put("envelope_excess_nm", excess)
+        log.put(tsc.SPEED_RATIO.name, speed_ratio)
+        log.put(tsc.ENVELOPE_EXCESS.name, excess)
 
 
-_XYZ = ("x", "y", "z")
-_QUAT = ("qx", "qy", "qz", "qw")
-_SIDES = ("left", "right")
-
-
-def _names(prefix: str, names) -> tuple[str, ...]:
-    return tuple(f"{prefix}{n}" for n in names)
+def _row_columns(joints) -> dict[str, tuple[str, ...]]:
+    """The column names of a run's blocks, fixed once."""
+    return {
+        "base": tsc.BASE_POSITION.columns + tsc.BASE_ORIENTATION.columns,
+        "q": tsc.JOINT_POSITION.columns(joints), "v": tsc.JOINT_VELOCITY.columns(joints),
+        "tau": tsc.JOINT_TORQUE.columns(joints),
+        "com": tsc.COM.columns + tsc.COM_VELOCITY.columns, "cam": tsc.CAM.columns,
+        "cop": tsc.COP.columns, "contact": tsc.CONTACT.columns,
+        "feet": tsc.FOOT["left"].columns + tsc.FOOT["right"].columns,
+        "push": tsc.PUSH.columns, "ball": tsc.BALL.columns,
+        "cp": tsc.CP.columns + tsc.CP_TARGET.columns,
+    }  # fmt: skip
 
 
 def _record(log, t, obs, truth, step, true_terms, joints, forces, phase, tick_ms) -> None:
     """One row: ground truth (``truth``, ``obs``, ``true_terms``: the tasks on the true
     state) for metrics; where the controller saw another state (the virtual model's on a
-    position-controlled robot), its view of each task as ``task_<name>_belief_<i>``."""
+    position-controlled robot), its view of each task as its ``belief`` columns."""
     s = truth
     tick = step.tick
     if not log.blocks:  # first row: fix the column names once
-        log.names = {
-            "base": _names("base_", _XYZ + _QUAT), "q": _names("q_", joints),
-            "v": _names("v_", joints), "tau": _names("tau_", joints),
-            "com": _names("com_", _XYZ) + _names("com_v", _XYZ), "cam": _names("cam_", _XYZ),
-            "cop": _names("cop_", _XYZ[:2]), "contact": _names("contact_", _SIDES),
-            "feet": _names("left_foot_", _XYZ) + _names("right_foot_", _XYZ),
-            "push": _names("push_", _XYZ), "ball": _names("ball_", _XYZ),
-        }  # fmt: skip
+        log.names = _row_columns(joints)
     n = log.names
-    log.put("time_s", t)
+    log.put(tsc.TIME.name, t)
     log.put("base", obs.q[:7], n["base"])
     log.put("q", obs.q[7:], n["q"])
     log.put("v", obs.v[6:], n["v"])
     log.put("tau", step.torque, n["tau"])  # the WBOSC torque (before any saturation)
     log.put("com", np.concatenate((s.com_world, s.com_velocity_world)), n["com"])
     log.put("cam", s.centroidal_momentum[3:], n["cam"])
-    log.put("torso_tilt_deg", torso_tilt_deg(s.torso_rotation_world))
+    log.put(tsc.TORSO_TILT.name, torso_tilt_deg(s.torso_rotation_world))
     log.put("cop", obs.cop_world[:2], n["cop"])
-    log.put_flags("contact", [obs.foot_contact[side] for side in _SIDES], n["contact"])
-    log.put("feet", np.concatenate([s.feet[side].position_world for side in _SIDES]), n["feet"])
+    log.put_flags("contact", [obs.foot_contact[side] for side in tsc.SIDES], n["contact"])
+    feet = np.concatenate([s.feet[side].position_world for side in tsc.SIDES])
+    log.put("feet", feet, n["feet"])
     # a non-foot ground contact at any physics step since the last tick
-    log.put_flags("non_foot_contact", bool(obs.non_foot_ground_contact), ("non_foot_contact",))
+    log.put_flags("non_foot_contact", bool(obs.non_foot_ground_contact),
+                  tsc.NON_FOOT_CONTACT.columns)  # fmt: skip
     log.put("push", sum((f.force_world for f in forces), np.zeros(3)), n["push"])
-    log.put_text("push_body", ",".join(dict.fromkeys(f.body for f in forces)))
+    log.put_text(tsc.PUSH_BODY.name, ",".join(dict.fromkeys(f.body for f in forces)))
     believed = true_terms is not tick.terms
+    kinds = tsc.TASK_KINDS if believed else tsc.TASK_KINDS[:2]
     for terms, belief in zip(true_terms, tick.terms, strict=True):
         if terms.joint_space:
             continue
         if terms.name == "capture_point":  # the true CP against the controller's target
             cp = CapturePointTask(1.0).capture_point(s, GROUND_Z_M)
-            log.put("cp", np.concatenate((cp, terms.desired)),
-                    ("cp_x", "cp_y", "cp_target_x", "cp_target_y"))  # fmt: skip
-        key = f"task_{terms.name}"
+            log.put("cp", np.concatenate((cp, terms.desired)), n["cp"])
+        key = f"task {terms.name}"  # the block's key; its columns are the task's
         cols = n.get(key)
-        kinds = ("actual", "desired", "belief") if believed else ("actual", "desired")
         if cols is None:
-            cols = n[key] = tuple(f"{key}_{kind}_{i}" for kind in kinds
-                                  for i in range(len(terms.actual)))  # fmt: skip
+            cols = n[key] = tsc.task_columns(terms.name, kinds, len(terms.actual))
         values = (terms.actual, terms.desired, belief.actual)[: len(kinds)]
         log.put(key, np.concatenate(values), cols)
     if obs.ball_position is not None:
         log.put("ball", obs.ball_position, n["ball"])
     for name, (columns, values) in step.extra.items():
         log.put(name, values, columns)
-    log.put_text("phase", phase)
-    log.put("tick_ms", tick_ms)
+    log.put_text(tsc.PHASE.name, phase)
+    log.put(tsc.TICK_MS.name, tick_ms)
