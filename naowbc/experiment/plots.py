@@ -19,6 +19,7 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.metrics import joint_tracking_error_rad, tilt_estimate_error_rad
 
 __all__ = ["comparison_figure", "run_figure"]
@@ -36,12 +37,12 @@ def _col(ts: pd.DataFrame, name: str) -> np.ndarray | None:
 
 
 def _time(ts: pd.DataFrame) -> np.ndarray:
-    t = _col(ts, "time_s")
+    t = _col(ts, tsc.TIME.name)
     return t if t is not None else np.arange(len(ts), dtype=float) * 1e-3
 
 
 def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
-    forces = [_col(ts, f"push_{a}") for a in "xyz"]
+    forces = [_col(ts, c) for c in tsc.PUSH.columns]
     forces = [np.nan_to_num(f) for f in forces if f is not None]
     if not forces or len(t) == 0:
         return []
@@ -53,31 +54,31 @@ def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
 
 def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
     for a, color in (("x", _X_COLOR), ("y", _Y_COLOR)):
-        actual, target = _col(ts, f"cp_{a}"), _col(ts, f"cp_target_{a}")
+        actual, target = _col(ts, tsc.CP[a]), _col(ts, tsc.CP_TARGET[a])
         if actual is not None:
             ax.plot(t, actual, color=color, lw=1.4, label=f"CP {a}")
         if target is not None:
             ax.plot(t, target, color=color, lw=1.0, ls="--", label=f"target {a}")
-    ax.set_ylabel("capture point (m)")
+    ax.set_ylabel(tsc.CP.label("capture point"))
 
 
 def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
-    comps = {a: _col(ts, f"cam_{a}") for a in "xyz"}
+    comps = {a: _col(ts, tsc.CAM[a]) for a in tsc.CAM.components}
     present = {a: c for a, c in comps.items() if c is not None}
     for a, c in present.items():
         ax.plot(t, c, color=_CAM_COLORS[a], lw=0.9, alpha=0.8, label=f"CAM {a}")
     if present:
         norm = np.linalg.norm(np.column_stack(list(present.values())), axis=1)
         ax.plot(t, norm, color="black", lw=1.6, label="|CAM|")
-    ax.set_ylabel("CAM (kg·m²/s)")
+    ax.set_ylabel(tsc.CAM.label("CAM"))
 
 
 def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
-    tilt = _col(ts, "torso_tilt_deg")
+    tilt = _col(ts, tsc.TORSO_TILT.name)
     if tilt is not None:
         ax.plot(t, tilt, color="tab:purple", lw=1.4, label="torso tilt")
-    ax.set_ylabel("torso tilt (deg)")
-    ax.set_xlabel("time (s)")
+    ax.set_ylabel(tsc.TORSO_TILT.label("torso tilt"))
+    ax.set_xlabel(tsc.TIME.label("time"))
 
 
 def _until_fall(t: np.ndarray, y: np.ndarray, fall_time_s: float | None) -> np.ndarray:
@@ -95,7 +96,7 @@ def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None
     if error is not None:
         ax.plot(t, _until_fall(t, np.degrees(error), fall_time_s), color="tab:blue", lw=1.2,
                 label="roll/pitch estimate error")  # fmt: skip
-    ax.set_ylabel("tilt estimate error (deg)")
+    ax.set_ylabel(f"tilt estimate error ({tsc.DEGREES})")  # the radians, shown in degrees
 
 
 def _draw_tracking(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
@@ -106,8 +107,8 @@ def _draw_tracking(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) 
         rms = np.sqrt(np.mean(tracking[1] ** 2, axis=1))
         ax.plot(t, _until_fall(t, rms, fall_time_s), color="tab:orange", lw=1.2,
                 label="joints − virtual model, rms")  # fmt: skip
-    ax.set_ylabel("joint tracking (rad)")
-    ax.set_xlabel("time (s)")
+    ax.set_ylabel(tsc.VIRTUAL_POSITION.label("joint tracking"))
+    ax.set_xlabel(tsc.TIME.label("time"))
 
 
 _ROWS = (_draw_cp, _draw_cam, _draw_tilt)

@@ -31,8 +31,8 @@ Everything temporal goes through ``send_columns`` (columnar, one call per entity
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
-import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -45,6 +45,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from naowbc.errors import NaowbcError
+from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.metrics import joint_tracking_error_rad
 from naowbc.model import load_model
 
@@ -63,8 +64,7 @@ _C_PUSH = (230, 0, 200)
 _C_BALL = (240, 240, 240)
 _C_ACTUAL = (40, 110, 230)
 _C_DESIRED = (150, 150, 150)
-_XYZ = ("x", "y", "z")
-_TASK_COLUMN = re.compile(r"^task_(?P<task>.+)_(?P<kind>actual|desired)_(?P<i>\d+)$")
+_XYZ_COLORS = (_C_CP, _C_CP_TARGET, _C_COP)  # x red, y green, z blue
 
 
 @dataclass(frozen=True)
@@ -162,6 +162,11 @@ def _column(ts: pd.DataFrame, name: str, default: float = np.nan) -> np.ndarray:
     return np.full(len(ts), default)
 
 
+def _stack(ts: pd.DataFrame, names: Iterable[str], default: float = np.nan) -> np.ndarray:
+    """The columns ``names`` side by side, (len(ts), len(names))."""
+    return np.column_stack([_column(ts, name, default) for name in names])
+
+
 def _has(ts: pd.DataFrame, *names: str) -> bool:
     return all(n in ts.columns for n in names)
 
@@ -184,16 +189,16 @@ class _Writer:
         self.rec = rec
         self.t = t
 
+    def send(self, entity: str, idx: np.ndarray, columns) -> None:
+        """``columns`` (one row per index) at the times of rows ``idx``."""
+        self.rec.send_columns(entity, indexes=_time_index(self.t[idx]), columns=columns)
+
     def scalars(self, entity: str, idx: np.ndarray, values: np.ndarray, **style) -> None:
         if len(idx) == 0:
             return
         if style:
             self.rec.log(entity, rr.SeriesLines(**style), static=True)
-        self.rec.send_columns(
-            entity,
-            indexes=_time_index(self.t[idx]),
-            columns=rr.Scalars.columns(scalars=np.asarray(values, dtype=float)[idx]),
-        )
+        self.send(entity, idx, rr.Scalars.columns(scalars=np.asarray(values, dtype=float)[idx]))
 
     def points(
         self,
@@ -220,11 +225,7 @@ class _Writer:
         fields = {"positions": xyz[valid]}
         if labels is not None:
             fields["labels"] = [labels[i] for i in np.flatnonzero(valid)]
-        self.rec.send_columns(
-            entity,
-            indexes=_time_index(self.t[idx]),
-            columns=rr.Points3D.columns(**fields).partition(valid.astype(np.int64)),
-        )
+        self.send(entity, idx, rr.Points3D.columns(**fields).partition(valid.astype(np.int64)))
 
 
 def _forward_kinematics(
@@ -242,8 +243,8 @@ def _forward_kinematics(
     n = len(rows)
     q = np.tile(pin.neutral(model), (max(n, 1), 1))
     if n:
-        base = np.column_stack([_column(ts, f"base_{a}")[rows] for a in _XYZ])
-        quat = np.column_stack([_column(ts, f"base_q{a}")[rows] for a in (*_XYZ, "w")])
+        base = _stack(ts, tsc.BASE_POSITION.columns)[rows]
+        quat = _stack(ts, tsc.BASE_ORIENTATION.columns)[rows]
         q[:n, :3] = _ffill(base, 0.0)
         quat = _ffill(quat, np.array([0.0, 0.0, 0.0, 1.0]))
         norm = np.linalg.norm(quat, axis=1, keepdims=True)
@@ -254,7 +255,7 @@ def _forward_kinematics(
         for name in nao.joint_names:
             iq = model.joints[model.getJointId(name)].idx_q
             fallback = float(locked_positions.get(name, 0.0))
-            values = _column(ts, f"q_{name}", fallback)[rows]
+            values = _column(ts, tsc.JOINT_POSITION[name], fallback)[rows]
             q[:n, iq] = _ffill(values[:, None], fallback)[:, 0]
     else:  # no data at all: stand the neutral robot on the ground
         for name, angle in locked_positions.items():
@@ -335,20 +336,6 @@ def _log_static_scene(
     rec.log("info", rr.TextDocument(info, media_type=rr.MediaType.MARKDOWN), static=True)
 
 
-def _push_rows(ts: pd.DataFrame, robot_rows: np.ndarray) -> np.ndarray:
-    """Rows at which to log the push arrow: the robot rows plus every row where the push
-    starts, stops or changes (so that a push shorter than a robot frame still shows)."""
-    force = np.column_stack([_column(ts, f"push_{a}", 0.0) for a in _XYZ])
-    force = np.nan_to_num(force)
-    body = ts["push_body"].astype(str).to_numpy() if "push_body" in ts.columns else None
-    change = np.zeros(len(ts), dtype=bool)
-    if len(ts):
-        change[1:] = np.any(force[1:] != force[:-1], axis=1)
-        if body is not None:
-            change[1:] |= body[1:] != body[:-1]
-    return np.union1d(robot_rows, np.flatnonzero(change))
-
-
 # Plot colours, named in the view titles because rerun's legend is drawn over the data.
 _KEY_TASK = "blue actual, grey desired"
 _KEY_CP = "red actual, green target"
@@ -362,7 +349,7 @@ def _look_target(ts: pd.DataFrame) -> tuple[float, float, float]:
     """Where the 3-D view looks at first: above the torso's first finite ground position."""
     xy = [0.0, 0.0]
     for k, a in enumerate(("x", "y")):
-        values = _column(ts, f"base_{a}")
+        values = _column(ts, tsc.BASE_POSITION[a])
         finite = values[np.isfinite(values)]
         if len(finite):
             xy[k] = float(finite[0])
@@ -389,13 +376,17 @@ def _blueprint(
     tabs: list = []
     balance = []
     if "cp" in groups:
-        balance += [plot(f"plots/cp/{a}", f"capture point {a} (m): {_KEY_CP}") for a in "xy"]
+        balance += [plot(f"plots/cp/{a}", f"{tsc.CP.label(f'capture point {a}')}: {_KEY_CP}")
+                    for a in "xy"]  # fmt: skip
     if "angular_momentum" in groups:
         balance.append(
-            plot("plots/angular_momentum", "CAM (kg·m²/s): |CAM| black, x red, y green, z blue")
+            plot(
+                "plots/angular_momentum",
+                f"{tsc.CAM.label('CAM')}: |CAM| black, x red, y green, z blue",
+            )
         )
     if "torso_tilt_deg" in groups:
-        balance.append(plot("plots/torso_tilt_deg", "torso tilt (deg)"))
+        balance.append(plot("plots/torso_tilt_deg", tsc.TORSO_TILT.label("torso tilt")))
     if balance:
         tabs.append(rrb.Vertical(*balance, name="balance"))
     components = [
@@ -411,11 +402,11 @@ def _blueprint(
     if "push" in groups:
         push = rrb.TimeSeriesView(
             origin="plots/push",
-            name="push force (N): x red, y green, z blue",
+            name=f"{tsc.PUSH.label('push force')}: x red, y green, z blue",
             plot_legend=hidden,
             overrides={  # the push series are logged without colours
                 f"plots/push/{a}": rr.SeriesLines.from_fields(colors=[rgb])
-                for a, rgb in zip(_XYZ, (_C_CP, _C_CP_TARGET, _C_COP), strict=True)
+                for a, rgb in zip(tsc.XYZ, _XYZ_COLORS, strict=True)
             },
         )
         contact.append(push)
@@ -426,13 +417,15 @@ def _blueprint(
         tabs.append(
             rrb.Vertical(
                 *[
-                    plot(f"plots/estimator/{a}_deg", f"{a} (deg): blue estimate, grey true")
+                    plot(
+                        f"plots/estimator/{a}_deg", f"{a} ({tsc.DEGREES}): blue estimate, grey true"
+                    )
                     for a in angles
                 ],
                 name="estimator",
             )
         )
-    joint_views = [plot(f"plots/joints/{j}", f"{j} (rad)") for j in joints]
+    joint_views = [plot(f"plots/joints/{j}", tsc.VIRTUAL_POSITION.label(j)) for j in joints]
     if joint_views:
         tabs.append(
             rrb.Grid(*joint_views, grid_columns=3, name="joints: blue measured, grey virtual")
@@ -471,6 +464,49 @@ def _blueprint(
     )
 
 
+@dataclass(frozen=True, eq=False)
+class _Contents:
+    """What a time series has to plot: per task its components and their kinds (actual,
+    desired), the groups of plots, the estimator's angles and the joints tracked against
+    the virtual model."""
+
+    tasks: dict[str, dict[int, set[str]]]
+    groups: list[str]
+    angles: list[str]
+    joints: list[str]
+
+
+def _contents(ts: pd.DataFrame) -> _Contents:
+    groups = []
+    if _has(ts, tsc.CP["x"]) or _has(ts, tsc.CP_TARGET["x"]):
+        groups.append("cp")
+    if _has(ts, tsc.CAM["x"]):
+        groups.append("angular_momentum")
+    if _has(ts, tsc.TORSO_TILT.name):
+        groups.append("torso_tilt_deg")
+    if any(_has(ts, c) for c in tsc.CONTACT.columns):
+        groups.append("contact")
+    if _has(ts, tsc.PUSH["x"]):
+        groups.append("push")
+    if any(_has(ts, f[a]) for f in (tsc.ESTIMATE, tsc.TRUTH) for a in ("roll", "pitch")):
+        groups.append("estimator")
+    tracking = joint_tracking_error_rad(ts)
+    joints = [] if tracking is None else tracking[0]
+    if joints:
+        groups.append("joints")
+    angles = [a for a in tsc.ANGLES if _has(ts, tsc.ESTIMATE[a]) or _has(ts, tsc.TRUTH[a])]
+    return _Contents(tsc.task_components(ts.columns), groups, angles, joints)
+
+
+def _info(scenario_name: str, variant: str, t: np.ndarray, ground_friction_note) -> str:
+    info = f"# {scenario_name} / {variant}\n\n{len(t)} control ticks"
+    if len(t):
+        info += f", {t[0]:.3f} s to {t[-1]:.3f} s"
+    if ground_friction_note:
+        info += f"\n\nground: {ground_friction_note}"
+    return info
+
+
 def write_recording(
     path: str | Path,
     ts: pd.DataFrame,
@@ -500,39 +536,12 @@ def write_recording(
     tmp = path.with_suffix(".rrd.tmp")
 
     n = len(ts)
-    t = _column(ts, "time_s") if "time_s" in ts.columns else np.arange(n, dtype=float) * 1e-3
-    t = np.nan_to_num(t)
+    t = np.nan_to_num(
+        _column(ts, tsc.TIME.name) if _has(ts, tsc.TIME.name) else np.arange(n) * 1e-3
+    )
     shapes = urdf_link_shapes(urdf_path)
-
-    # --- which entities to plot -------------------------------------------------------
-    tasks: dict[str, dict[int, set[str]]] = {}
-    for col in ts.columns:
-        m = _TASK_COLUMN.match(str(col))
-        if m:
-            tasks.setdefault(m["task"], {}).setdefault(int(m["i"]), set()).add(m["kind"])
-    groups = []
-    if _has(ts, "cp_x") or _has(ts, "cp_target_x"):
-        groups.append("cp")
-    if _has(ts, "cam_x"):
-        groups.append("angular_momentum")
-    if _has(ts, "torso_tilt_deg"):
-        groups.append("torso_tilt_deg")
-    if _has(ts, "contact_left") or _has(ts, "contact_right"):
-        groups.append("contact")
-    if _has(ts, "push_x"):
-        groups.append("push")
-    if any(_has(ts, c) for c in ("est_roll", "est_pitch", "true_roll", "true_pitch")):
-        groups.append("estimator")
-    tracking = joint_tracking_error_rad(ts)
-    tracked = [] if tracking is None else tracking[0]
-    if tracked:
-        groups.append("joints")
-
-    info = f"# {scenario_name} / {variant}\n\n{n} control ticks"
-    if n:
-        info += f", {t[0]:.3f} s to {t[-1]:.3f} s"
-    if ground_friction_note:
-        info += f"\n\nground: {ground_friction_note}"
+    contents = _contents(ts)
+    info = _info(scenario_name, variant, t, ground_friction_note)
 
     rec = rr.RecordingStream(APPLICATION_ID, send_properties=True)
     if not rec.is_enabled():
@@ -542,211 +551,32 @@ def write_recording(
         )
     try:
         blueprint = _blueprint(
-            {task: sorted(comps) for task, comps in sorted(tasks.items())},
-            groups,
+            {task: sorted(comps) for task, comps in sorted(contents.tasks.items())},
+            contents.groups,
             look_target=_look_target(ts),
-            estimator_angles=[
-                a for a in ("roll", "pitch", "yaw") if _has(ts, f"est_{a}") or _has(ts, f"true_{a}")
-            ],
-            joints=tracked,
+            estimator_angles=contents.angles,
+            joints=contents.joints,
         )
         rec.save(tmp, default_blueprint=blueprint)
         rec.send_recording_name(f"{scenario_name}/{variant}")
         _log_static_scene(rec, shapes, info)
         w = _Writer(rec, t)
-
-        # --- the robot at robot_hz -----------------------------------------------------
-        robot_rows = _sample_indices(t, robot_hz)
-        push_rows = _push_rows(ts, robot_rows) if _has(ts, "push_x") else robot_rows
-        fk_rows = np.union1d(robot_rows, push_rows)
-        push_bodies = set()
-        if "push_body" in ts.columns:
-            for names in ts["push_body"].dropna().astype(str).unique():
-                push_bodies.update(b for b in names.split(",") if b)
-        bodies = sorted(set(shapes) | {"torso"} | push_bodies)
-        poses, fk_com = _forward_kinematics(ts, fk_rows, urdf_path, bodies, locked_positions)
-        at = np.searchsorted(fk_rows, robot_rows)
-        for link, pose in poses.items():
-            entity = f"world/robot/{rr.escape_entity_path_part(link)}"
-            if n == 0:
-                rec.log(
-                    entity,
-                    rr.Transform3D(translation=pose[0, :3], quaternion=pose[0, 3:]),
-                    static=True,
-                )
-                continue
-            rec.send_columns(
-                entity,
-                indexes=_time_index(t[robot_rows]),
-                columns=rr.Transform3D.columns(translation=pose[at, :3], quaternion=pose[at, 3:]),
-            )
-
+        robot = _robot_kinematics(ts, t, robot_hz, urdf_path, sorted(set(shapes) | {"torso"}),
+                                  locked_positions)  # fmt: skip
+        _log_robot(w, robot, static=n == 0)
         if n:
-            com = np.column_stack([_column(ts, f"com_{a}") for a in _XYZ])
-            if not _has(ts, "com_x"):  # fall back on the model's CoM
-                com = np.full((n, 3), np.nan)
-                com[fk_rows] = fk_com[: len(fk_rows)]
-            ground = np.column_stack([com[:, 0], com[:, 1], np.full(n, _GROUND_Z)])
-            w.points("world/com", robot_rows, com, color=_C_COM, radius=0.015)
-            w.points("world/com_ground", robot_rows, ground, color=_C_COM, radius=0.008)
-            for name, color in (("cp", _C_CP), ("cp_target", _C_CP_TARGET), ("cop", _C_COP)):
-                if _has(ts, f"{name}_x", f"{name}_y"):
-                    xy = np.column_stack(
-                        [_column(ts, f"{name}_x"), _column(ts, f"{name}_y"), np.full(n, _GROUND_Z)]
-                    )
-                    w.points(f"world/{name}", robot_rows, xy, color=color, radius=0.012)
-            for side in ("left", "right"):  # a foot-pose task's target, while it is active
-                cols = [f"task_foot_pose_{side}_desired_{i}" for i in range(3)]
-                if _has(ts, *cols):
-                    target = np.column_stack([_column(ts, c) for c in cols])
-                    w.points(f"world/foot_target_{side}", robot_rows, target,
-                             color=_C_CP_TARGET, radius=0.01)  # fmt: skip
-            if _has(ts, "ball_x", "ball_y", "ball_z"):
-                ball = np.column_stack([_column(ts, f"ball_{a}") for a in _XYZ])
-                radius = ball_radius_m
-                if radius is None:
-                    zmin = np.nanmin(ball[:, 2]) if np.isfinite(ball[:, 2]).any() else np.nan
-                    radius = float(zmin) if np.isfinite(zmin) and 0.005 < zmin < 0.5 else 0.05
-                rows = robot_rows[np.all(np.isfinite(ball[robot_rows]), axis=1)]
-                lengths = np.isin(robot_rows, rows).astype(np.int64)
-                rec.log(
-                    "world/ball",
-                    rr.Ellipsoids3D.from_fields(
-                        colors=[_C_BALL], fill_mode=rr.components.FillMode.Solid
-                    ),
-                    static=True,
-                )
-                rec.send_columns(
-                    "world/ball",
-                    indexes=_time_index(t[robot_rows]),
-                    columns=rr.Ellipsoids3D.columns(
-                        centers=ball[rows], half_sizes=np.full((len(rows), 3), radius)
-                    ).partition(lengths),
-                )
-            if "phase" in ts.columns:
-                phase = ts["phase"].fillna("").astype(str).to_numpy()
-                if np.any(phase != ""):
-                    label_pos = com + np.array([0.0, 0.0, 0.3])
-                    w.points(
-                        "world/phase",
-                        robot_rows,
-                        label_pos,
-                        color=(255, 255, 255),
-                        radius=0.002,
-                        labels=list(phase[robot_rows]),
-                    )
-                    change = np.ones(n, dtype=bool)
-                    change[1:] = phase[1:] != phase[:-1]
-                    rows = np.flatnonzero(change)
-                    rec.send_columns(
-                        "log/phase",
-                        indexes=_time_index(t[rows]),
-                        columns=rr.TextLog.columns(
-                            text=[f"phase: {p or '-'}" for p in phase[rows]],
-                            level=["INFO"] * len(rows),
-                        ),
-                    )
-            if _has(ts, "push_x"):
-                _log_pushes(rec, ts, t, push_rows, fk_rows, poses, fk_com, push_scale_m_per_n)
-
-        # --- plots at plot_hz ----------------------------------------------------------
-        prows = _sample_indices(t, plot_hz)
-        for task, comps in sorted(tasks.items()):
-            for i, kinds in sorted(comps.items()):
-                for kind in sorted(kinds):
-                    color = _C_ACTUAL if kind == "actual" else _C_DESIRED
-                    w.scalars(
-                        f"plots/{task}/{i}/{kind}",
-                        prows,
-                        _column(ts, f"task_{task}_{kind}_{i}"),
-                        colors=[color],
-                        names=[f"{task}[{i}] {kind}"],
-                    )
-        for a in ("x", "y"):
-            if _has(ts, f"cp_{a}"):
-                w.scalars(
-                    f"plots/cp/{a}/actual",
-                    prows,
-                    _column(ts, f"cp_{a}"),
-                    colors=[_C_CP],
-                    names=[f"CP {a}"],
-                )
-            if _has(ts, f"cp_target_{a}"):
-                w.scalars(
-                    f"plots/cp/{a}/target",
-                    prows,
-                    _column(ts, f"cp_target_{a}"),
-                    colors=[_C_CP_TARGET],
-                    names=[f"CP target {a}"],
-                )
-        if _has(ts, "cam_x", "cam_y", "cam_z"):
-            cam = np.column_stack([_column(ts, f"cam_{a}") for a in _XYZ])
-            for k, (a, rgb) in enumerate(zip(_XYZ, (_C_CP, _C_CP_TARGET, _C_COP), strict=True)):
-                w.scalars(
-                    f"plots/angular_momentum/{a}",
-                    prows,
-                    cam[:, k],
-                    colors=[rgb],
-                    names=[f"CAM {a}"],
-                )
-            w.scalars(
-                "plots/angular_momentum/norm",
-                prows,
-                np.linalg.norm(cam, axis=1),
-                colors=[(0, 0, 0)],
-                names=["|CAM|"],
-                widths=[2.0],
-            )
-        if _has(ts, "torso_tilt_deg"):
-            w.scalars(
-                "plots/torso_tilt_deg",
-                prows,
-                _column(ts, "torso_tilt_deg"),
-                colors=[_C_COM],
-                names=["torso tilt (deg)"],
-            )
-        for k, side in enumerate(("left", "right")):
-            if _has(ts, f"contact_{side}"):
-                flag = _column(ts, f"contact_{side}", 0.0)
-                w.scalars(
-                    f"plots/contact/{side}",
-                    # every change of contact must show, not only the plot_hz samples
-                    np.union1d(prows, _changes(flag)),
-                    flag,
-                    colors=[[_C_CP, _C_COP][k]],
-                    names=[f"{side} contact"],
-                    interpolation_mode=rr.components.InterpolationMode.StepAfter,
-                )
-        if _has(ts, "push_x"):
-            for a in _XYZ:
-                force = np.nan_to_num(_column(ts, f"push_{a}", 0.0))
-                w.scalars(
-                    f"plots/push/{a}",
-                    np.union1d(prows, _changes(force)),
-                    force,
-                    names=[f"push {a} (N)"],
-                    interpolation_mode=rr.components.InterpolationMode.StepAfter,
-                )
-        for angle in ("roll", "pitch", "yaw"):
-            for kind, color in (("est", _C_ACTUAL), ("true", _C_DESIRED)):
-                if _has(ts, f"{kind}_{angle}"):
-                    w.scalars(
-                        f"plots/estimator/{angle}_deg/{kind}",
-                        prows,
-                        np.degrees(_column(ts, f"{kind}_{angle}")),
-                        colors=[color],
-                        names=[f"{angle} {kind} (deg)"],
-                    )
-        for joint in tracked:
-            for kind, column, color in (("virtual", "vm_q", _C_DESIRED),
-                                        ("measured", "meas_q", _C_ACTUAL)):  # fmt: skip
-                w.scalars(
-                    f"plots/joints/{joint}/{kind}",
-                    prows,
-                    _column(ts, f"{column}_{joint}"),
-                    colors=[color],
-                    names=[f"{joint} {kind} (rad)"],
-                )
+            com = _com(ts, robot)
+            _log_markers(w, ts, robot.rows, com)
+            _log_ball(w, ts, robot.rows, ball_radius_m)
+            _log_phase(w, ts, robot.rows, com)
+            if _has(ts, tsc.PUSH["x"]):
+                _log_pushes(w, ts, robot, push_scale_m_per_n)
+        rows = _sample_indices(t, plot_hz)
+        _plot_tasks(w, ts, rows, contents.tasks)
+        _plot_balance(w, ts, rows)
+        _plot_contact_and_push(w, ts, rows)
+        _plot_estimator(w, ts, rows)
+        _plot_joints(w, ts, rows, contents.joints)
 
         rec.flush()
         rec.disconnect()
@@ -760,6 +590,122 @@ def write_recording(
     return path
 
 
+# ------------------------------------------------------------------- the 3-D view
+@dataclass(frozen=True, eq=False)
+class _Robot:
+    """The robot's links at the rows the 3-D view shows: ``rows`` (at ``robot_hz``),
+    ``push_rows`` (those and every change of push), ``fk_rows`` (both); ``poses`` of the
+    links and pushed bodies (len(fk_rows), 7) and the model's CoM (len(fk_rows), 3)."""
+
+    rows: np.ndarray
+    push_rows: np.ndarray
+    fk_rows: np.ndarray
+    poses: dict[str, np.ndarray]
+    com: np.ndarray
+
+
+def _robot_kinematics(
+    ts: pd.DataFrame,
+    t: np.ndarray,
+    robot_hz: float,
+    urdf_path: Path,
+    links: list[str],
+    locked_positions: Mapping[str, float],
+) -> _Robot:
+    rows = _sample_indices(t, robot_hz)
+    push_rows = _push_rows(ts, rows) if _has(ts, tsc.PUSH["x"]) else rows
+    fk_rows = np.union1d(rows, push_rows)
+    pushed = set()
+    if _has(ts, tsc.PUSH_BODY.name):
+        for names in ts[tsc.PUSH_BODY.name].dropna().astype(str).unique():
+            pushed.update(b for b in names.split(",") if b)
+    bodies = sorted(set(links) | pushed)
+    poses, com = _forward_kinematics(ts, fk_rows, urdf_path, bodies, locked_positions)
+    return _Robot(rows, push_rows, fk_rows, poses, com)
+
+
+def _log_robot(w: _Writer, robot: _Robot, static: bool) -> None:
+    """``world/robot/<link>``: each link's world pose at the robot rows (static without
+    rows: the neutral robot standing on the ground)."""
+    at = np.searchsorted(robot.fk_rows, robot.rows)
+    for link, pose in robot.poses.items():
+        entity = f"world/robot/{rr.escape_entity_path_part(link)}"
+        if static:
+            w.rec.log(entity, rr.Transform3D(translation=pose[0, :3], quaternion=pose[0, 3:]),
+                      static=True)  # fmt: skip
+        else:
+            w.send(
+                entity,
+                robot.rows,
+                rr.Transform3D.columns(translation=pose[at, :3], quaternion=pose[at, 3:]),
+            )
+
+
+def _com(ts: pd.DataFrame, robot: _Robot) -> np.ndarray:
+    """The logged CoM (n, 3), or the model's at the robot's rows when there is none."""
+    if _has(ts, tsc.COM["x"]):
+        return _stack(ts, tsc.COM.columns)
+    com = np.full((len(ts), 3), np.nan)
+    com[robot.fk_rows] = robot.com[: len(robot.fk_rows)]
+    return com
+
+
+def _on_ground(xy: np.ndarray) -> np.ndarray:
+    """Ground markers (n, 3) at the horizontal positions ``xy`` (n, 2)."""
+    return np.column_stack([xy[:, 0], xy[:, 1], np.full(len(xy), _GROUND_Z)])
+
+
+def _log_markers(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, com: np.ndarray) -> None:
+    """``world/com`` and its ground point, the CP, its target and the CoP on the ground,
+    and a foot-pose task's target sole position while the task runs."""
+    w.points("world/com", rows, com, color=_C_COM, radius=0.015)
+    w.points("world/com_ground", rows, _on_ground(com), color=_C_COM, radius=0.008)
+    for name, family, color in (("cp", tsc.CP, _C_CP), ("cp_target", tsc.CP_TARGET, _C_CP_TARGET),
+                                ("cop", tsc.COP, _C_COP)):  # fmt: skip
+        if _has(ts, *family.columns):
+            w.points(f"world/{name}", rows, _on_ground(_stack(ts, family.columns)), color=color,
+                     radius=0.012)  # fmt: skip
+    for side in tsc.SIDES:
+        columns = tsc.foot_position_columns(side, "desired")
+        if _has(ts, *columns):
+            w.points(f"world/foot_target_{side}", rows, _stack(ts, columns),
+                     color=_C_CP_TARGET, radius=0.01)  # fmt: skip
+
+
+def _log_ball(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, radius: float | None) -> None:
+    """``world/ball`` wherever its position is known; ``radius`` defaults to the lowest
+    height of its centre (it rests on the ground), else 5 cm."""
+    if not _has(ts, *tsc.BALL.columns):
+        return
+    ball = _stack(ts, tsc.BALL.columns)
+    if radius is None:
+        zmin = np.nanmin(ball[:, 2]) if np.isfinite(ball[:, 2]).any() else np.nan
+        radius = float(zmin) if np.isfinite(zmin) and 0.005 < zmin < 0.5 else 0.05
+    known = rows[np.all(np.isfinite(ball[rows]), axis=1)]
+    lengths = np.isin(rows, known).astype(np.int64)
+    w.rec.log("world/ball",
+              rr.Ellipsoids3D.from_fields(colors=[_C_BALL], fill_mode=rr.components.FillMode.Solid),
+              static=True)  # fmt: skip
+    w.send("world/ball", rows,
+           rr.Ellipsoids3D.columns(centers=ball[known], half_sizes=np.full((len(known), 3), radius))
+           .partition(lengths))  # fmt: skip
+
+
+def _log_phase(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, com: np.ndarray) -> None:
+    """``world/phase``: the phase as a label above the CoM; ``log/phase``: its changes."""
+    if not _has(ts, tsc.PHASE.name):
+        return
+    phase = ts[tsc.PHASE.name].fillna("").astype(str).to_numpy()
+    if not np.any(phase != ""):
+        return
+    w.points("world/phase", rows, com + np.array([0.0, 0.0, 0.3]), color=(255, 255, 255),
+             radius=0.002, labels=list(phase[rows]))  # fmt: skip
+    changes = _changes(phase)
+    w.send("log/phase", changes,
+           rr.TextLog.columns(text=[f"phase: {p or '-'}" for p in phase[changes]],
+                              level=["INFO"] * len(changes)))  # fmt: skip
+
+
 def _changes(values: np.ndarray) -> np.ndarray:
     """Rows whose value differs from the previous row's (and the first row)."""
     if len(values) == 0:
@@ -769,54 +715,145 @@ def _changes(values: np.ndarray) -> np.ndarray:
     return np.flatnonzero(change)
 
 
-def _log_pushes(
-    rec: rr.RecordingStream,
-    ts: pd.DataFrame,
-    t: np.ndarray,
-    push_rows: np.ndarray,
-    fk_rows: np.ndarray,
-    poses: Mapping[str, np.ndarray],
-    fk_com: np.ndarray,
-    scale: float,
-) -> None:
+def _push_force(ts: pd.DataFrame) -> np.ndarray:
+    """The total push (n, 3), N, zero where nothing pushes."""
+    return np.nan_to_num(_stack(ts, tsc.PUSH.columns, 0.0))
+
+
+def _push_rows(ts: pd.DataFrame, robot_rows: np.ndarray) -> np.ndarray:
+    """Rows at which to log the push arrow: the robot rows plus every row where the push
+    starts, stops or changes (so that a push shorter than a robot frame still shows)."""
+    force = _push_force(ts)
+    changes = [_changes(force[:, k]) for k in range(force.shape[1])]
+    if _has(ts, tsc.PUSH_BODY.name):
+        changes.append(_changes(ts[tsc.PUSH_BODY.name].astype(str).to_numpy()))
+    return functools.reduce(np.union1d, changes, robot_rows)
+
+
+def _log_pushes(w: _Writer, ts: pd.DataFrame, robot: _Robot, scale: float) -> None:
     """``world/push``: an arrow whose tip is at the pushed body (the mean of the bodies'
     origins when several are pushed at once; the CoM for an unknown body), pointing along
-    the total push force, at every row in ``push_rows``; no arrow while nothing pushes."""
-    force = np.nan_to_num(np.column_stack([_column(ts, f"push_{a}", 0.0) for a in _XYZ]))
+    the total push force, at every push row; no arrow while nothing pushes."""
+    force = _push_force(ts)
     names = (
-        ts["push_body"].fillna("").astype(str).to_numpy()
-        if "push_body" in ts.columns
+        ts[tsc.PUSH_BODY.name].fillna("").astype(str).to_numpy()
+        if _has(ts, tsc.PUSH_BODY.name)
         else np.full(len(ts), "")
     )
     origins, vectors, labels, lengths = [], [], [], []
-    for row in push_rows:
+    for row in robot.push_rows:
         f = force[row]
         if not np.any(f != 0.0):
             lengths.append(0)
             continue
-        k = int(np.searchsorted(fk_rows, row))
-        bodies = [b for b in str(names[row]).split(",") if b in poses]
+        k = int(np.searchsorted(robot.fk_rows, row))
+        bodies = [b for b in str(names[row]).split(",") if b in robot.poses]
         tip = (
-            np.mean([poses[b][k, :3] for b in bodies], axis=0)
+            np.mean([robot.poses[b][k, :3] for b in bodies], axis=0)
             if bodies
-            else np.asarray(fk_com[k], dtype=float)
+            else np.asarray(robot.com[k], dtype=float)
         )
         vec = f * scale
         origins.append(tip - vec)
         vectors.append(vec)
         labels.append(f"{names[row] or 'push'} {np.linalg.norm(f):.1f} N")
         lengths.append(1)
-    rec.log(
+    w.rec.log(
         "world/push",
         rr.Arrows3D.from_fields(colors=[_C_PUSH], radii=[0.006], show_labels=True),
         static=True,
     )
-    rec.send_columns(
+    w.send(
         "world/push",
-        indexes=_time_index(t[push_rows]),
-        columns=rr.Arrows3D.columns(
+        robot.push_rows,
+        rr.Arrows3D.columns(
             origins=np.reshape(origins, (-1, 3)),
             vectors=np.reshape(vectors, (-1, 3)),
             labels=labels,
         ).partition(np.asarray(lengths, dtype=np.int64)),
     )
+
+
+# ------------------------------------------------------------------------ the plots
+def _plot_tasks(
+    w: _Writer, ts: pd.DataFrame, rows: np.ndarray, tasks: Mapping[str, Mapping[int, set[str]]]
+) -> None:
+    """``plots/<task>/<i>/actual|desired``."""
+    for task, comps in sorted(tasks.items()):
+        for i, kinds in sorted(comps.items()):
+            for kind in sorted(kinds):
+                w.scalars(
+                    f"plots/{task}/{i}/{kind}",
+                    rows,
+                    _column(ts, tsc.task_column(task, kind, i)),
+                    colors=[_C_ACTUAL if kind == "actual" else _C_DESIRED],
+                    names=[f"{task}[{i}] {kind}"],
+                )
+
+
+def _plot_balance(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
+    """``plots/cp/x|y/actual|target``, ``plots/angular_momentum/x|y|z|norm`` and
+    ``plots/torso_tilt_deg``."""
+    for a in ("x", "y"):
+        for kind, family, color, name in (
+            ("actual", tsc.CP, _C_CP, f"CP {a}"),
+            ("target", tsc.CP_TARGET, _C_CP_TARGET, f"CP target {a}"),
+        ):
+            if _has(ts, family[a]):
+                w.scalars(f"plots/cp/{a}/{kind}", rows, _column(ts, family[a]), colors=[color],
+                          names=[name])  # fmt: skip
+    if _has(ts, *tsc.CAM.columns):
+        cam = _stack(ts, tsc.CAM.columns)
+        for k, (a, rgb) in enumerate(zip(tsc.XYZ, _XYZ_COLORS, strict=True)):
+            w.scalars(f"plots/angular_momentum/{a}", rows, cam[:, k], colors=[rgb],
+                      names=[f"CAM {a}"])  # fmt: skip
+        w.scalars("plots/angular_momentum/norm", rows, np.linalg.norm(cam, axis=1),
+                  colors=[(0, 0, 0)], names=["|CAM|"], widths=[2.0])  # fmt: skip
+    if _has(ts, tsc.TORSO_TILT.name):
+        w.scalars("plots/torso_tilt_deg", rows, _column(ts, tsc.TORSO_TILT.name),
+                  colors=[_C_COM], names=[tsc.TORSO_TILT.label("torso tilt")])  # fmt: skip
+
+
+def _plot_contact_and_push(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
+    """``plots/contact/left|right`` and ``plots/push/x|y|z``, as steps; every change shows,
+    not only the ``rows`` sampled."""
+    step = rr.components.InterpolationMode.StepAfter
+    for side, color in zip(tsc.SIDES, (_C_CP, _C_COP), strict=True):
+        if _has(ts, tsc.CONTACT[side]):
+            flag = _column(ts, tsc.CONTACT[side], 0.0)
+            w.scalars(
+                f"plots/contact/{side}",
+                np.union1d(rows, _changes(flag)),
+                flag,
+                colors=[color],
+                names=[f"{side} contact"],
+                interpolation_mode=step,
+            )
+    if _has(ts, tsc.PUSH["x"]):
+        force = _push_force(ts)
+        for k, a in enumerate(tsc.XYZ):
+            w.scalars(f"plots/push/{a}", np.union1d(rows, _changes(force[:, k])), force[:, k],
+                      names=[tsc.PUSH.label(f"push {a}")], interpolation_mode=step)  # fmt: skip
+
+
+def _plot_estimator(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
+    """``plots/estimator/roll_deg|pitch_deg|yaw_deg/est|true``, in degrees."""
+    for angle in tsc.ANGLES:
+        for kind, family, color in (
+            ("est", tsc.ESTIMATE, _C_ACTUAL),
+            ("true", tsc.TRUTH, _C_DESIRED),
+        ):
+            if _has(ts, family[angle]):
+                w.scalars(f"plots/estimator/{angle}_deg/{kind}", rows,
+                          np.degrees(_column(ts, family[angle])), colors=[color],
+                          names=[f"{angle} {kind} ({tsc.DEGREES})"])  # fmt: skip
+
+
+def _plot_joints(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, joints: Iterable[str]) -> None:
+    """``plots/joints/<joint>/virtual|measured``: the virtual model's joints against the
+    encoders (the paper's Fig. 7(d))."""
+    for joint in joints:
+        for kind, family, color in (("virtual", tsc.VIRTUAL_POSITION, _C_DESIRED),
+                                    ("measured", tsc.MEASURED_POSITION, _C_ACTUAL)):  # fmt: skip
+            w.scalars(f"plots/joints/{joint}/{kind}", rows, _column(ts, family[joint]),
+                      colors=[color], names=[family.label(f"{joint} {kind}")])  # fmt: skip
