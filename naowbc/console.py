@@ -10,16 +10,7 @@ from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
-from naowbc.experiment.metrics import METRIC_COLUMNS, format_value
-
-UNITS = {
-    "fall_time_s": "s", "max_cp_error_m": "m", "rms_cp_error_m": "m",
-    "max_com_height_error_m": "m", "max_torso_tilt_deg": "°", "rms_cam": "kg·m²/s",
-    "peak_cam": "kg·m²/s", "swing_foot_rms_m": "m", "ball_distance_m": "m",
-    "ball_speed_mps": "m/s", "tick_ms_p50": "ms", "tick_ms_p99": "ms",
-    "orientation_rms_deg": "°", "joint_tracking_rms_rad": "rad",
-    "switch_torque_jump_nm": "N·m", "peak_envelope_excess_nm": "N·m",
-}  # fmt: skip
+from naowbc.experiment.metrics import METRIC_COLUMNS, METRIC_UNITS, format_value
 
 
 def stdout() -> Console:
@@ -94,7 +85,7 @@ def metrics_table(rows: Sequence[dict], labels: Sequence[str], title: str) -> Ta
     for name in METRIC_COLUMNS:
         if name in ("scenario", "variant"):
             continue
-        unit = UNITS.get(name)
+        unit = METRIC_UNITS.get(name)
         table.add_row(name + (f" [{unit}]" if unit else ""),
                       *(format_value(r[name]) for r in rows))  # fmt: skip
     return table

@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from naowbc.errors import ScenarioError
+from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.engines import Engine
 from naowbc.experiment.results import Manifest, atomic_write_text
 from naowbc.experiment.runner import simulate
@@ -96,12 +97,12 @@ def run_push(scenario: Scenario) -> dict:
     """One run, without recording: its compact record (the worker's job)."""
     outcome = simulate(scenario)
     ts = outcome.timeseries
-    until = ts if outcome.fall_time_s is None else ts[ts["time_s"] <= outcome.fall_time_s]
+    until = tsc.until(ts, outcome.fall_time_s)
     return {
         "status": outcome.status,
         "fall_time_s": outcome.fall_time_s,
         "fall_reason": outcome.fall_reason,
-        "max_torso_tilt_deg": float(until["torso_tilt_deg"].max()) if len(until) else None,
+        "max_torso_tilt_deg": float(until[tsc.TORSO_TILT.name].max()) if len(until) else None,
         "simulated_s": outcome.simulated_s,
         "wall_time_s": outcome.wall_time_s,
     }

@@ -21,6 +21,14 @@ METRIC_COLUMNS = (
     "joint_tracking_rms_rad", "switch_torque_jump_nm", "peak_speed_ratio",
     "peak_envelope_excess_nm",
 )  # fmt: skip
+METRIC_UNITS = {  # the unit of each dimensional metric
+    "fall_time_s": "s", "max_cp_error_m": "m", "rms_cp_error_m": "m",
+    "max_com_height_error_m": "m", "max_torso_tilt_deg": "°", "rms_cam": "kg·m²/s",
+    "peak_cam": "kg·m²/s", "swing_foot_rms_m": "m", "ball_distance_m": "m",
+    "ball_speed_mps": "m/s", "tick_ms_p50": "ms", "tick_ms_p99": "ms",
+    "orientation_rms_deg": "°", "joint_tracking_rms_rad": "rad",
+    "switch_torque_jump_nm": "N·m", "peak_envelope_excess_nm": "N·m",
+}  # fmt: skip
 SWING_PHASES = ("lift", "windup", "swing", "recover")
 # At rest below this speed: with the Webots damping (a rolling ball slows at 0.477 /s) a
 # ball this slow rolls 4 cm further, under 1 % of the kicks' travel.

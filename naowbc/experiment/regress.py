@@ -46,6 +46,7 @@ from pathlib import Path
 import yaml
 
 from naowbc.errors import ScenarioError
+from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.metrics import METRIC_COLUMNS, compute_metrics
 from naowbc.experiment.results import atomic_write_text
 from naowbc.experiment.runner import RunOutcome, simulate
@@ -158,7 +159,7 @@ def _until(outcome: RunOutcome, end_s: float) -> RunOutcome:
     fell = outcome.fall_time_s is not None and outcome.fall_time_s <= end_s
     return dataclasses.replace(
         outcome,
-        timeseries=ts[ts["time_s"] <= end_s],
+        timeseries=tsc.until(ts, end_s),
         status="fell" if fell else "ok",
         fall_time_s=outcome.fall_time_s if fell else None,
     )

@@ -464,7 +464,7 @@ def _record(log, t, obs, truth, step, true_terms, joints, forces, phase, tick_ms
     feet = np.concatenate([s.feet[side].position_world for side in tsc.SIDES])
     log.put("feet", feet, n["feet"])
     # a non-foot ground contact at any physics step since the last tick
-    log.put_flags("non_foot_contact", bool(obs.non_foot_ground_contact),
+    log.put_flags(tsc.NON_FOOT_CONTACT.name, bool(obs.non_foot_ground_contact),
                   tsc.NON_FOOT_CONTACT.columns)  # fmt: skip
     log.put("push", sum((f.force_world for f in forces), np.zeros(3)), n["push"])
     log.put_text(tsc.PUSH_BODY.name, ",".join(dict.fromkeys(f.body for f in forces)))

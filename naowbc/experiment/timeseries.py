@@ -5,9 +5,9 @@ The one place that spells the column names. The runner writes them through
 and accessors here. Each family of columns carries the unit of its values, which the
 figures and the recording put on their axes (:meth:`Family.label`).
 
-A family is a quantity's components: ``com_x, com_y, com_z`` (:data:`COM`), one column
-per joint (``q_<joint>``, :data:`JOINT_POSITION`), or a single column
-(``torso_tilt_deg``, :data:`TORSO_TILT`). Task columns are
+A :class:`Family` is a quantity's components (``com_x, com_y, com_z``: :data:`COM`) or a
+single column (``torso_tilt_deg``: :data:`TORSO_TILT`); a :class:`JointFamily` has one
+column per joint (``q_<joint>``: :data:`JOINT_POSITION`). Task columns are
 ``task_<task>_<kind>_<i>``: the task's actual value, its desired value and, where the
 controller saw another state than the true one (the virtual model's on a
 position-controlled robot), its belief, component ``i`` of each.
@@ -31,12 +31,25 @@ DEGREES = "deg"  # the unit of an angle shown in degrees
 
 
 @dataclass(frozen=True)
-class Family:
-    """The columns ``<prefix><component>`` and the unit of their values."""
-
+class _Prefixed:
     prefix: str
-    components: tuple[str, ...]
     unit: str
+
+    def __getitem__(self, part: str) -> str:
+        """The column of one component (or joint)."""
+        return self.prefix + part
+
+    def label(self, text: str) -> str:
+        """``text (unit)``, an axis label."""
+        return f"{text} ({self.unit})"
+
+
+@dataclass(frozen=True)
+class Family(_Prefixed):
+    """The columns ``<prefix><component>`` (a single column ``<prefix>`` by default) and
+    the unit of their values."""
+
+    components: tuple[str, ...] = ("",)
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -48,26 +61,13 @@ class Family:
         (column,) = self.columns
         return column
 
-    def __getitem__(self, component: str) -> str:
-        return self.prefix + component
-
-    def label(self, text: str) -> str:
-        """``text (unit)``, an axis label."""
-        return f"{text} ({self.unit})"
-
 
 @dataclass(frozen=True)
-class JointFamily:
+class JointFamily(_Prefixed):
     """One column ``<prefix><joint>`` per joint, and the unit of their values."""
-
-    prefix: str
-    unit: str
 
     def columns(self, joints: Iterable[str]) -> tuple[str, ...]:
         return tuple(self.prefix + j for j in joints)
-
-    def __getitem__(self, joint: str) -> str:
-        return self.prefix + joint
 
     def present(self, columns: Iterable[object]) -> list[str]:
         """This family's columns among ``columns``, in their order."""
@@ -77,44 +77,37 @@ class JointFamily:
         """The joints that have a column among ``columns``, in their order."""
         return [c[len(self.prefix) :] for c in self.present(columns)]
 
-    def label(self, text: str) -> str:
-        return f"{text} ({self.unit})"
 
-
-def _scalar(name: str, unit: str) -> Family:
-    return Family(name, ("",), unit)
-
-
-TIME = _scalar("time_s", "s")
-BASE_POSITION = Family("base_", XYZ, "m")
-BASE_ORIENTATION = Family("base_", ("qx", "qy", "qz", "qw"), "")  # unit quaternion
+TIME = Family("time_s", "s")
+BASE_POSITION = Family("base_", "m", XYZ)
+BASE_ORIENTATION = Family("base_", "", ("qx", "qy", "qz", "qw"))  # unit quaternion
 JOINT_POSITION = JointFamily("q_", "rad")
 JOINT_VELOCITY = JointFamily("v_", "rad/s")
 JOINT_TORQUE = JointFamily("tau_", "N·m")  # the WBOSC torque (before any saturation)
-COM = Family("com_", XYZ, "m")
-COM_VELOCITY = Family("com_v", XYZ, "m/s")
-CAM = Family("cam_", XYZ, "kg·m²/s")
-TORSO_TILT = _scalar("torso_tilt_deg", DEGREES)
-COP = Family("cop_", XYZ[:2], "m")
-CONTACT = Family("contact_", SIDES, "")  # flags
-FOOT = {side: Family(f"{side}_foot_", XYZ, "m") for side in SIDES}
-NON_FOOT_CONTACT = _scalar("non_foot_contact", "")  # flag
-PUSH = Family("push_", XYZ, "N")
-PUSH_BODY = _scalar("push_body", "")  # text: the pushed bodies, comma-separated
-CP = Family("cp_", XYZ[:2], "m")  # the true capture point
-CP_TARGET = Family("cp_target_", XYZ[:2], "m")  # the controller's target
-BALL = Family("ball_", XYZ, "m")
-PHASE = _scalar("phase", "")  # text
-TICK_MS = _scalar("tick_ms", "ms")
-SPEED_RATIO = _scalar("speed_ratio", "")  # of the no-load speed
-ENVELOPE_EXCESS = _scalar("envelope_excess_nm", "N·m")
-SATURATED_JOINTS = _scalar("saturated_joints", "")  # a count
+COM = Family("com_", "m", XYZ)
+COM_VELOCITY = Family("com_v", "m/s", XYZ)
+CAM = Family("cam_", "kg·m²/s", XYZ)
+TORSO_TILT = Family("torso_tilt_deg", DEGREES)
+COP = Family("cop_", "m", XYZ[:2])
+CONTACT = Family("contact_", "", SIDES)  # flags
+FOOT = {side: Family(f"{side}_foot_", "m", XYZ) for side in SIDES}
+NON_FOOT_CONTACT = Family("non_foot_contact", "")  # flag
+PUSH = Family("push_", "N", XYZ)
+PUSH_BODY = Family("push_body", "")  # text: the pushed bodies, comma-separated
+CP = Family("cp_", "m", XYZ[:2])  # the true capture point
+CP_TARGET = Family("cp_target_", "m", XYZ[:2])  # the controller's target
+BALL = Family("ball_", "m", XYZ)
+PHASE = Family("phase", "")  # text
+TICK_MS = Family("tick_ms", "ms")
+SPEED_RATIO = Family("speed_ratio", "")  # of the no-load speed
+ENVELOPE_EXCESS = Family("envelope_excess_nm", "N·m")
+SATURATED_JOINTS = Family("saturated_joints", "")  # a count
 # position-controlled runs: the virtual model, the encoders and the orientation estimate
 VIRTUAL_POSITION = JointFamily("vm_q_", "rad")
 MEASURED_POSITION = JointFamily("meas_q_", "rad")
-VM_CLIPPED = _scalar("vm_clipped", "")  # a count
-ESTIMATE = Family("est_", ANGLES, "rad")
-TRUTH = Family("true_", ANGLES, "rad")
+VM_CLIPPED = Family("vm_clipped", "")  # a count
+ESTIMATE = Family("est_", "rad", ANGLES)
+TRUTH = Family("true_", "rad", ANGLES)
 
 # ------------------------------------------------------------------------------ tasks
 TASK_KINDS = ("actual", "desired", "belief")
