@@ -28,6 +28,7 @@ import pinocchio as pin
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.ekf import EkfParams, OrientationEkf
+from naowbc.control.references import References
 from naowbc.control.virtual_model import JointCommand, VirtualModelConfig, VirtualRobot
 from naowbc.model import FOOT_FRAMES, NaoModel
 
@@ -146,10 +147,10 @@ class PositionControlLoop:
         gyro_rad_s: np.ndarray,
         fsr_kg: Mapping[str, np.ndarray],
         angle_xy_rad: np.ndarray,
-        refs,
+        refs: References,
     ) -> LoopTick:
-        """One cycle. ``refs`` carries ``feet`` (stance first), ``targets``, ``active``
-        and ``blend`` (see :meth:`WboscController.tick_blended`)."""
+        """One cycle for ``refs`` (``feet``: stance first; a ``blend`` as in
+        :meth:`WboscController.tick_blended`)."""
         stance = refs.feet[0]
         rates = (
             np.zeros(self.nao.na)
