@@ -30,19 +30,13 @@ _X_COLOR, _Y_COLOR = "tab:blue", "tab:orange"
 _CAM_COLORS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}
 
 
-def _col(ts: pd.DataFrame, name: str) -> np.ndarray | None:
-    if name not in ts.columns:
-        return None
-    return pd.to_numeric(ts[name], errors="coerce").to_numpy(dtype=float)
-
-
 def _time(ts: pd.DataFrame) -> np.ndarray:
-    t = _col(ts, tsc.TIME.name)
+    t = tsc.numeric(ts, tsc.TIME.name)
     return t if t is not None else np.arange(len(ts), dtype=float) * 1e-3
 
 
 def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
-    forces = [_col(ts, c) for c in tsc.PUSH.columns]
+    forces = [tsc.numeric(ts, c) for c in tsc.PUSH.columns]
     forces = [np.nan_to_num(f) for f in forces if f is not None]
     if not forces or len(t) == 0:
         return []
@@ -54,7 +48,7 @@ def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
 
 def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
     for a, color in (("x", _X_COLOR), ("y", _Y_COLOR)):
-        actual, target = _col(ts, tsc.CP[a]), _col(ts, tsc.CP_TARGET[a])
+        actual, target = tsc.numeric(ts, tsc.CP[a]), tsc.numeric(ts, tsc.CP_TARGET[a])
         if actual is not None:
             ax.plot(t, actual, color=color, lw=1.4, label=f"CP {a}")
         if target is not None:
@@ -63,7 +57,7 @@ def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> Non
 
 
 def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
-    comps = {a: _col(ts, tsc.CAM[a]) for a in tsc.CAM.components}
+    comps = {a: tsc.numeric(ts, tsc.CAM[a]) for a in tsc.CAM.components}
     present = {a: c for a, c in comps.items() if c is not None}
     for a, c in present.items():
         ax.plot(t, c, color=_CAM_COLORS[a], lw=0.9, alpha=0.8, label=f"CAM {a}")
@@ -74,7 +68,7 @@ def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> No
 
 
 def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
-    tilt = _col(ts, tsc.TORSO_TILT.name)
+    tilt = tsc.numeric(ts, tsc.TORSO_TILT.name)
     if tilt is not None:
         ax.plot(t, tilt, color="tab:purple", lw=1.4, label="torso tilt")
     ax.set_ylabel(tsc.TORSO_TILT.label("torso tilt"))

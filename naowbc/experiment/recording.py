@@ -157,18 +157,14 @@ def _sample_indices(t: np.ndarray, hz: float) -> np.ndarray:
 
 
 def _column(ts: pd.DataFrame, name: str, default: float = np.nan) -> np.ndarray:
-    if name in ts.columns:
-        return pd.to_numeric(ts[name], errors="coerce").to_numpy(dtype=float)
-    return np.full(len(ts), default)
+    """:func:`~naowbc.experiment.timeseries.numeric`, ``default`` without the column."""
+    values = tsc.numeric(ts, name)
+    return np.full(len(ts), default) if values is None else values
 
 
 def _stack(ts: pd.DataFrame, names: Iterable[str], default: float = np.nan) -> np.ndarray:
     """The columns ``names`` side by side, (len(ts), len(names))."""
     return np.column_stack([_column(ts, name, default) for name in names])
-
-
-def _has(ts: pd.DataFrame, *names: str) -> bool:
-    return all(n in ts.columns for n in names)
 
 
 def _ffill(a: np.ndarray, fill: np.ndarray | float) -> np.ndarray:
@@ -478,23 +474,23 @@ class _Contents:
 
 def _contents(ts: pd.DataFrame) -> _Contents:
     groups = []
-    if _has(ts, tsc.CP["x"]) or _has(ts, tsc.CP_TARGET["x"]):
+    if tsc.has(ts, tsc.CP["x"]) or tsc.has(ts, tsc.CP_TARGET["x"]):
         groups.append("cp")
-    if _has(ts, tsc.CAM["x"]):
+    if tsc.has(ts, tsc.CAM["x"]):
         groups.append("angular_momentum")
-    if _has(ts, tsc.TORSO_TILT.name):
+    if tsc.has(ts, tsc.TORSO_TILT.name):
         groups.append("torso_tilt_deg")
-    if any(_has(ts, c) for c in tsc.CONTACT.columns):
+    if any(tsc.has(ts, c) for c in tsc.CONTACT.columns):
         groups.append("contact")
-    if _has(ts, tsc.PUSH["x"]):
+    if tsc.has(ts, tsc.PUSH["x"]):
         groups.append("push")
-    if any(_has(ts, f[a]) for f in (tsc.ESTIMATE, tsc.TRUTH) for a in ("roll", "pitch")):
+    if any(tsc.has(ts, f[a]) for f in (tsc.ESTIMATE, tsc.TRUTH) for a in ("roll", "pitch")):
         groups.append("estimator")
     tracking = joint_tracking_error_rad(ts)
     joints = [] if tracking is None else tracking[0]
     if joints:
         groups.append("joints")
-    angles = [a for a in tsc.ANGLES if _has(ts, tsc.ESTIMATE[a]) or _has(ts, tsc.TRUTH[a])]
+    angles = [a for a in tsc.ANGLES if tsc.has(ts, tsc.ESTIMATE[a]) or tsc.has(ts, tsc.TRUTH[a])]
     return _Contents(tsc.task_components(ts.columns), groups, angles, joints)
 
 
@@ -537,7 +533,7 @@ def write_recording(
 
     n = len(ts)
     t = np.nan_to_num(
-        _column(ts, tsc.TIME.name) if _has(ts, tsc.TIME.name) else np.arange(n) * 1e-3
+        _column(ts, tsc.TIME.name) if tsc.has(ts, tsc.TIME.name) else np.arange(n) * 1e-3
     )
     shapes = urdf_link_shapes(urdf_path)
     contents = _contents(ts)
@@ -569,7 +565,7 @@ def write_recording(
             _log_markers(w, ts, robot.rows, com)
             _log_ball(w, ts, robot.rows, ball_radius_m)
             _log_phase(w, ts, robot.rows, com)
-            if _has(ts, tsc.PUSH["x"]):
+            if tsc.has(ts, tsc.PUSH["x"]):
                 _log_pushes(w, ts, robot, push_scale_m_per_n)
         rows = _sample_indices(t, plot_hz)
         _plot_tasks(w, ts, rows, contents.tasks)
@@ -613,10 +609,10 @@ def _robot_kinematics(
     locked_positions: Mapping[str, float],
 ) -> _Robot:
     rows = _sample_indices(t, robot_hz)
-    push_rows = _push_rows(ts, rows) if _has(ts, tsc.PUSH["x"]) else rows
+    push_rows = _push_rows(ts, rows) if tsc.has(ts, tsc.PUSH["x"]) else rows
     fk_rows = np.union1d(rows, push_rows)
     pushed = set()
-    if _has(ts, tsc.PUSH_BODY.name):
+    if tsc.has(ts, tsc.PUSH_BODY.name):
         for names in ts[tsc.PUSH_BODY.name].dropna().astype(str).unique():
             pushed.update(b for b in names.split(",") if b)
     bodies = sorted(set(links) | pushed)
@@ -643,7 +639,7 @@ def _log_robot(w: _Writer, robot: _Robot, static: bool) -> None:
 
 def _com(ts: pd.DataFrame, robot: _Robot) -> np.ndarray:
     """The logged CoM (n, 3), or the model's at the robot's rows when there is none."""
-    if _has(ts, tsc.COM["x"]):
+    if tsc.has(ts, tsc.COM["x"]):
         return _stack(ts, tsc.COM.columns)
     com = np.full((len(ts), 3), np.nan)
     com[robot.fk_rows] = robot.com[: len(robot.fk_rows)]
@@ -662,12 +658,12 @@ def _log_markers(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, com: np.ndarray
     w.points("world/com_ground", rows, _on_ground(com), color=_C_COM, radius=0.008)
     for name, family, color in (("cp", tsc.CP, _C_CP), ("cp_target", tsc.CP_TARGET, _C_CP_TARGET),
                                 ("cop", tsc.COP, _C_COP)):  # fmt: skip
-        if _has(ts, *family.columns):
+        if tsc.has(ts, *family.columns):
             w.points(f"world/{name}", rows, _on_ground(_stack(ts, family.columns)), color=color,
                      radius=0.012)  # fmt: skip
     for side in tsc.SIDES:
         columns = tsc.foot_position_columns(side, "desired")
-        if _has(ts, *columns):
+        if tsc.has(ts, *columns):
             w.points(f"world/foot_target_{side}", rows, _stack(ts, columns),
                      color=_C_CP_TARGET, radius=0.01)  # fmt: skip
 
@@ -675,7 +671,7 @@ def _log_markers(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, com: np.ndarray
 def _log_ball(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, radius: float | None) -> None:
     """``world/ball`` wherever its position is known; ``radius`` defaults to the lowest
     height of its centre (it rests on the ground), else 5 cm."""
-    if not _has(ts, *tsc.BALL.columns):
+    if not tsc.has(ts, *tsc.BALL.columns):
         return
     ball = _stack(ts, tsc.BALL.columns)
     if radius is None:
@@ -693,7 +689,7 @@ def _log_ball(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, radius: float | No
 
 def _log_phase(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, com: np.ndarray) -> None:
     """``world/phase``: the phase as a label above the CoM; ``log/phase``: its changes."""
-    if not _has(ts, tsc.PHASE.name):
+    if not tsc.has(ts, tsc.PHASE.name):
         return
     phase = ts[tsc.PHASE.name].fillna("").astype(str).to_numpy()
     if not np.any(phase != ""):
@@ -725,7 +721,7 @@ def _push_rows(ts: pd.DataFrame, robot_rows: np.ndarray) -> np.ndarray:
     starts, stops or changes (so that a push shorter than a robot frame still shows)."""
     force = _push_force(ts)
     changes = [_changes(force[:, k]) for k in range(force.shape[1])]
-    if _has(ts, tsc.PUSH_BODY.name):
+    if tsc.has(ts, tsc.PUSH_BODY.name):
         changes.append(_changes(ts[tsc.PUSH_BODY.name].astype(str).to_numpy()))
     return functools.reduce(np.union1d, changes, robot_rows)
 
@@ -737,7 +733,7 @@ def _log_pushes(w: _Writer, ts: pd.DataFrame, robot: _Robot, scale: float) -> No
     force = _push_force(ts)
     names = (
         ts[tsc.PUSH_BODY.name].fillna("").astype(str).to_numpy()
-        if _has(ts, tsc.PUSH_BODY.name)
+        if tsc.has(ts, tsc.PUSH_BODY.name)
         else np.full(len(ts), "")
     )
     origins, vectors, labels, lengths = [], [], [], []
@@ -799,17 +795,17 @@ def _plot_balance(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
             ("actual", tsc.CP, _C_CP, f"CP {a}"),
             ("target", tsc.CP_TARGET, _C_CP_TARGET, f"CP target {a}"),
         ):
-            if _has(ts, family[a]):
+            if tsc.has(ts, family[a]):
                 w.scalars(f"plots/cp/{a}/{kind}", rows, _column(ts, family[a]), colors=[color],
                           names=[name])  # fmt: skip
-    if _has(ts, *tsc.CAM.columns):
+    if tsc.has(ts, *tsc.CAM.columns):
         cam = _stack(ts, tsc.CAM.columns)
         for k, (a, rgb) in enumerate(zip(tsc.XYZ, _XYZ_COLORS, strict=True)):
             w.scalars(f"plots/angular_momentum/{a}", rows, cam[:, k], colors=[rgb],
                       names=[f"CAM {a}"])  # fmt: skip
         w.scalars("plots/angular_momentum/norm", rows, np.linalg.norm(cam, axis=1),
                   colors=[(0, 0, 0)], names=["|CAM|"], widths=[2.0])  # fmt: skip
-    if _has(ts, tsc.TORSO_TILT.name):
+    if tsc.has(ts, tsc.TORSO_TILT.name):
         w.scalars("plots/torso_tilt_deg", rows, _column(ts, tsc.TORSO_TILT.name),
                   colors=[_C_COM], names=[tsc.TORSO_TILT.label("torso tilt")])  # fmt: skip
 
@@ -819,7 +815,7 @@ def _plot_contact_and_push(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> No
     not only the ``rows`` sampled."""
     step = rr.components.InterpolationMode.StepAfter
     for side, color in zip(tsc.SIDES, (_C_CP, _C_COP), strict=True):
-        if _has(ts, tsc.CONTACT[side]):
+        if tsc.has(ts, tsc.CONTACT[side]):
             flag = _column(ts, tsc.CONTACT[side], 0.0)
             w.scalars(
                 f"plots/contact/{side}",
@@ -829,7 +825,7 @@ def _plot_contact_and_push(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> No
                 names=[f"{side} contact"],
                 interpolation_mode=step,
             )
-    if _has(ts, tsc.PUSH["x"]):
+    if tsc.has(ts, tsc.PUSH["x"]):
         force = _push_force(ts)
         for k, a in enumerate(tsc.XYZ):
             w.scalars(f"plots/push/{a}", np.union1d(rows, _changes(force[:, k])), force[:, k],
@@ -843,7 +839,7 @@ def _plot_estimator(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
             ("est", tsc.ESTIMATE, _C_ACTUAL),
             ("true", tsc.TRUTH, _C_DESIRED),
         ):
-            if _has(ts, family[angle]):
+            if tsc.has(ts, family[angle]):
                 w.scalars(f"plots/estimator/{angle}_deg/{kind}", rows,
                           np.degrees(_column(ts, family[angle])), colors=[color],
                           names=[f"{angle} {kind} ({tsc.DEGREES})"])  # fmt: skip

@@ -169,6 +169,13 @@ def has(ts: pd.DataFrame, *columns: str) -> bool:
     return all(c in ts.columns for c in columns)
 
 
+def numeric(ts: pd.DataFrame, column: str) -> np.ndarray | None:
+    """A column's values as floats (NaN where not a number); None without the column."""
+    if column not in ts.columns:
+        return None
+    return pd.to_numeric(ts[column], errors="coerce").to_numpy(dtype=float)
+
+
 def until(ts: pd.DataFrame, end_s: float | None) -> pd.DataFrame:
     """The rows up to ``end_s`` (all of them for None)."""
     return ts if end_s is None else ts[ts[TIME.name] <= end_s]
