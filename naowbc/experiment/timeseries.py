@@ -123,7 +123,7 @@ class TaskColumn:
 
 def task_columns(task: str, kinds: Iterable[str], dim: int) -> tuple[str, ...]:
     """``task``'s columns, kind by kind, ``dim`` components each."""
-    return tuple(f"task_{task}_{kind}_{i}" for kind in kinds for i in range(dim))
+    return tuple(task_column(task, kind, i) for kind in kinds for i in range(dim))
 
 
 def task_column(task: str, kind: str, index: int) -> str:
@@ -166,6 +166,7 @@ def foot_pose_side(columns: Iterable[object]) -> str | None:
 
 # --------------------------------------------------------------------------- reading
 def has(ts: pd.DataFrame, *columns: str) -> bool:
+    """Whether ``ts`` has every one of ``columns``."""
     return all(c in ts.columns for c in columns)
 
 
