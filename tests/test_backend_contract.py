@@ -101,10 +101,11 @@ def test_without_ground_truth_the_emulated_nao_reports_sensors_only(nao):
     np.testing.assert_array_equal(reading.sensors.gyro_rad_s, seen.sensors.gyro_rad_s)
 
 
-def test_the_registry_builds_by_type_and_refuses_robots_not_yet_served(nao, monkeypatch):
+def test_the_registry_builds_by_type_and_refuses_an_unregistered_type(nao, monkeypatch):
     sc = load_scenario(EMULATED)
     assert isinstance(registry.make_backend(sc, nao), EmulatedBackend)
-    with pytest.raises(NaowbcError, match="'lola' .* not available yet.*dart or emulated"):
+    monkeypatch.delitem(registry.BACKENDS, "lola")
+    with pytest.raises(NaowbcError, match="'lola'.*registered: dart, emulated"):
         registry.make_backend(_with(sc, backend={"type": "lola"}), nao)
     built = []
     monkeypatch.setitem(registry.BACKENDS, "lola", lambda s, n: built.append(s) or "a robot")

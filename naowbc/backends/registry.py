@@ -32,10 +32,6 @@ __all__ = [
 
 BackendFactory = Callable[[Any, NaoModel], Backend]
 
-# Types the scenario format knows but that no adapter serves yet (a real robot).
-PLANNED = ("lola", "naoqi")
-
-
 def plant_profile(scenario) -> NaoProfile:
     """The robot as a simulated backend plays it: ``backend.profile`` with
     ``backend.profile_overrides`` (the controller does not see these)."""
@@ -119,9 +115,4 @@ def make_backend(scenario, nao: NaoModel) -> Backend:
     factory = BACKENDS.get(kind)
     if factory is not None:
         return factory(scenario, nao)
-    if kind in PLANNED:
-        raise NaowbcError(
-            f"backend {kind!r} (a real robot) is not available yet in this version; "
-            "use backend.type: " + " or ".join(BACKENDS)
-        )
     raise NaowbcError(f"backend {kind!r}: unknown; registered: " + ", ".join(BACKENDS))

@@ -31,10 +31,12 @@ from naowbc.backends.base import (
 from naowbc.backends.registry import actuator_motors, make_backend, plant_profile
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
+from naowbc.control.references import References
 from naowbc.control.robot_state import RobotState, compute_robot_state
 from naowbc.control.stance import standing_configuration
 from naowbc.control.tasks import CapturePointTask, Task
 from naowbc.errors import DivergenceError, NaowbcError, RobotFault
+from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.behaviour import Balance, Kick
 from naowbc.model import FSR_FRAMES, GRAVITY_MPS2, NaoModel, load_model
 from naowbc.robot_description import (
@@ -118,47 +120,6 @@ def torso_tilt_deg(rotation_world: np.ndarray) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, float(rotation_world[2, 2])))))
 
 
-class _Log:
-    """Preallocated per-tick blocks of columns, turned into a DataFrame at the end.
-
-    A block is a 2-D array with named columns, filled one row per tick with a single
-    slice assignment (per-column writes cost more than the physics step).
-    """
-
-    def __init__(self, n: int):
-        self.n = n
-        self.rows = 0
-        self.blocks: dict[str, tuple[tuple[str, ...], np.ndarray]] = {}
-        self.text: dict[str, list[str]] = {}
-        self.flags: set[str] = set()
-
-    def put(self, name: str, values, columns: tuple[str, ...] | None = None) -> None:
-        """Row values of block ``name`` (columns default to ``(name,)``, a scalar)."""
-        block = self.blocks.get(name)
-        if block is None:
-            block = self.blocks[name] = (
-                columns or (name,),
-                np.full((self.n, len(columns or (name,))), np.nan),
-            )
-        block[1][self.rows] = values
-
-    def put_flags(self, name: str, values, columns: tuple[str, ...]) -> None:
-        self.flags.update(columns)
-        self.put(name, values, columns)
-
-    def put_text(self, name: str, value: str) -> None:
-        self.text.setdefault(name, []).append(value)
-
-    def frame(self) -> pd.DataFrame:
-        data: dict[str, np.ndarray | list[str]] = {}
-        for columns, values in self.blocks.values():
-            for k, col in enumerate(columns):
-                v = values[: self.rows, k]
-                data[col] = v > 0.5 if col in self.flags else v
-        data.update({k: v[: self.rows] for k, v in self.text.items()})
-        return pd.DataFrame(data)
-
-
 @dataclass(frozen=True, eq=False)
 class DriverStep:
     """One control tick's output: the WBOSC tick, the torque it asked for, the command the
@@ -185,8 +146,9 @@ class TorqueDriver:
             raise DivergenceError(f"non-finite controller torque at t = {obs.time_s:.3f} s")
         applied = self.motors.clip(torque, obs.v[6:])
         saturated = np.array([np.count_nonzero(applied != torque)], dtype=float)
+        saturated_joints = tsc.SATURATED_JOINTS.columns
         return DriverStep(tick, torque, TorqueCommand(applied),
-                          {"saturated_joints": (("saturated_joints",), saturated)})  # fmt: skip
+                          {"saturated_joints": (saturated_joints, saturated)})  # fmt: skip
 
     def truth(self, obs: Observation, step: DriverStep) -> RobotState:
         return step.tick.state  # the controller saw the true state
@@ -227,9 +189,9 @@ class PositionDriver:
         self.loop = PositionControlLoop(nao, controller, config, q0, c.dt)
         self.measure_on(nao)
         self._names = {
-            "vm": tuple(f"vm_q_{j}" for j in nao.joint_names),
-            "meas": tuple(f"meas_q_{j}" for j in nao.joint_names),
-            "est": ("est_roll", "est_pitch", "est_yaw", "true_roll", "true_pitch", "true_yaw"),
+            "vm": tsc.VIRTUAL_POSITION.columns(nao.joint_names),
+            "meas": tsc.MEASURED_POSITION.columns(nao.joint_names),
+            "est": tsc.ESTIMATE.columns + tsc.TRUTH.columns,
         }
 
     def compute(self, obs, refs) -> DriverStep:
@@ -246,7 +208,7 @@ class PositionDriver:
             "vm": (self._names["vm"], out.virtual_positions),
             "meas": (self._names["meas"], sensors.joint_positions),
             "est": (self._names["est"], np.array([*est, *true])),
-            "vm_clipped": (("vm_clipped",), np.array([out.command.clipped], dtype=float)),
+            "vm_clipped": (tsc.VM_CLIPPED.columns, np.array([out.command.clipped], dtype=float)),
         }
         command = PositionCommand(out.command.positions, out.stiffness)
         return DriverStep(out.control, out.control.torque, command, extra)
@@ -279,7 +241,7 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
     v0 = np.zeros(nao.nv)
     dt = scenario.controller.dt
     n_ticks = round(scenario.duration / dt)
-    log = _Log(n_ticks + 1)
+    log = tsc.TimeSeriesLog(n_ticks + 1)
     joints = nao.joint_names
     status, fall_time, fall_reason, divergence, fault = "ok", None, None, None, None
     source = "truth"
@@ -356,7 +318,7 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
         status = "interrupted"
     wall = time.perf_counter() - wall_start
     ts = log.frame()
-    simulated = float(ts["time_s"].iloc[-1] + dt) if len(ts) else 0.0
+    simulated = float(ts[tsc.TIME.name].iloc[-1] + dt) if len(ts) else 0.0
     return RunOutcome(
         scenario=scenario,
         joint_names=joints,
@@ -386,13 +348,13 @@ class _Estimate:
     def __init__(self, nao: NaoModel):
         self.nao = nao
         self._data = nao.create_data()
-        self._fsr_ids = {side: [nao.frame_id(f) for f in FSR_FRAMES[side]] for side in _SIDES}
+        self._fsr_ids = {side: [nao.frame_id(f) for f in FSR_FRAMES[side]] for side in tsc.SIDES}
         self._cols: dict[str, tuple[str, ...]] = {
-            "gyro": _names("gyro_", _XYZ),
-            "accel": _names("accel_", _XYZ),
-            "fsr": tuple(f"fsr_{side}_{i}" for side in _SIDES for i in range(4)),
-            "cmd_q": _names("cmd_q_", nao.joint_names),
-            "cmd_stiffness": _names("cmd_stiffness_", nao.joint_names),
+            "gyro": tsc.GYRO.columns,
+            "accel": tsc.ACCEL.columns,
+            "fsr": tuple(c for side in tsc.SIDES for c in tsc.FSR[side].columns),
+            "cmd_q": tsc.COMMAND_POSITION.columns(nao.joint_names),
+            "cmd_stiffness": tsc.COMMAND_STIFFNESS.columns(nao.joint_names),
         }
 
     def observation(self, reading: RobotReading, belief: RobotState) -> Observation:
@@ -401,7 +363,7 @@ class _Estimate:
         sensors = reading.sensors
         pin.framesForwardKinematics(self.nao.model, self._data, belief.q)
         contact, wrench, moment, force = {}, {}, np.zeros(2), 0.0
-        for side in _SIDES:
+        for side in tsc.SIDES:
             kg = np.asarray(sensors.fsr_kg[side], dtype=float)
             newton = kg * GRAVITY_MPS2
             contact[side] = bool(kg.sum() > CONTACT_FSR_KG)
@@ -424,8 +386,8 @@ class _Estimate:
         sensors, c = reading.sensors, self._cols
         log.put("gyro", sensors.gyro_rad_s, c["gyro"])
         log.put("accel", sensors.accel_mps2, c["accel"])
-        log.put("fsr", np.concatenate([sensors.fsr_kg[s] for s in _SIDES]), c["fsr"])
-        log.put("battery_charge", sensors.battery_charge)
+        log.put("fsr", np.concatenate([sensors.fsr_kg[s] for s in tsc.SIDES]), c["fsr"])
+        log.put(tsc.BATTERY_CHARGE.name, sensors.battery_charge)
         command = step.command
         if isinstance(command, PositionCommand):
             log.put("cmd_q", command.positions, c["cmd_q"])
@@ -475,17 +437,17 @@ def _first_fall(obs: Observation, com_start_z: float) -> tuple[float, str] | Non
     return None
 
 
-def _true_task_terms(controller: WboscController, tick: ControlTick, truth: RobotState, refs):
+def _true_task_terms(
+    controller: WboscController, tick: ControlTick, truth: RobotState, refs: References
+):
     """The tick's operational tasks evaluated on the true state (the controller's own terms
     when it saw the true state), so that every task metric is the robot's, not the
     controller's belief."""
     if truth is tick.state:
         return tick.terms
-    tasks = {task.name: task for task in controller.tasks}
-    return tuple(
-        t if t.joint_space else tasks[t.name].evaluate(truth, refs.targets.get(t.name))
-        for t in tick.terms
-    )
+    operational = {t.name for t in tick.terms if not t.joint_space}
+    true = iter(controller.task_terms(truth, refs.feet, refs.targets, operational))
+    return tuple(t if t.joint_space else next(true) for t in tick.terms)
 
 
 class _MotorMonitor:
@@ -505,69 +467,67 @@ class _MotorMonitor:
             speed_ratio = max(speed_ratio, self.motors.speed_ratio(v))
             excess = max(excess, self.motors.envelope_excess_nm(tau, start, v))
             self._last_speed = v
-        log.put("speed_ratio", speed_ratio)
-        log.put("envelope_excess_nm", excess)
+        log.put(tsc.SPEED_RATIO.name, speed_ratio)
+        log.put(tsc.ENVELOPE_EXCESS.name, excess)
 
 
-_XYZ = ("x", "y", "z")
-_QUAT = ("qx", "qy", "qz", "qw")
-_SIDES = ("left", "right")
-
-
-def _names(prefix: str, names) -> tuple[str, ...]:
-    return tuple(f"{prefix}{n}" for n in names)
+def _row_columns(joints) -> dict[str, tuple[str, ...]]:
+    """The column names of a run's blocks, fixed once."""
+    return {
+        "base": tsc.BASE_POSITION.columns + tsc.BASE_ORIENTATION.columns,
+        "q": tsc.JOINT_POSITION.columns(joints), "v": tsc.JOINT_VELOCITY.columns(joints),
+        "tau": tsc.JOINT_TORQUE.columns(joints),
+        "com": tsc.COM.columns + tsc.COM_VELOCITY.columns, "cam": tsc.CAM.columns,
+        "cop": tsc.COP.columns, "contact": tsc.CONTACT.columns,
+        "feet": tsc.FOOT["left"].columns + tsc.FOOT["right"].columns,
+        "push": tsc.PUSH.columns, "ball": tsc.BALL.columns,
+        "cp": tsc.CP.columns + tsc.CP_TARGET.columns,
+    }  # fmt: skip
 
 
 def _record(log, t, obs, truth, step, true_terms, joints, forces, phase, tick_ms) -> None:
     """One row: ground truth (``truth``, ``obs``, ``true_terms``: the tasks on the true
     state) for metrics; where the controller saw another state (the virtual model's on a
-    position-controlled robot), its view of each task as ``task_<name>_belief_<i>``."""
+    position-controlled robot), its view of each task as its ``belief`` columns."""
     s = truth
     tick = step.tick
     if not log.blocks:  # first row: fix the column names once
-        log.names = {
-            "base": _names("base_", _XYZ + _QUAT), "q": _names("q_", joints),
-            "v": _names("v_", joints), "tau": _names("tau_", joints),
-            "com": _names("com_", _XYZ) + _names("com_v", _XYZ), "cam": _names("cam_", _XYZ),
-            "cop": _names("cop_", _XYZ[:2]), "contact": _names("contact_", _SIDES),
-            "feet": _names("left_foot_", _XYZ) + _names("right_foot_", _XYZ),
-            "push": _names("push_", _XYZ), "ball": _names("ball_", _XYZ),
-        }  # fmt: skip
+        log.names = _row_columns(joints)
     n = log.names
-    log.put("time_s", t)
+    log.put(tsc.TIME.name, t)
     log.put("base", obs.q[:7], n["base"])
     log.put("q", obs.q[7:], n["q"])
     log.put("v", obs.v[6:], n["v"])
     log.put("tau", step.torque, n["tau"])  # the WBOSC torque (before any saturation)
     log.put("com", np.concatenate((s.com_world, s.com_velocity_world)), n["com"])
     log.put("cam", s.centroidal_momentum[3:], n["cam"])
-    log.put("torso_tilt_deg", torso_tilt_deg(s.torso_rotation_world))
+    log.put(tsc.TORSO_TILT.name, torso_tilt_deg(s.torso_rotation_world))
     log.put("cop", obs.cop_world[:2], n["cop"])
-    log.put_flags("contact", [obs.foot_contact[side] for side in _SIDES], n["contact"])
-    log.put("feet", np.concatenate([s.feet[side].position_world for side in _SIDES]), n["feet"])
+    log.put_flags("contact", [obs.foot_contact[side] for side in tsc.SIDES], n["contact"])
+    feet = np.concatenate([s.feet[side].position_world for side in tsc.SIDES])
+    log.put("feet", feet, n["feet"])
     # a non-foot ground contact at any physics step since the last tick
-    log.put_flags("non_foot_contact", bool(obs.non_foot_ground_contact), ("non_foot_contact",))
+    log.put_flags(tsc.NON_FOOT_CONTACT.name, bool(obs.non_foot_ground_contact),
+                  tsc.NON_FOOT_CONTACT.columns)  # fmt: skip
     log.put("push", sum((f.force_world for f in forces), np.zeros(3)), n["push"])
-    log.put_text("push_body", ",".join(dict.fromkeys(f.body for f in forces)))
+    log.put_text(tsc.PUSH_BODY.name, ",".join(dict.fromkeys(f.body for f in forces)))
     believed = true_terms is not tick.terms
+    kinds = tsc.TASK_KINDS if believed else tsc.TASK_KINDS[:2]
     for terms, belief in zip(true_terms, tick.terms, strict=True):
         if terms.joint_space:
             continue
         if terms.name == "capture_point":  # the true CP against the controller's target
             cp = CapturePointTask(1.0).capture_point(s, GROUND_Z_M)
-            log.put("cp", np.concatenate((cp, terms.desired)),
-                    ("cp_x", "cp_y", "cp_target_x", "cp_target_y"))  # fmt: skip
-        key = f"task_{terms.name}"
+            log.put("cp", np.concatenate((cp, terms.desired)), n["cp"])
+        key = f"task {terms.name}"  # the block's key; its columns are the task's
         cols = n.get(key)
-        kinds = ("actual", "desired", "belief") if believed else ("actual", "desired")
         if cols is None:
-            cols = n[key] = tuple(f"{key}_{kind}_{i}" for kind in kinds
-                                  for i in range(len(terms.actual)))  # fmt: skip
+            cols = n[key] = tsc.task_columns(terms.name, kinds, len(terms.actual))
         values = (terms.actual, terms.desired, belief.actual)[: len(kinds)]
         log.put(key, np.concatenate(values), cols)
     if obs.ball_position is not None:
         log.put("ball", obs.ball_position, n["ball"])
     for name, (columns, values) in step.extra.items():
         log.put(name, values, columns)
-    log.put_text("phase", phase)
-    log.put("tick_ms", tick_ms)
+    log.put_text(tsc.PHASE.name, phase)
+    log.put(tsc.TICK_MS.name, tick_ms)
