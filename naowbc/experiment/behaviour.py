@@ -113,7 +113,7 @@ class Kick:
         targets = Targets.standing(initial, ("left", "right"), com_height_m, None)
         feet_pos = {side: foot.position_world for side, foot in targets.foot_pose.items()}
         feet_rot = {side: foot.rotation_world for side, foot in targets.foot_pose.items()}
-        self.timing = KickTiming.from_spec(spec)
+        self.timing = self._timing(spec)
         t = self.timing.shift
         stance_centre = support_centre_world(feet_pos, feet_rot, (self.stance,))
         self.cp_shift = Segment(t, spec.shift_duration, targets.capture_point.position_xy,
@@ -126,6 +126,10 @@ class Kick:
         if self.swing_task not in self.all_tasks:
             raise ValueError(f"a kick needs a {self.swing_task} task in the task list")
         self._double_support_tasks = self.all_tasks - {self.swing_task}
+
+    @staticmethod
+    def _timing(spec) -> KickTiming:
+        return KickTiming.from_spec(spec)
 
     def _build_swing(self, p0: np.ndarray, rotation: np.ndarray) -> None:
         """The swing sole's segments from its pose ``p0`` at the switch."""
@@ -195,3 +199,31 @@ class Kick:
             alpha = 0.5 * (1.0 - math.cos(math.pi * min(max(s, 0.0), 1.0)))
             return dataclasses.replace(single, blend=(double, alpha))
         return single
+
+
+class OneFootStand(Kick):
+    """Stand, shift onto one foot and hold (see :class:`naowbc.scenario.OneFootSpec`): the
+    kick's double support → CP shift → settle → contact switch → lift, then hold on the
+    stance foot with the free sole ``lift_height`` up, to the end of the run."""
+
+    @staticmethod
+    def _timing(spec) -> KickTiming:
+        starts = [spec.shift_start]
+        for duration in (spec.shift_duration, spec.settle_duration, spec.switch_duration,
+                         spec.lift_duration):  # fmt: skip
+            starts.append(starts[-1] + duration)
+        hold = starts[-1]
+        return KickTiming(*starts[:-1], windup=hold, swing=hold, recover=hold, hold=hold)
+
+    def _build_swing(self, p0: np.ndarray, rotation: np.ndarray) -> None:
+        lifted = p0 + np.array([0.0, 0.0, self.spec.lift_height])
+        self.foot_segments = (
+            ("lift", Segment(self.timing.lift, self.spec.lift_duration, p0, lifted)),
+        )
+        self.foot_rotation = rotation
+
+    @property
+    def phases(self) -> tuple[tuple[str, float], ...]:
+        t = self.timing
+        return (("balance", 0.0), ("shift", t.shift), ("settle", t.settle),
+                ("switch", t.switch), ("lift", t.lift), ("hold", t.hold))  # fmt: skip

@@ -37,7 +37,7 @@ from naowbc.control.stance import standing_configuration
 from naowbc.control.tasks import CapturePointTask, Task
 from naowbc.errors import DivergenceError, NaowbcError, RobotFault
 from naowbc.experiment import timeseries as tsc
-from naowbc.experiment.behaviour import Balance, Kick
+from naowbc.experiment.behaviour import Balance, Kick, OneFootStand
 from naowbc.model import FSR_FRAMES, GRAVITY_MPS2, NaoModel, load_model
 from naowbc.robot_description import (
     NaoProfile,
@@ -104,8 +104,11 @@ def controller_robot(scenario: Scenario) -> NaoProfile:
 def make_behaviour(scenario: Scenario, initial: RobotState, controller: WboscController):
     com_spec = scenario.task_spec(ComHeightSpec)
     com_height = None if com_spec is None else com_spec.height
+    task_names = [t.name for t in controller.tasks]
     if scenario.kick is not None:
-        return Kick(initial, scenario.kick, [t.name for t in controller.tasks], com_height)
+        return Kick(initial, scenario.kick, task_names, com_height)
+    if scenario.one_foot is not None:
+        return OneFootStand(initial, scenario.one_foot, task_names, com_height)
     cp_spec = scenario.task_spec(CapturePointSpec)
     return Balance(
         initial,

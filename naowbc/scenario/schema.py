@@ -263,6 +263,24 @@ class KickSpec(Spec):
     )
 
 
+class OneFootSpec(Spec):
+    """Stand, shift onto one foot and hold it (the start of a kick without the kick): double
+    support → shift (CP target to the stance-foot centre) → settle → switch → lift (the
+    free sole up by ``lift_height``) → hold on one foot to the end of the run."""
+
+    stance: choice("left", "right") = Field("left", description="the foot to stand on")
+    shift_start: number(ge=0, unit="s") = Field(0.5, description="start of the CP shift, s")
+    shift_duration: number(gt=0, unit="s") = Field(1.5, description="CP shift duration, s")
+    settle_duration: number(ge=0, unit="s") = Field(
+        0.5, description="double support with the CP target on the stance foot, s"
+    )
+    switch_duration: number(gt=0, unit="s") = Field(
+        0.05, description="torque blend from double to single support, s"
+    )
+    lift_duration: number(gt=0, unit="s") = Field(0.4, description="free-foot lift, s")
+    lift_height: number(gt=0, unit="m") = Field(0.02, description="free-sole lift, m")
+
+
 class Scenario(Spec):
     """A resolved scenario: one variant merged into the base, defaults filled, validated.
 
@@ -293,6 +311,11 @@ class Scenario(Spec):
     kick: KickSpec | None = Field(
         None, description="optional dynamic kick: phase timings and swing-foot geometry"
     )
+    one_foot: OneFootSpec | None = Field(
+        None,
+        description="optional: shift onto one foot, lift the other and hold (no kick); "
+        "phase timings and lift height",
+    )
 
     @field_validator("model")
     @classmethod
@@ -322,14 +345,23 @@ class Scenario(Spec):
                 at=("controller", "dt"),
                 value=dt,
             )
-        if self.kick is not None:
+        if self.kick is not None and self.one_foot is not None:
+            raise err(
+                "one of kick or one_foot: both move the swing foot",
+                at=("one_foot",),
+                value="given with kick",
+            )
+        for key, what in (("kick", "a kick"), ("one_foot", "one_foot")):
+            spec = getattr(self, key)
+            if spec is None:
+                continue
             if self.initial.support != "double":
                 raise err(
-                    "double: a kick starts in double support and shifts onto kick.stance",
+                    f"double: {what} starts in double support and shifts onto {key}.stance",
                     at=("initial", "support"),
                     value=self.initial.support,
                 )
-            swing = "right" if self.kick.stance == "left" else "left"
+            swing = "right" if spec.stance == "left" else "left"
             if not any(
                 isinstance(t, FootPoseSpec) and t.foot == swing for t in self.controller.tasks
             ):
