@@ -58,7 +58,9 @@ def inspect(sensors: NaoSensors, limits: JointLimits, has_yaw_gyro: bool = True)
     × the IMU's range; an FSR cell below −:data:`FSR_NEGATIVE_TOLERANCE_KG` or above
     :data:`FSR_MAX_KG`; stiffness or battery charge outside [0, 1]; a temperature status
     of :data:`TEMPERATURE_FAULT_STATUS` or more. Warnings: a temperature status of
-    :data:`TEMPERATURE_WARNING_STATUS`, a battery below :data:`BATTERY_LOW_FRACTION`."""
+    :data:`TEMPERATURE_WARNING_STATUS`, a battery below :data:`BATTERY_LOW_FRACTION`.
+    AngleX/AngleY are checked for finiteness only (angles: the emulator's filter does not
+    wrap them to ±π after a fall)."""
     names = limits.joint_names
     n = len(names)
     joints = _vector(sensors.joint_positions, (n,))
@@ -131,7 +133,6 @@ def inspect(sensors: NaoSensors, limits: JointLimits, has_yaw_gyro: bool = True)
         accel_max,
         f"within ± {accel_max:.3g} m/s² ({IMU_RANGE_MARGIN} × the accelerometer's range)",
     )
-    out_of_range("angle", ("AngleX", "AngleY"), angles, -math.pi, math.pi, "within ± π rad")
     for side in FOOT_SIDES:
         out_of_range(
             f"{side} FSR",
