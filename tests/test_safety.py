@@ -18,7 +18,15 @@ Tolerances, and why:
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -29,6 +37,7 @@ from naowbc.backends.base import (
     ExternalForce,
     NaoSensors,
     PositionCommand,
+    RobotReading,
     TorqueCommand,
 )
 from naowbc.backends.emulated import EmulatedBackend
@@ -37,6 +46,8 @@ from naowbc.control.stance import standing_configuration
 from naowbc.errors import RobotFault
 from naowbc.safety import checks, config, sanitize, sequences
 from naowbc.safety.robot import NonFiniteCommand, SafeRobot, StopRequested
+from naowbc.safety.supervisor import DONE, RobotSpec, watch
+from tests.conftest import REDUCED_LOCK, URDF
 
 EXACT = 1e-12
 STILL_TILT_DEG = 10.0
@@ -683,3 +694,328 @@ def test_torque_backend_finite_check_and_stall_clamp(nao, motors):
     with pytest.raises(NonFiniteCommand):
         robot.step(TorqueCommand(np.full(nao.na, np.nan)), 0.001)
     assert len(backend.sent) == 1
+
+
+# --- 5. the supervisor, with real processes ------------------------------------------------
+# The robot must outlive the controller, so it lives in a process of its own: a small
+# test-only robot on a UNIX socket (JSON lines, one client at a time, the robot answering
+# each command with its next reading), standing stiff when the test starts. At integration
+# the same tests should run against `naowbc serve lola` (docs/nao-hardware.md "Safety").
+
+
+ROOT = Path(__file__).resolve().parent.parent
+#: How long a test waits for a process to do what it must (s): imports of pinocchio and
+#: dartpy take ~2 s on the shared 2-core machine; 60 s leaves room for load.
+PROCESS_TIMEOUT_S = 60.0
+
+
+def _standing_positions() -> list[float]:
+    from naowbc.model import load_model
+
+    nao = load_model(URDF, REDUCED_LOCK)
+    return [float(x) for x in standing_configuration(nao, "double")[7:]]
+
+
+def serve_loopback(path: str, log: str) -> None:
+    """The test robot: stiff, standing; a position command takes effect at once."""
+    positions = np.array(_standing_positions())
+    stiffness = np.ones(positions.size)
+    rng = np.random.default_rng(0)
+    server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    server.bind(path)
+    server.listen(1)
+    out = open(log, "a", buffering=1)  # noqa: SIM115
+    client = 0
+    while True:
+        conn, _ = server.accept()
+        client += 1
+        out.write(json.dumps({"event": "accept", "client": client, "t": time.time()}) + "\n")
+        stream = conn.makefile("rw", buffering=1)
+        k = 0
+        while True:
+            reading = {
+                "time_s": k * PERIOD,
+                "joint_positions": positions.tolist(),
+                "stiffness": stiffness.tolist(),
+                "gyro": rng.normal(0.0, 0.002, 3).tolist(),
+                "accel": [0.0, 0.0, 9.81],
+            }
+            try:
+                stream.write(json.dumps(reading) + "\n")
+                line = stream.readline()
+            except OSError:
+                line = ""
+            if not line:
+                break
+            command = json.loads(line)
+            new_stiffness = np.array(command["stiffness"])
+            stiff = new_stiffness > 0
+            positions[stiff] = np.array(command["positions"])[stiff]
+            stiffness = new_stiffness
+            k += 1
+            out.write(json.dumps({"event": "command", "client": client, "t": time.time(),
+                                  "stiffness": stiffness.tolist(),
+                                  "positions": positions.tolist()}) + "\n")  # fmt: skip
+        conn.close()
+        out.write(json.dumps({"event": "disconnect", "client": client, "t": time.time()}) + "\n")
+
+
+class LoopbackRobot(Backend):
+    """The client of :func:`serve_loopback`, through the contract (a real robot: no ground
+    truth, a :class:`RobotReading` per cycle). ``log``: a file where each connection
+    attempt is written (time and pid)."""
+
+    info = BackendInfo("position", PERIOD, None, True, False)
+    physics_dt = None  # the pre-contract abstract property
+
+    def __init__(self, path: str, log: str | None = None):
+        self.path, self.log = path, log
+        self._stream = None
+        self._socket = None
+
+    def reset(self, q, v):
+        if self.log:
+            with open(self.log, "a") as out:
+                out.write(json.dumps({"event": "connect", "pid": os.getpid(), "t": time.time()}))
+                out.write("\n")
+        self._socket = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        try:
+            self._socket.connect(self.path)
+        except OSError as exc:
+            raise RobotFault("connection", f"cannot connect to {self.path}: {exc}") from exc
+        self._stream = self._socket.makefile("rw", buffering=1)
+        return self._read()
+
+    def _read(self) -> RobotReading:
+        line = self._stream.readline()
+        if not line:
+            raise RobotFault("connection", "the robot closed the connection")
+        data = json.loads(line)
+        n = len(data["joint_positions"])
+        sensors = NaoSensors(
+            time_s=data["time_s"],
+            joint_positions=np.array(data["joint_positions"]),
+            gyro_rad_s=np.array(data["gyro"]),
+            accel_mps2=np.array(data["accel"]),
+            fsr_kg={"left": np.full(4, 0.6), "right": np.full(4, 0.6)},
+            angle_xy_rad=np.zeros(2),
+            stiffness=np.array(data["stiffness"]),
+            temperature_status=np.zeros(n, dtype=int),
+        )
+        return RobotReading(data["time_s"], sensors)
+
+    def step(self, command, duration_s, external_forces=()):
+        message = {"positions": list(map(float, command.positions)),
+                   "stiffness": list(map(float, command.stiffness))}  # fmt: skip
+        self._stream.write(json.dumps(message) + "\n")
+        return self._read()
+
+    def close(self):
+        if self._socket is not None:
+            self._socket.close()
+            self._socket = None
+
+
+def read_log(path: Path) -> list[dict]:
+    if not path.exists():
+        return []
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
+def wait_for(condition, what: str, timeout_s: float = PROCESS_TIMEOUT_S):
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        value = condition()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+@pytest.fixture
+def robot_server(tmp_path):
+    """The test robot in its own process; yields (socket path, its log)."""
+    path = str(tmp_path / "robot.sock")
+    log = tmp_path / "robot.jsonl"
+    code = f"from tests.test_safety import serve_loopback; serve_loopback({path!r}, {str(log)!r})"
+    server = subprocess.Popen([sys.executable, "-c", code], cwd=ROOT)
+    wait_for(lambda: os.path.exists(path), "the robot server")
+    yield path, log
+    for process in _CONTROLLERS:  # a test that failed may leave its controller running
+        if process.poll() is None:
+            process.kill()
+            process.wait()
+    _CONTROLLERS.clear()
+    server.kill()
+    server.wait()
+
+
+_CONTROLLERS: list[subprocess.Popen] = []
+
+
+CONTROLLER = """
+import os, sys, time, json
+import numpy as np
+from naowbc.backends.nao_profiles import PROFILES, joint_motors
+from naowbc.model import load_model
+from naowbc.safety.robot import SafeRobot
+from naowbc.safety.supervisor import RobotSpec, Supervisor
+from tests.conftest import REDUCED_LOCK, URDF
+from tests.test_safety import LoopbackRobot
+
+path, connects, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+nao = load_model(URDF, REDUCED_LOCK)
+spec = RobotSpec(
+    factory="tests.test_safety:LoopbackRobot", kwargs={"path": path, "log": connects},
+    urdf=str(URDF), locked_joints=REDUCED_LOCK, profile="v5",
+)
+supervisor = Supervisor(spec).start()
+robot = SafeRobot(LoopbackRobot(path, connects), nao,
+                  joint_motors(PROFILES["v5"], nao.joint_names))
+robot.reset(np.zeros(nao.nq), np.zeros(nao.nv))
+print(json.dumps({"supervisor": supervisor.pid}), flush=True)
+hold = robot.last_command
+if mode == "normal":
+    for _ in range(20):
+        robot.step(hold, 0.01)
+    robot.close()
+    supervisor.finish(robot.safe_to_leave)
+    print("finished", flush=True)
+elif mode == "gives_up":  # the pipe closed without done while the controller still lives
+    supervisor.finish(False)
+    print("closed", flush=True)
+    for _ in range(150):  # 1.5 s more, stiff, holding the robot's one client slot
+        robot.step(hold, 0.01)
+        time.sleep(0.01)
+    os._exit(0)  # no stop sequence
+else:  # "hang": step until killed
+    while True:
+        robot.step(hold, 0.01)
+        time.sleep(0.005)
+"""
+
+
+def start_controller(path, connects, mode):
+    process = subprocess.Popen(
+        [sys.executable, "-c", CONTROLLER, path, str(connects), mode],
+        cwd=ROOT, stdout=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    _CONTROLLERS.append(process)
+    supervisor_pid = json.loads(process.stdout.readline())["supervisor"]
+    return process, supervisor_pid
+
+
+def supervisor_commands(log):
+    return [e for e in read_log(log) if e["event"] == "command" and e["client"] == 2]
+
+
+def test_supervisor_stops_the_robot_after_the_controller_is_killed(robot_server, tmp_path):
+    """SIGKILL the controller while it holds the robot stiff: the supervisor (which had not
+    connected while the controller lived) connects, crouches the robot and ramps it to
+    stiffness 0, then exits. The robot, in its own process, outlived the controller."""
+    path, log = robot_server
+    connects = tmp_path / "connects.jsonl"
+    controller, supervisor_pid = start_controller(path, connects, "hang")
+    wait_for(lambda: len(read_log(log)) > 150, "the controller's commands")
+    assert read_log(connects) and len(read_log(connects)) == 1  # the controller's only
+    controller.send_signal(signal.SIGKILL)
+    controller.wait()
+    died = time.time()
+    wait_for(lambda: not pid_alive(supervisor_pid), "the supervisor to finish")
+    attempts = read_log(connects)
+    assert len(attempts) == 2 and attempts[1]["t"] >= died
+    events = read_log(log)
+    first_disconnect = next(e for e in events if e["event"] == "disconnect")
+    second = next(e for e in events if e["event"] == "accept" and e["client"] == 2)
+    assert second["t"] >= first_disconnect["t"]
+    commands = supervisor_commands(log)
+    assert len(commands) == 300  # 2 s crouch + 1 s ramp at 10 ms
+    from naowbc.model import load_model
+
+    nao = load_model(URDF, REDUCED_LOCK)
+    motors = joint_motors(PROFILES["v5"], nao.joint_names)
+    limits = config.joint_limits(nao, motors, PERIOD)
+    crouch = sequences.posture(sequences.CROUCH, limits)
+    np.testing.assert_allclose(commands[199]["positions"], crouch, atol=EXACT)
+    np.testing.assert_allclose(commands[-1]["stiffness"], 0.0, atol=EXACT)
+    np.testing.assert_allclose(commands[0]["stiffness"], 1.0, atol=EXACT)  # found stiff
+
+
+def test_supervisor_exits_after_a_normal_end_without_connecting(robot_server, tmp_path):
+    path, log = robot_server
+    connects = tmp_path / "connects.jsonl"
+    controller, supervisor_pid = start_controller(path, connects, "normal")
+    assert controller.stdout.readline().strip() == "finished"
+    assert controller.wait(PROCESS_TIMEOUT_S) == 0
+    # finish() waited for it: the supervisor is gone when the controller is
+    assert not pid_alive(supervisor_pid)
+    assert len(read_log(connects)) == 1
+    assert {e["client"] for e in read_log(log)} == {1}
+    last = [e for e in read_log(log) if e["event"] == "command"][-1]
+    np.testing.assert_allclose(last["stiffness"], 0.0, atol=EXACT)  # SafeRobot stopped it
+
+
+def test_supervisor_never_connects_while_the_controller_lives(robot_server, tmp_path):
+    """The pipe ends without done while the controller goes on for 1.5 s with the robot
+    stiff: the supervisor waits for the controller's exit, then stops the robot."""
+    path, log = robot_server
+    connects = tmp_path / "connects.jsonl"
+    controller, supervisor_pid = start_controller(path, connects, "gives_up")
+    assert controller.stdout.readline().strip() == "closed"
+    closed = time.time()
+    controller.wait(PROCESS_TIMEOUT_S)
+    exited = time.time()
+    assert exited - closed > 1.0
+    wait_for(lambda: not pid_alive(supervisor_pid), "the supervisor to finish")
+    attempts = read_log(connects)
+    assert len(attempts) == 2 and attempts[1]["t"] >= exited - 0.1  # 0.1 s: our own polling
+    commands = supervisor_commands(log)
+    assert len(commands) == 300
+    np.testing.assert_allclose(commands[-1]["stiffness"], 0.0, atol=EXACT)
+
+
+def test_watch_decisions_with_real_processes():
+    """``watch``: ``done`` → done at once; the pipe ending without done → waits while the
+    controller lives, "died" once it does not."""
+    read, write = os.pipe()
+    os.write(write, DONE)
+    assert watch(read, lambda: True) == "done"
+    os.close(read)
+    os.close(write)
+
+    # a real writer process that exits without saying done
+    read, write = os.pipe()
+    writer = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(0.5)"],
+                              pass_fds=(write,))  # fmt: skip
+    os.close(write)
+    start = time.monotonic()
+    assert watch(read, lambda: writer.poll() is None) == "died"
+    assert time.monotonic() - start >= 0.4  # it waited for the process, not for the pipe
+    os.close(read)
+
+    # partial messages: "do" + "ne\n" is done
+    read, write = os.pipe()
+    child = subprocess.Popen(
+        [sys.executable, "-c",
+         f"import os, time; os.write({write}, b'do'); time.sleep(0.2); "
+         f"os.write({write}, b'ne\\n')"],
+        pass_fds=(write,),
+    )  # fmt: skip
+    os.close(write)
+    assert watch(read, lambda: child.poll() is None) == "done"
+    child.wait()
+    os.close(read)
+
+
+def test_robot_spec_round_trips_json():
+    spec = RobotSpec("a.b:c", {"path": "/tmp/x"}, "m.urdf", ("LWristYaw",), {"LWristYaw": 0.1},
+                     "v6", 0.2, 2.0, 1.0, (0.0, 1.0), None)  # fmt: skip
+    assert RobotSpec.from_json(spec.to_json()) == spec

@@ -193,7 +193,15 @@ class SafeRobot(Backend):
             self.state = "running"
             return reading
         self._frozen.reset()
-        sensors = self._check(reading, during_sequence=True)
+        try:
+            sensors = self._check(reading)
+        except RobotFault as fault:
+            if start:
+                self._record("fault", str(fault))
+                raise
+            # taking over a robot to stop it: a bad value must not prevent the stop
+            self._record("fault", f"{fault} (taking over to stop the robot anyway)")
+            sensors = sensors_of(reading)
         self._sensors = sensors
         measured = np.clip(sensors.joint_positions, self.limits.lower, self.limits.upper)
         self._last_sent = PositionCommand(measured, np.clip(sensors.stiffness, 0.0, 1.0))
@@ -263,7 +271,7 @@ class SafeRobot(Backend):
         if self.on_event is not None:
             self.on_event(event)
 
-    def _check(self, reading, during_sequence: bool = False) -> NaoSensors:
+    def _check(self, reading) -> NaoSensors:
         """Check a reading: record its warnings (new ones only), raise its first fault."""
         sensors = sensors_of(reading)
         findings = inspect(sensors, self.limits, self._info.has_yaw_gyro)
