@@ -427,6 +427,7 @@ def test_stop_sequence_pure(limits):
         ((-0.5, 0.0), (-1.0, 0.0, 0.0), "left"),
         ((0.0, 0.7), (0.0, 0.1, 0.0), None),  # tilted but not moving: resting, not falling
         ((0.0, 0.7), (0.0, -1.0, 0.0), None),  # tilted and coming back
+        ((0.0, 0.9), (0.0, 0.0, 0.0), "forward"),  # beyond 45°: fallen, moving or not
     ],
 )
 def test_fall_detection(limits, angles, gyro, expected):
@@ -478,6 +479,26 @@ def test_start_ramp_on_the_emulated_robot_keeps_it_standing(nao, motors, limits,
     assert not any(r.non_foot_ground_contact for r in spy.readings)
     assert np.abs(obs.sensors.joint_positions - measured).max() < RAMP_HOLD_RAD
     assert [e.kind for e in robot.events] == ["start_ramp"]
+
+
+def test_a_slow_ramp_from_zero_lets_the_emulated_robot_fall(nao, motors, q_stand):
+    """Why the ramp is short: over 2 s the emulated robot stays at low stiffness too long,
+    its legs give way and it falls backwards; the layer sees the fall during the start and
+    switches to fall protection (a 1 s ramp keeps it up, the test above)."""
+    spy = Spy(emulated(nao))
+    robot = safe_robot(nao, motors, spy, start_ramp_s=2.0)
+    robot.reset(q_stand, np.zeros(nao.nv))
+    assert robot.state == "fall_protection" and robot.fall_direction == "backward"
+    assert len(spy.sent) < 201  # the ramp was cut at the fall
+    for _ in range(30):  # the controller's command is ignored; the posture is step-limited
+        robot.step(robot.last_command, PERIOD)
+    np.testing.assert_allclose(
+        spy.sent[-1].positions,
+        sequences.posture(sequences.FALL_POSTURES["backward"], robot.limits),
+        atol=EXACT,
+    )
+    robot.close()
+    np.testing.assert_allclose(spy.sent[-1].stiffness, 0.0, atol=EXACT)
 
 
 def test_no_start_unless_upright(nao, motors, q_stand):

@@ -74,6 +74,9 @@ FALL_ROLL_RAD = 0.4
 #: `maxGyroToRegainStableState = 10deg` (per s) is the rate under which a robot counts as
 #: stable again.
 FALL_MIN_RATE_RAD_S = math.radians(10.0)
+#: A torso tilted beyond this (rad) has fallen, moving or not: the fall criterion of
+#: docs/design.md §3 (45°).
+FALLEN_TILT_RAD = math.radians(45.0)
 #: Chest button held this long stops the run (B-Human, Nao Devils).
 CHEST_BUTTON_HOLD_S = 3.0
 

@@ -221,6 +221,8 @@ class SafeRobot(Backend):
         try:
             for command in ramp:
                 self._send_checked(command)
+                if self._detect_fall(self._sensors):
+                    break  # the robot fell during the ramp: fall protection from here on
         except KeyboardInterrupt:
             self._interrupted()
             raise
@@ -334,22 +336,29 @@ class SafeRobot(Backend):
             self._stop("fault")
             raise
         self._sensors = sensors
-        if self.state == "running":
-            direction = falling(sensors)
-            if direction is not None:
-                self.state, self.fall_direction = "fall_protection", direction
-                self._fall_start_s = float(sensors.time_s)
-                roll, pitch = (float(a) for a in sensors.angle_xy_rad)
-                self._record(
-                    "fall_protection",
-                    f"falling {direction} (AngleX {roll:.2f}, AngleY {pitch:.2f} rad): "
-                    "protective posture, stiffness 0.5/0.3 then 0.2",
-                )
+        self._detect_fall(sensors)
         if self._button.update(bool(sensors.chest_button), float(sensors.time_s)):
             self._record("chest_button", "chest button held 3 s: stopping")
             self._stop("chest button")
             raise StopRequested("the chest button was held for 3 s: the robot was stopped")
         return self._reading
+
+    def _detect_fall(self, sensors: NaoSensors) -> bool:
+        """Switch to fall protection on a detected fall; True if it did."""
+        if self.state != "running":
+            return False
+        direction = falling(sensors)
+        if direction is None:
+            return False
+        self.state, self.fall_direction = "fall_protection", direction
+        self._fall_start_s = float(sensors.time_s)
+        roll, pitch = (float(a) for a in sensors.angle_xy_rad)
+        self._record(
+            "fall_protection",
+            f"falling {direction} (AngleX {roll:.2f}, AngleY {pitch:.2f} rad): "
+            "protective posture, stiffness 0.5/0.3 then 0.2",
+        )
+        return True
 
     def _step_torque(self, command, duration_s, forces):
         safe, bad = sanitize_torque(command, self._last_sent, self.motors.stall_torque_nm)

@@ -20,6 +20,7 @@ from naowbc.safety.config import (
     FALL_PITCH_BACKWARD_RAD,
     FALL_PITCH_FORWARD_RAD,
     FALL_ROLL_RAD,
+    FALLEN_TILT_RAD,
     UPRIGHT_ACCEL_TOLERANCE,
     UPRIGHT_TILT_RAD,
     JointLimits,
@@ -158,10 +159,13 @@ def beyond_fall_tilt(sensors: NaoSensors) -> str | None:
 def falling(sensors: NaoSensors) -> str | None:
     """The direction of a fall: the tilt past its threshold (:func:`beyond_fall_tilt`) and
     still growing faster than :data:`FALL_MIN_RATE_RAD_S` (gyro x is the roll rate, y the
-    pitch rate); None otherwise (a robot resting at a tilt is not falling)."""
+    pitch rate), or past :data:`FALLEN_TILT_RAD` (fallen); None otherwise (a robot leaning
+    past a threshold and not moving further is not falling)."""
     direction = beyond_fall_tilt(sensors)
     if direction is None:
         return None
+    if float(np.max(np.abs(sensors.angle_xy_rad))) > FALLEN_TILT_RAD:
+        return direction
     gyro = np.asarray(sensors.gyro_rad_s, dtype=float)
     rate = {
         "forward": gyro[1], "backward": -gyro[1], "right": gyro[0], "left": -gyro[0],
