@@ -1,4 +1,4 @@
-"""The safety layer (naowbc/safety, docs/nao-hardware.md "Safety").
+"""The safety layer (naowbc/safety, docs/nao-hardware.md §12).
 
 Tolerances, and why:
 
@@ -721,7 +721,7 @@ def test_torque_backend_finite_check_and_stall_clamp(nao, motors):
 # The robot must outlive the controller, so it lives in a process of its own: a small
 # test-only robot on a UNIX socket (JSON lines, one client at a time, the robot answering
 # each command with its next reading), standing stiff when the test starts. At integration
-# the same tests should run against `naowbc serve lola` (docs/nao-hardware.md "Safety").
+# the same tests should run against `naowbc serve lola` (docs/nao-hardware.md §12).
 
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -1,4 +1,4 @@
-"""Sensor-value checks (docs/nao-hardware.md "Safety"): what makes a reading a fault, what
+"""Sensor-value checks (docs/nao-hardware.md §12): what makes a reading a fault, what
 makes it a warning. The transport's faults (malformed, missing key, watchdog, connection)
 are the backends'; these are the values'.
 

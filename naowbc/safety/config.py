@@ -1,5 +1,5 @@
 """The safety layer's settings and the per-joint limits it enforces (docs/nao-hardware.md
-"Safety"). Every number is named here with its source; the code elsewhere only uses them.
+§12). Every number is named here with its source; the code elsewhere only uses them.
 """
 
 from __future__ import annotations

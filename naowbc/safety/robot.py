@@ -1,5 +1,5 @@
 """``SafeRobot``: the safety layer between every controller and every robot
-(docs/design.md §6, docs/nao-hardware.md "Safety").
+(docs/design.md §6, docs/nao-hardware.md §12).
 
 It wraps any backend that follows the contract of :mod:`naowbc.backends.base` and is a
 backend itself, so the runner drives it as it drives the robot:

@@ -1,4 +1,4 @@
-"""Command sanitation: what may leave for a robot (docs/nao-hardware.md "Safety").
+"""Command sanitation: what may leave for a robot (docs/nao-hardware.md §12).
 
 Pure functions of the command, the last command sent and the measured positions. The rules,
 in order:

@@ -1,4 +1,4 @@
-"""Start, stop and fall-protection sequences (docs/nao-hardware.md "Safety").
+"""Start, stop and fall-protection sequences (docs/nao-hardware.md §12).
 
 Pure functions: a sequence is the list of commands to send, one per cycle; the detectors
 are functions of one reading (:class:`ChestButtonHold` keeps how long the button has been
@@ -38,7 +38,7 @@ def _deg(**angles: float) -> dict[str, float]:
 #: hip pitch: −62° instead of B-Human's −40°, so that the torso stands upright (3° forward)
 #: over the feet instead of leaning back 25°. A real NAO in B-Human's sit rests on its seat;
 #: the emulated NAO has no seat contact and tipped backwards out of it even at stiffness 0.2,
-#: while it holds this crouch at 0.2 (docs/nao-hardware.md "Safety").
+#: while it holds this crouch at 0.2 (docs/nao-hardware.md §12).
 CROUCH = _deg(
     HeadYaw=0, HeadPitch=0,
     LShoulderPitch=77, LShoulderRoll=20, LElbowYaw=0, LElbowRoll=-35, LWristYaw=-90,

@@ -1,5 +1,5 @@
 """The supervisor: a separate process that stops the robot when the controller dies
-(docs/nao-hardware.md "Safety").
+(docs/nao-hardware.md §12).
 
 A stiff robot left alone stays stiff (LoLA and the DCM keep the last command, §8). So a run
 on a robot starts a supervisor next to it. The supervisor holds the read end of a pipe whose
