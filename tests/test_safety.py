@@ -854,11 +854,16 @@ def wait_for(condition, what: str, timeout_s: float = PROCESS_TIMEOUT_S):
 
 
 def pid_alive(pid: int) -> bool:
+    """The process runs (a zombie does not: an orphan's new parent may not reap it)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
-    return True
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return True
+    return state != "Z"
 
 
 @pytest.fixture
@@ -916,6 +921,7 @@ elif mode == "gives_up":  # the pipe closed without done while the controller st
     for _ in range(150):  # 1.5 s more, stiff, holding the robot's one client slot
         robot.step(hold, 0.01)
         time.sleep(0.01)
+    print(json.dumps({"exit": time.time()}), flush=True)
     os._exit(0)  # no stop sequence
 else:  # "hang": step until killed
     while True:
@@ -947,12 +953,12 @@ def test_supervisor_stops_the_robot_after_the_controller_is_killed(robot_server,
     controller, supervisor_pid = start_controller(path, connects, "hang")
     wait_for(lambda: len(read_log(log)) > 150, "the controller's commands")
     assert read_log(connects) and len(read_log(connects)) == 1  # the controller's only
+    alive_until = time.time()  # the controller lived at least until here
     controller.send_signal(signal.SIGKILL)
     controller.wait()
-    died = time.time()
     wait_for(lambda: not pid_alive(supervisor_pid), "the supervisor to finish")
     attempts = read_log(connects)
-    assert len(attempts) == 2 and attempts[1]["t"] >= died
+    assert len(attempts) == 2 and attempts[1]["t"] >= alive_until
     events = read_log(log)
     first_disconnect = next(e for e in events if e["event"] == "disconnect")
     second = next(e for e in events if e["event"] == "accept" and e["client"] == 2)
@@ -992,12 +998,12 @@ def test_supervisor_never_connects_while_the_controller_lives(robot_server, tmp_
     controller, supervisor_pid = start_controller(path, connects, "gives_up")
     assert controller.stdout.readline().strip() == "closed"
     closed = time.time()
+    exiting = json.loads(controller.stdout.readline())["exit"]  # just before its exit
     controller.wait(PROCESS_TIMEOUT_S)
-    exited = time.time()
-    assert exited - closed > 1.0
+    assert exiting - closed > 1.0
     wait_for(lambda: not pid_alive(supervisor_pid), "the supervisor to finish")
     attempts = read_log(connects)
-    assert len(attempts) == 2 and attempts[1]["t"] >= exited - 0.1  # 0.1 s: our own polling
+    assert len(attempts) == 2 and attempts[1]["t"] >= exiting
     commands = supervisor_commands(log)
     assert len(commands) == 300
     np.testing.assert_allclose(commands[-1]["stiffness"], 0.0, atol=EXACT)
