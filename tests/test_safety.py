@@ -789,8 +789,8 @@ class LoopbackRobot(Backend):
     info = BackendInfo("position", PERIOD, None, True, False)
     physics_dt = None  # the pre-contract abstract property
 
-    def __init__(self, path: str, log: str | None = None):
-        self.path, self.log = path, log
+    def __init__(self, nao, path: str, log: str | None = None):
+        self.path, self.log = path, log  # nao: the supervisor's factory convention
         self._stream = None
         self._socket = None
 
@@ -904,7 +904,7 @@ spec = RobotSpec(
     urdf=str(URDF), locked_joints=REDUCED_LOCK, profile="v5",
 )
 supervisor = Supervisor(spec).start()
-robot = SafeRobot(LoopbackRobot(path, connects), nao,
+robot = SafeRobot(LoopbackRobot(nao, path, connects), nao,
                   joint_motors(PROFILES["v5"], nao.joint_names))
 robot.reset(np.zeros(nao.nq), np.zeros(nao.nv))
 print(json.dumps({"supervisor": supervisor.pid}), flush=True)

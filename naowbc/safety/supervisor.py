@@ -62,7 +62,9 @@ class RobotSpec:
     process boundary).
 
     - ``factory``: ``"module:callable"`` returning a :class:`naowbc.backends.base.Backend`
-      when called with ``kwargs``.
+      when called as ``factory(nao, **kwargs)`` with the model below (every real backend
+      maps joints by the model's names), e.g. ``"naowbc.backends.lola:LolaBackend"`` with
+      ``{"socket_path": "/tmp/robocup"}``.
     - ``urdf``, ``locked_joints``, ``locked_positions``: the controller's model
       (:func:`naowbc.model.load_model`), for the joint order and limits.
     - ``profile``: the robot version ("v4", "v5", "v6"), for the motors' no-load speeds.
@@ -139,7 +141,7 @@ def stop_robot(spec: RobotSpec, log: Callable[[str], None] = print) -> bool:
     deadline = time.monotonic() + RECONNECT_TIMEOUT_S
     while True:
         try:
-            backend = factory(**dict(spec.kwargs))
+            backend = factory(nao, **dict(spec.kwargs))
             robot = SafeRobot(
                 backend, nao, motors, config=config,
                 on_event=lambda e: log(f"supervisor: {e.kind}: {e.message}"),
