@@ -1046,3 +1046,64 @@ def test_robot_spec_round_trips_json():
     spec = RobotSpec("a.b:c", {"path": "/tmp/x"}, "m.urdf", ("LWristYaw",), {"LWristYaw": 0.1},
                      "v6", 0.2, 2.0, 1.0, (0.0, 1.0), None)  # fmt: skip
     assert RobotSpec.from_json(spec.to_json()) == spec
+
+
+LOLA_CONTROLLER = """
+import json, sys
+from naowbc.backends.lola import LolaBackend
+from naowbc.backends.nao_profiles import PROFILES, joint_motors
+from naowbc.model import load_model
+from naowbc.safety import SafeRobot
+from naowbc.safety.supervisor import RobotSpec, Supervisor
+from tests.conftest import REDUCED_LOCK, URDF
+
+sock = sys.argv[1]
+nao = load_model(URDF, REDUCED_LOCK)
+spec = RobotSpec(factory="naowbc.backends.lola:LolaBackend", kwargs={"socket_path": sock},
+                 urdf=str(URDF), locked_joints=REDUCED_LOCK, profile="v6")
+supervisor = Supervisor(spec).start()
+robot = SafeRobot(LolaBackend(nao, sock), nao, joint_motors(PROFILES["v6"], nao.joint_names))
+robot.reset(None, None)
+print(json.dumps({"supervisor": supervisor.pid}), flush=True)
+hold = robot.last_command
+while True:
+    robot.step(hold, robot.info.control_period_s)
+"""
+
+
+def test_supervisor_against_naowbc_serve_lola(tmp_path):
+    """Integration: the emulated NAO6 served over LoLA (``naowbc serve lola``, its own
+    process); a controller on it through SafeRobot is killed; the supervisor reconnects
+    over LoLA and stops the robot: it reports stiffness 0 afterwards. (Skipped until the
+    LoLA backend is merged.)"""
+    pytest.importorskip("naowbc.backends.lola")
+    from naowbc.backends.lola import LolaBackend
+
+    sock = str(tmp_path / "lola.sock")
+    server = subprocess.Popen(
+        [sys.executable, "-m", "naowbc.cli", "serve", "lola", "--socket", sock],
+        cwd=ROOT, stdout=subprocess.DEVNULL,
+    )  # fmt: skip
+    controller = None
+    try:
+        wait_for(lambda: os.path.exists(sock), "naowbc serve lola")
+        controller = subprocess.Popen([sys.executable, "-c", LOLA_CONTROLLER, sock], cwd=ROOT,
+                                      stdout=subprocess.PIPE, text=True)  # fmt: skip
+        supervisor_pid = json.loads(controller.stdout.readline())["supervisor"]
+        time.sleep(0.5)  # the controller holds the robot stiff
+        controller.send_signal(signal.SIGKILL)
+        controller.wait()
+        wait_for(lambda: not pid_alive(supervisor_pid), "the supervisor to finish")
+        from naowbc.model import load_model
+
+        nao = load_model(URDF, REDUCED_LOCK)
+        backend = LolaBackend(nao, sock)
+        reading = backend.reset(None, None)
+        backend.close()
+        np.testing.assert_allclose(reading.sensors.stiffness, 0.0, atol=1e-6)  # float32
+    finally:
+        if controller is not None and controller.poll() is None:
+            controller.kill()
+            controller.wait()
+        server.kill()
+        server.wait()

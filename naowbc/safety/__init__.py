@@ -6,21 +6,20 @@ docs/nao-hardware.md §12).
 - :mod:`~naowbc.safety.checks`: what makes a reading a fault or a warning;
 - :mod:`~naowbc.safety.sequences`: start ramp, stop sequence, fall protection, chest button;
 - :mod:`~naowbc.safety.robot`: :class:`SafeRobot`, the layer as a backend;
-- :mod:`~naowbc.safety.supervisor`: the process that stops the robot if the controller dies.
+- :mod:`~naowbc.safety.supervisor`: the process that stops the robot if the controller dies
+  (import it from there: it also runs as ``python -m naowbc.safety.supervisor``, so the
+  package does not import it).
 """
 
 from naowbc.safety.config import JointLimits, SafetyConfig, joint_limits
 from naowbc.safety.robot import NonFiniteCommand, SafeRobot, SafetyEvent, StopRequested
-from naowbc.safety.supervisor import RobotSpec, Supervisor
 
 __all__ = [
     "JointLimits",
     "NonFiniteCommand",
-    "RobotSpec",
     "SafeRobot",
     "SafetyConfig",
     "SafetyEvent",
     "StopRequested",
-    "Supervisor",
     "joint_limits",
 ]
