@@ -3,7 +3,7 @@
 Adding a command: decorate a function with ``@main.command()``; raise a
 :class:`naowbc.errors.NaowbcError` subclass for anything the user must fix. The group
 turns it into one ``error: ...`` line on stderr and the error's exit code (2 bad input,
-3 diverged, 1 otherwise); ``--debug`` adds the traceback.
+3 diverged, 4 robot fault, 1 otherwise); ``--debug`` adds the traceback.
 """
 
 from __future__ import annotations
@@ -71,7 +71,8 @@ def main(ctx: click.Context, debug: bool) -> None:
       naowbc schema > scenario.schema.json JSON Schema for editor completion
       naowbc --debug validate my.yaml      same, with tracebacks on errors
 
-    Exit codes: 0 ok, 2 bad input, 3 simulation diverged, 1 anything else.
+    Exit codes: 0 ok (a fall is a result), 2 bad input, 3 simulation diverged,
+    4 robot fault (results written, status robot_fault), 130 interrupted, 1 anything else.
     """
     ctx.obj = CliState(debug=debug)
 
@@ -91,7 +92,7 @@ def validate(scenarios: tuple[str, ...]) -> None:
       naowbc validate scenarios/balance_left.yaml
       naowbc validate scenarios/*.yaml
     """
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     bad = 0
     for file in scenarios:
@@ -119,7 +120,7 @@ def schema() -> None:
       # then, first line of a scenario, for the YAML language server:
       # yaml-language-server: $schema=scenario.schema.json
     """
-    from naowbc.experiment.scenario import scenario_json_schema
+    from naowbc.scenario import scenario_json_schema
 
     click.echo(json.dumps(scenario_json_schema(), indent=2))
 
@@ -157,31 +158,51 @@ def _json_line(obj) -> str:
     return json.dumps({k: clean(v) for k, v in obj.items()})
 
 
-STATUS_EXIT = {"ok": 0, "fell": 0, "diverged": 3, "interrupted": 130}
+STATUS_EXIT = {"ok": 0, "fell": 0, "diverged": 3, "robot_fault": 4, "interrupted": 130}
 
 
 @main.command(short_help="Run one scenario and write its run folder.")
 @click.argument("scenario", type=click.Path(dir_okay=False, path_type=str))
 @click.option("--variant", default=None, help="Variant of the scenario to run.")
+@click.option(
+    "--check",
+    is_flag=True,
+    help="Connect, read one second of sensors, print the robot's state; send only "
+    "zero-stiffness holds (position backends). Writes no run folder.",
+)
 @_run_options
-def run(scenario, variant, out, seed, duration, no_recording, as_json) -> None:
+def run(scenario, variant, check, out, seed, duration, no_recording, as_json) -> None:
     """Run SCENARIO (YAML) on its backend and write results/<name>/<time>-<variant>-<id>/
     with metrics.csv, timeseries.parquet, recording.rrd, scenario.yaml, manifest.json.
 
-    A fall is a result (exit 0); a diverged simulation exits 3, Ctrl-C 130, bad input 2.
+    A fall is a result (exit 0); a diverged simulation exits 3, a robot fault 4 (the folder
+    is written up to the fault, status robot_fault), Ctrl-C 130, bad input 2.
+
+    --check reads the robot instead: one second of sensors at zero stiffness, printed as
+    a table (joint angles, IMU, FSRs, battery, temperatures); nothing is driven.
 
     \b
     Examples:
       naowbc run scenarios/balance_left.yaml
       naowbc run scenarios/push_15N_20N.yaml --variant cp+cam --duration 3
       naowbc run scenarios/balance_left.yaml --json | tail -1 | jq .status
+      naowbc run scenarios/emulated_balance.yaml --check
       rerun results/balance_left/*/recording.rrd     # open the recording
     """
     from naowbc.console import metrics_table, sim_progress, stdout
     from naowbc.experiment.run import run_scenario
-    from naowbc.experiment.scenario import load_scenario
+    from naowbc.scenario import load_scenario
 
     resolved = load_scenario(scenario, variant, seed=seed, duration=duration)
+    if check:
+        from naowbc.console import check_table
+        from naowbc.experiment.check import check_robot
+
+        report = check_robot(resolved)
+        stdout().print(check_table(report))
+        if as_json:
+            click.echo(_json_line(report.summary()))
+        return
     with sim_progress(resolved.duration, f"{resolved.name}:{resolved.variant}") as progress:
         result = run_scenario(resolved, out, recording=not no_recording, progress=progress)
     console = stdout()
@@ -191,6 +212,8 @@ def run(scenario, variant, out, seed, duration, no_recording, as_json) -> None:
     console.print(metrics_table([result.metrics], [resolved.variant], title))
     if result.outcome.divergence:
         click.echo(f"diverged: {result.outcome.divergence}", err=True)
+    if result.outcome.fault:
+        click.echo(result.outcome.fault, err=True)
     console.print(f"run folder: {result.folder}")
     if not no_recording:
         console.print(f"open the recording: rerun {result.folder / 'recording.rrd'}")
@@ -218,7 +241,7 @@ def compare(scenarios, variants, out, seed, duration, no_recording, as_json) -> 
     from naowbc.console import metrics_table, sim_progress, stdout
     from naowbc.experiment.compare import compare as run_compare
     from naowbc.experiment.compare import run_label
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     if variants and len(scenarios) != 1:
         raise click.UsageError("--variant compares variants of ONE scenario file")
@@ -333,7 +356,7 @@ def map_command(scenario, variants, directions, tolerance_n, max_force_n, worker
     from naowbc.console import map_progress, map_table, stdout
     from naowbc.experiment.balance_map import MapSpec, make_map, resolve_for_map
     from naowbc.experiment.engines import make_engine
-    from naowbc.experiment.scenario import load_scenario_file
+    from naowbc.scenario import load_scenario_file
 
     if ray_address is not None and engine != "ray":
         raise click.UsageError("--ray-address needs --engine ray")
@@ -470,6 +493,57 @@ def bench(repeats: int, as_json: bool) -> None:
         return
     for table in bench_tables(figures, repeats):
         stdout().print(table)
+
+
+@main.group(short_help="Serve an emulated robot over a real low-level protocol.")
+def serve() -> None:
+    """Serve the emulated NAO over a robot's own protocol on a local socket, to test a
+    hardware backend without hardware. Ctrl-C stops the server (exit 0)."""
+
+
+@serve.command("lola", short_help="The emulated NAO6 over LoLA on a UNIX socket.")
+@click.option(
+    "--socket",
+    "socket_path",
+    required=True,
+    type=click.Path(dir_okay=False),
+    help="The socket to create (a NAO6 has /tmp/robocup).",
+)
+@click.option(
+    "--profile",
+    default="v6",
+    show_default=True,
+    type=click.Choice(["v4", "v5", "v6"]),
+    help="The emulated robot's profile.",
+)
+@click.option("--seed", type=int, default=0, show_default=True, help="Sensor-noise seed.")
+@click.option(
+    "--record",
+    "record_path",
+    default=None,
+    type=click.Path(dir_okay=False),
+    help="At stop, write the commands received and the robot's truth (.npz).",
+)
+def serve_lola_command(socket_path: str, profile: str, seed: int, record_path) -> None:
+    """Serve the emulated NAO6 (standing, stiff) over LoLA: a sensor map every 12 ms,
+    the newest command applied each cycle, one client at a time, the robot kept alive
+    between clients.
+
+    \b
+    Example:
+      naowbc serve lola --socket /tmp/naowbc-lola
+    """
+    from naowbc.serve.lola import serve_lola
+
+    def ready(server) -> None:
+        click.echo(f"serving the emulated NAO ({profile}) over LoLA on {socket_path}")
+        sys.stdout.flush()
+
+    server = serve_lola(socket_path, profile, seed, record_path=record_path, on_ready=ready)
+    click.echo(
+        f"stopped: {len(server.send_times)} frames sent, {len(server.commands)} commands "
+        f"received, {server.clients_served} clients, {server.overruns} late cycles"
+    )
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -10,13 +10,15 @@ import numpy as np
 import pytest
 
 from naowbc.actuators import JointMotors
+from naowbc.backends.base import TorqueCommand
 from naowbc.backends.dart import DartBackend
-from naowbc.backends.nao_profiles import COULOMB_FRACTION_OF_STALL, PROFILES, joint_motors
 from naowbc.control.controller import WboscController
+from naowbc.control.references import Targets
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.stance import standing_configuration
 from naowbc.control.tasks import ComHeightTarget, ComHeightTask, PostureTarget, PostureTask
 from naowbc.model import load_model
+from naowbc.robot_description import COULOMB_FRACTION_OF_STALL, PROFILES, joint_motors
 from tests.conftest import URDF
 from tests.test_dynamics import kkt_acceleration
 
@@ -114,7 +116,8 @@ def test_a_motor_spins_its_joint_up_to_the_envelope_s_free_speed(head):
         backend = stand(head, m)
         steps = 100 if kind == "motor" else 20  # ideal: 20 ms, before its ±2.09 rad stops
         for _ in range(steps):
-            obs = backend.step(np.array([100.0]), DT)  # N·m: far outside the envelope
+            # N·m: far outside the envelope
+            obs = backend.step(TorqueCommand(np.array([100.0])), DT)
         speed = obs.v[6]
         b, d = m.back_emf_damping_nms[0], m.viscous_friction_nms[0]
         if kind == "motor":
@@ -146,7 +149,7 @@ def test_gearbox_friction_holds_a_joint_below_coulomb_and_takes_its_share_above(
         backend = stand(head, motors)
         tau = factor * coulomb
         for _ in range(200):
-            obs = backend.step(np.array([tau]), DT)
+            obs = backend.step(TorqueCommand(np.array([tau])), DT)
         turned = obs.q[7]
         if factor < 1.0:
             assert abs(turned) < 1e-4
@@ -172,10 +175,8 @@ def test_the_controller_holds_a_joint_at_its_speed_limit(nao):
         s = compute_robot_state(nao, nao.create_data(), q, v)
         posture = q[7:].copy()
         posture[i] += 3.0  # kp 3 − kd v > 0: speeds up a joint moving at +5 rad/s
-        targets = {
-            "com_height": ComHeightTarget(float(s.com_world[2])),
-            "posture": PostureTarget(posture),
-        }
+        targets = Targets(com_height=ComHeightTarget(float(s.com_world[2])),
+                          posture=PostureTarget(posture))  # fmt: skip
         tick = WboscController(nao, tasks, speed_limits=limits).tick(q, v, ("left",), targets)
         assert (i in tick.contact.held_joints) is held, speed
         vdot = kkt_acceleration(

@@ -13,8 +13,8 @@ from naowbc.backends.emulated import EmulatedBackend
 from naowbc.control.stance import standing_configuration
 from naowbc.experiment.metrics import BALL_REST_MPS, ball_metrics, compute_metrics
 from naowbc.experiment.runner import _first_fall, simulate
-from naowbc.experiment.scenario import load_scenario
 from naowbc.paths import scenarios_dir
+from naowbc.scenario import load_scenario
 
 
 def rolling_ball(v0: float, rate: float, t_launch: float, duration: float, dt: float):
@@ -93,7 +93,7 @@ def test_the_emulated_backend_reports_every_physics_step(nao):
     q = standing_configuration(nao, "double")
     backend = EmulatedBackend(nao, "v5")
     backend.reset(q, np.zeros(nao.nv))
-    obs = backend.step_command(PositionCommand(q[7:].copy(), np.ones(nao.na)))
+    obs = backend.step(PositionCommand(q[7:].copy(), np.ones(nao.na)))
     s = obs.physics_steps
     np.testing.assert_allclose(s.time_s, backend.last_cycle.time_s, rtol=0, atol=1e-12)
     assert len(s.time_s) == 10 and len(s.non_foot_ground_contact) == 10

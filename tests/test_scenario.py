@@ -6,29 +6,36 @@ import json
 import math
 import textwrap
 from pathlib import Path
+from typing import Literal
 
 import click
 import pytest
 import yaml
 from click.testing import CliRunner
-from pydantic import ValidationError
+from pydantic import Field, ValidationError
 
 from naowbc.cli import main
+from naowbc.control.tasks import CapturePointTask, ComHeightTask, PostureTask, Task
 from naowbc.errors import ScenarioError
-from naowbc.experiment.scenario import (
+from naowbc.paths import models_dir, scenarios_dir
+from naowbc.scenario import (
     DEFAULT_LOCKED_JOINTS,
     CapturePointSpec,
     ComHeightSpec,
     FootPoseSpec,
     ModelNames,
     Scenario,
+    TaskSpecBase,
     load_scenario,
     load_scenario_file,
     merge_overrides,
     model_names,
+    register_task,
     scenario_json_schema,
+    task_types,
+    unregister_task,
 )
-from naowbc.paths import models_dir, scenarios_dir
+from naowbc.scenario.fields import Gain
 
 TINY_URDF = """\
 <?xml version="1.0"?>
@@ -524,16 +531,203 @@ def test_emulated_controller_dt_must_be_the_profile_cycle(tmp_path) -> None:
     assert f"{path}: variants.four: controller.dt = 0.012: the v4 cycle, 0.01 s" in result.output
 
 
-def test_locked_angles_follow_the_runner_rule() -> None:
+def test_the_runner_locks_joints_at_locked_angles() -> None:
     if not (models_dir() / "nao_h25_v50.urdf").is_file():
         pytest.skip("models/nao_h25_v50.urdf not there yet")
-    from naowbc.experiment.runner import locked_positions
+    from naowbc.experiment.runner import build_model
 
+    built: dict[tuple, dict[str, float]] = {}
     for path in SHIPPED:
         loaded = load_scenario_file(path)
         for variant in (None, *loaded.variant_names):
             scn = loaded.resolve(variant)
-            assert scn.locked_angles == locked_positions(scn), (path.name, variant)
+            key = (scn.urdf_path, tuple(scn.locked_angles.items()))
+            if key not in built:
+                built[key] = dict(build_model(scn).locked_joints)
+            assert built[key] == scn.locked_angles, (path.name, variant)
+
+
+# ------------------------------------------------------------------ the task registry
+
+
+class WaistSpec(TaskSpecBase):
+    """A task type defined outside naowbc.scenario: one spec class, one registry line."""
+
+    type: Literal["waist"] = "waist"
+    kp: Gain = Field(description="stiffness, 1/s^2; a finite number >= 0")
+
+    def build(self, scenario: Scenario) -> Task:
+        cp = scenario.task_spec(CapturePointSpec)  # another task's keys, typed
+        return PostureTask(self.kp, cp.k if cp is not None else 0.0)
+
+
+@pytest.fixture
+def waist_task():
+    register_task(WaistSpec)  # the one registry line
+    yield WaistSpec
+    unregister_task(WaistSpec)
+
+
+def test_a_registered_task_type_validates_and_builds(folder: Path, waist_task) -> None:
+    from naowbc.experiment.runner import build_tasks
+
+    text = replace_in_good("{type: cam, kd: 20.0}", "{type: waist, kp: 7.0}")
+    scn = load_scenario(write(folder, text))
+    assert [t.type for t in scn.controller.tasks][2] == "waist"
+    assert isinstance(scn.controller.tasks[2], WaistSpec)
+    assert scn.task_spec(WaistSpec) == WaistSpec(kp=7.0)
+    tasks = build_tasks(scn)
+    assert tasks[2] == PostureTask(7.0, 2.0)  # kd from the capture_point task's k
+    assert [type(t) for t in tasks] == [ComHeightTask, CapturePointTask, PostureTask, PostureTask]
+    assert "waist" in task_types()
+    # The messages and the JSON schema derive from the registry too.
+    bad = write(folder, replace_in_good("{type: cam, kd: 20.0}", "{type: waits, kp: 1.0}"))
+    with pytest.raises(ScenarioError) as info:
+        load_scenario_file(bad)
+    assert info.value.allowed == (
+        "a task type (did you mean 'waist'?): one of: com_height, capture_point, cam, "
+        "foot_pose, posture, waist"
+    )
+    tasks_schema = scenario_json_schema()["$defs"]["ControllerSpec"]["properties"]["tasks"]
+    assert tasks_schema["items"]["discriminator"]["mapping"]["waist"] == "#/$defs/WaistSpec"
+    assert tasks_schema["description"].endswith("foot_pose, posture, waist")
+
+
+def test_an_unregistered_task_type_is_unknown_again(folder: Path) -> None:
+    register_task(WaistSpec)
+    unregister_task(WaistSpec)
+    assert "waist" not in task_types()
+    text = replace_in_good("{type: cam, kd: 20.0}", "{type: waist, kp: 7.0}")
+    with pytest.raises(ScenarioError) as info:
+        load_scenario_file(write(folder, text))
+    assert info.value.key_path == "controller.tasks[2].type"
+    assert "waist" not in json.dumps(scenario_json_schema())
+
+
+def test_each_built_in_spec_builds_its_task(folder: Path) -> None:
+    from naowbc.control.tasks import FlywheelCamTask
+
+    text = replace_in_good("{type: cam, kd: 20.0}", "{type: cam, kd: 5.0, mode: flywheel}")
+    scn = load_scenario(write(folder, text))
+    cam = scn.controller.tasks[2].build(scn)
+    assert isinstance(cam, FlywheelCamTask)
+    assert cam.k == scn.task_spec(CapturePointSpec).k == 2.0
+    assert scn.task_spec(FootPoseSpec) is None
+
+
+# ------------------------------------------------------- backend: real-robot settings
+
+NEW_KEY_CASES = {
+    # id: (old, new, the message after "error: FILE: ")
+    "socket": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, socket: ''}",
+        "backend.socket = '': a path of LoLA's UNIX socket (a non-empty string), e.g. /tmp/robocup",
+    ),
+    "url": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, url: 'tcp://nao.local'}",
+        "backend.url = 'tcp://nao.local': a NAOqi address tcp://HOST:PORT (port 1-65535), "
+        "e.g. tcp://127.0.0.1:9559",
+    ),
+    "accel_sign": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, accel_sign: 2}",
+        "backend.accel_sign = 2: -1 or 1 (the factor on LoLA's raw accelerometer; B-Human "
+        "negates it: -1)",
+    ),
+    "start_ramp_s": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, start_ramp_s: -1}",
+        "backend.start_ramp_s = -1: a finite number >= 0 (s)",
+    ),
+    "stop_stiffness": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, stop_stiffness: 1.5}",
+        "backend.stop_stiffness = 1.5: a finite number >= 0 and <= 1",
+    ),
+    "stop_ramp_s": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, stop_ramp_s: .nan}",
+        "backend.stop_ramp_s = nan: a finite number >= 0 (s)",
+    ),
+    "watchdog_s": (
+        "ground_friction: 0.7}",
+        "ground_friction: 0.7, watchdog_s: 0}",
+        "backend.watchdog_s = 0: a finite number > 0 (s)",
+    ),
+    "lola_profile": (
+        "type: dart",
+        "type: lola",
+        "backend.profile = 'v5': one of: v6: the lola backend talks to a NAO6 through LoLA",
+    ),
+    "lola_cycle": (
+        "type: dart",
+        "type: lola, profile: v6",
+        "controller.dt = 0.002: the v6 cycle, 0.012 s: a NAO takes one command per low-level cycle",
+    ),
+    "naoqi_profile": (
+        "type: dart",
+        "type: naoqi, profile: v6",
+        "backend.profile = 'v6': one of: v4, v5: the naoqi backend talks to a NAO V4/V5 "
+        "through the DCM (NAOqi)",
+    ),
+    "naoqi_cycle": (
+        "type: dart",
+        "type: naoqi, profile: v4",
+        "controller.dt = 0.002: the v4 cycle, 0.01 s: a NAO takes one command per low-level cycle",
+    ),
+    "robot_overrides": (
+        "dt: 0.002",
+        "dt: 0.002\n  robot_overrides: {latency_cycles: -1}",
+        "controller.robot_overrides.latency_cycles = -1: ",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", list(NEW_KEY_CASES), ids=list(NEW_KEY_CASES))
+def test_backend_robot_keys_messages(folder: Path, case: str) -> None:
+    old, new, message = NEW_KEY_CASES[case]
+    path = write(folder, replace_in_good(old, new), name=f"{case}.yaml")
+    result = validate(path)
+    assert result.exit_code == 2, result.output
+    first = result.output.strip().splitlines()[0]
+    if message.endswith(": "):  # the profile's own words follow (naowbc.robot_description)
+        assert first.startswith(f"error: {path}: {message}"), first
+    else:
+        assert first == f"error: {path}: {message}", first
+
+
+def test_robot_overrides_error_is_the_profile_overrides_error(folder: Path) -> None:
+    plant = "type: emulated, profile: v5, profile_overrides: {latency_cycles: -1}"
+    text = replace_in_good("type: dart", plant).replace("dt: 0.002", "dt: 0.01")
+    with pytest.raises(ScenarioError) as as_plant:
+        load_scenario_file(write(folder, text, "plant.yaml"))
+    text = replace_in_good("dt: 0.002", "dt: 0.002\n  robot_overrides: {latency_cycles: -1}")
+    with pytest.raises(ScenarioError) as as_belief:
+        load_scenario_file(write(folder, text, "belief.yaml"))
+    assert as_plant.value.key_path == "backend.profile_overrides.latency_cycles"
+    assert as_belief.value.key_path == "controller.robot_overrides.latency_cycles"
+    assert (as_belief.value.value, as_belief.value.allowed) == (
+        as_plant.value.value,
+        as_plant.value.allowed,
+    )
+
+
+def test_backend_robot_keys_defaults_and_a_valid_lola_scenario(folder: Path) -> None:
+    scn = load_scenario(write(folder, GOOD))
+    b = scn.backend
+    assert (b.socket, b.url, b.accel_sign) == ("/tmp/robocup", "tcp://127.0.0.1:9559", -1)
+    assert (b.start_ramp_s, b.stop_stiffness, b.stop_ramp_s, b.watchdog_s) == (1.0, 0.0, 1.0, 0.1)
+    assert scn.controller.robot_overrides == {}
+    lola = replace_in_good("type: dart", "type: lola, profile: v6, accel_sign: 1")
+    scn = load_scenario(write(folder, lola.replace("dt: 0.002", "dt: 0.012"), "lola.yaml"))
+    assert (scn.backend.type, scn.backend.accel_sign) == ("lola", 1)
+    naoqi = replace_in_good("type: dart", "type: naoqi, url: 'tcp://nao.local:9559'")
+    scn = load_scenario(write(folder, naoqi.replace("dt: 0.002", "dt: 0.01"), "naoqi.yaml"))
+    assert scn.backend.url == "tcp://nao.local:9559"
+    text = replace_in_good("dt: 0.002", "dt: 0.002\n  robot_overrides: {latency_cycles: 2}")
+    assert load_scenario(write(folder, text)).controller.robot_overrides == {"latency_cycles": 2}
 
 
 # ------------------------------------------------------------------------------ CLI

@@ -28,9 +28,13 @@ import pinocchio as pin
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.ekf import EkfParams, OrientationEkf
+from naowbc.control.references import References
 from naowbc.control.virtual_model import JointCommand, VirtualModelConfig, VirtualRobot
 from naowbc.model import FOOT_FRAMES, NaoModel
 
+#: Where the torso orientation comes from, and what the WBOSC is fed: the one definition of
+#: both vocabularies (the scenario schema's controller.estimator and controller.feedback
+#: take these; docs/design.md §7: the lower layer owns them).
 ESTIMATORS = ("ekf", "onboard_angles")
 FEEDBACKS = ("virtual_model", "measured_state")
 
@@ -146,10 +150,10 @@ class PositionControlLoop:
         gyro_rad_s: np.ndarray,
         fsr_kg: Mapping[str, np.ndarray],
         angle_xy_rad: np.ndarray,
-        refs,
+        refs: References,
     ) -> LoopTick:
-        """One cycle. ``refs`` carries ``feet`` (stance first), ``targets``, ``active``
-        and ``blend`` (see :meth:`WboscController.tick_blended`)."""
+        """One cycle for ``refs`` (``feet``: stance first; a ``blend`` as in
+        :meth:`WboscController.tick_blended`)."""
         stance = refs.feet[0]
         rates = (
             np.zeros(self.nao.na)

@@ -46,14 +46,15 @@ from pathlib import Path
 import yaml
 
 from naowbc.errors import ScenarioError
+from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.metrics import METRIC_COLUMNS, compute_metrics
 from naowbc.experiment.results import atomic_write_text
 from naowbc.experiment.runner import RunOutcome, simulate
-from naowbc.experiment.scenario import Scenario, load_scenario_file
+from naowbc.scenario import Scenario, load_scenario_file
 
 EXACT = ("status", "fell")
 NOT_COMPARED = ("scenario", "variant", "backend", "seed", "tick_ms_p50", "tick_ms_p99",
-                "realtime_factor")  # fmt: skip
+                "realtime_factor", "metrics_source")  # fmt: skip
 DEFAULT_TOLERANCE = {"abs": 1e-4, "rel": 0.02}
 PRE_PUSH = "pre_push."
 # The measured range is widened by this many of its own widths on each side: a handful of
@@ -158,7 +159,7 @@ def _until(outcome: RunOutcome, end_s: float) -> RunOutcome:
     fell = outcome.fall_time_s is not None and outcome.fall_time_s <= end_s
     return dataclasses.replace(
         outcome,
-        timeseries=ts[ts["time_s"] <= end_s],
+        timeseries=tsc.until(ts, end_s),
         status="fell" if fell else "ok",
         fall_time_s=outcome.fall_time_s if fell else None,
     )

@@ -20,25 +20,32 @@ import numpy as np
 import pandas as pd
 
 from naowbc.actuators import JointMotors
-from naowbc.backends.base import Backend, ExternalForce, Observation, PositionCommand
-from naowbc.backends.nao_profiles import joint_motors, profile_with_overrides, servo_delays_s
+from naowbc.backends.base import (
+    BackendInfo,
+    ExternalForce,
+    Observation,
+    PositionCommand,
+    RobotReading,
+    TorqueCommand,
+)
+from naowbc.backends.registry import actuator_motors, make_backend, plant_profile
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
+from naowbc.control.references import References
 from naowbc.control.robot_state import RobotState, compute_robot_state
-from naowbc.control.stance import NOMINAL_POSTURE_RAD, standing_configuration
-from naowbc.control.tasks import (
-    CamTask,
-    CapturePointTask,
-    ComHeightTask,
-    FlywheelCamTask,
-    FootPoseTask,
-    PostureTask,
-    Task,
-)
-from naowbc.errors import DivergenceError, NaowbcError
+from naowbc.control.stance import standing_configuration
+from naowbc.control.tasks import CapturePointTask, Task
+from naowbc.errors import DivergenceError, NaowbcError, RobotFault
+from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.behaviour import Balance, Kick
-from naowbc.experiment.scenario import Scenario
-from naowbc.model import NaoModel, load_model
+from naowbc.model import FSR_FRAMES, GRAVITY_MPS2, NaoModel, load_model
+from naowbc.robot_description import (
+    NaoProfile,
+    joint_motors,
+    profile_with_overrides,
+    servo_delays_s,
+)
+from naowbc.scenario import CapturePointSpec, ComHeightSpec, Scenario
 
 FALL_TILT_DEG = 45.0  # docs/design.md §3 fall criteria
 FALL_COM_HEIGHT_FRACTION = 0.6
@@ -52,171 +59,65 @@ GROUND_Z_M = 0.0  # every backend's floor is the plane z = 0
 
 @dataclass(frozen=True, eq=False)
 class RunOutcome:
-    """What a run produced, before it is written to a run folder."""
+    """What a run produced, before it is written to a run folder.
+
+    ``metrics_source``: ``"truth"`` when the backend has ground truth, ``"estimate"`` when
+    the metrics come from the controller's belief (docs/design.md §3). ``fault``: the
+    :class:`RobotFault`'s message of a run that ended with status ``robot_fault``.
+    """
 
     scenario: Scenario
     joint_names: tuple[str, ...]
     timeseries: pd.DataFrame
-    status: str  # ok | fell | diverged | interrupted
+    status: str  # ok | fell | diverged | interrupted | robot_fault
     fall_time_s: float | None
     fall_reason: str | None
     divergence: str | None
     wall_time_s: float
     simulated_s: float
+    metrics_source: str = "truth"
+    fault: str | None = None
 
 
 def build_tasks(scenario: Scenario) -> list[Task]:
     """Task objects from the scenario's task specs, in priority order."""
-    tasks: list[Task] = []
-    for spec in scenario.controller.tasks:
-        if spec.type == "com_height":
-            tasks.append(ComHeightTask(spec.kp, spec.kd))
-        elif spec.type == "capture_point":
-            tasks.append(CapturePointTask(spec.k))
-        elif spec.type == "cam" and spec.mode == "flywheel":
-            cp_gain = _task_param(scenario, "capture_point", "k")
-            tasks.append(FlywheelCamTask(cp_gain, spec.kd, spec.max_moment, spec.max_momentum,
-                                         spec.cop_margin))  # fmt: skip
-        elif spec.type == "cam":
-            tasks.append(CamTask(spec.kd))
-        elif spec.type == "foot_pose":
-            tasks.append(FootPoseTask(spec.foot, spec.kp, spec.kd, spec.yaw, spec.roll))
-        elif spec.type == "posture":
-            tasks.append(PostureTask(spec.kp, spec.kd))
-        else:  # the schema forbids this; keep the failure loud
-            raise NaowbcError(f"unknown task type {spec.type!r}")
-    return tasks
-
-
-def locked_positions(scenario: Scenario) -> dict[str, float]:
-    """Locked joints are held at their initial angle (the nominal standing posture unless
-    ``initial.posture`` says otherwise), so locking never changes the stance."""
-    posture = {**NOMINAL_POSTURE_RAD, **scenario.initial.posture}
-    return {j: float(posture.get(j, 0.0)) for j in scenario.controller.locked_joints}
+    return [spec.build(scenario) for spec in scenario.controller.tasks]
 
 
 def build_model(scenario: Scenario) -> NaoModel:
-    return load_model(
-        scenario.urdf_path, scenario.controller.locked_joints, locked_positions(scenario)
-    )
-
-
-def _ball_damping(ball) -> tuple[float, float]:
-    return (0.0, 0.0) if ball is None else (ball.linear_damping, ball.angular_damping)
+    return load_model(scenario.urdf_path, scenario.controller.locked_joints, scenario.locked_angles)
 
 
 def robot_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
     """The motors of the scenario's robot version for ``nao``'s joints."""
-    return joint_motors(_profile(scenario), nao.joint_names)
+    return joint_motors(plant_profile(scenario), nao.joint_names)
 
 
-def actuator_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
-    """The motors as the torque-controlled simulation plays them: the robot's
-    (``backend.actuators: motor``) or ideal sources at their stall torques (``ideal``)."""
-    motors = robot_motors(scenario, nao)
-    return motors if scenario.backend.actuators == "motor" else motors.ideal()
-
-
-def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
-    kind = scenario.backend.type
-    if kind == "dart":
-        from naowbc.backends.dart import DartBackend
-
-        ball = scenario.ball
-        return DartBackend(
-            nao,
-            physics_dt=scenario.backend.physics_dt,
-            ground_friction=scenario.backend.ground_friction,
-            ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
-            ball_damping=_ball_damping(ball),
-            motors=actuator_motors(scenario, nao),
-        )
-    if kind == "emulated":
-        from naowbc.backends.emulated import EmulatedBackend, PlantError
-
-        ball = scenario.ball
-        error = scenario.backend.plant_error
-        return EmulatedBackend(
-            nao,
-            profile=_profile(scenario),
-            seed=scenario.seed,
-            physics_dt=scenario.backend.physics_dt,
-            ground_friction=scenario.backend.ground_friction,
-            ball=None if ball is None else (ball.mass, ball.radius, tuple(ball.position)),
-            ball_damping=_ball_damping(ball),
-            plant_error=PlantError(
-                error.mass_fraction, error.com_offset_m, error.encoder_offset_rad
-            ),
-        )
-    raise NaowbcError(
-        f"backend {kind!r} (a real robot) is not available yet in this version; "
-        "use backend.type: dart or emulated"
-    )
+def controller_robot(scenario: Scenario) -> NaoProfile:
+    """The robot description the controller assumes (docs/design.md §6): ``backend.profile``
+    with ``controller.robot_overrides``. ``backend.profile_overrides`` changes the robot
+    (the plant) only, never this."""
+    overrides = getattr(scenario.controller, "robot_overrides", None)
+    return profile_with_overrides(scenario.backend.profile, overrides)
 
 
 def make_behaviour(scenario: Scenario, initial: RobotState, controller: WboscController):
-    com_height = _task_param(scenario, "com_height", "height")
+    com_spec = scenario.task_spec(ComHeightSpec)
+    com_height = None if com_spec is None else com_spec.height
     if scenario.kick is not None:
         return Kick(initial, scenario.kick, [t.name for t in controller.tasks], com_height)
+    cp_spec = scenario.task_spec(CapturePointSpec)
     return Balance(
         initial,
         scenario.initial.support,
         com_height_m=com_height,
-        cp_target_xy=_task_param(scenario, "capture_point", "target"),
+        cp_target_xy=None if cp_spec is None else cp_spec.target,
     )
-
-
-def _task_param(scenario: Scenario, kind: str, key: str):
-    for spec in scenario.controller.tasks:
-        if spec.type == kind:
-            return getattr(spec, key)
-    return None
 
 
 def torso_tilt_deg(rotation_world: np.ndarray) -> float:
     """Angle between the torso z axis and the world vertical."""
     return math.degrees(math.acos(max(-1.0, min(1.0, float(rotation_world[2, 2])))))
-
-
-class _Log:
-    """Preallocated per-tick blocks of columns, turned into a DataFrame at the end.
-
-    A block is a 2-D array with named columns, filled one row per tick with a single
-    slice assignment (per-column writes cost more than the physics step).
-    """
-
-    def __init__(self, n: int):
-        self.n = n
-        self.rows = 0
-        self.blocks: dict[str, tuple[tuple[str, ...], np.ndarray]] = {}
-        self.text: dict[str, list[str]] = {}
-        self.flags: set[str] = set()
-
-    def put(self, name: str, values, columns: tuple[str, ...] | None = None) -> None:
-        """Row values of block ``name`` (columns default to ``(name,)``, a scalar)."""
-        block = self.blocks.get(name)
-        if block is None:
-            block = self.blocks[name] = (
-                columns or (name,),
-                np.full((self.n, len(columns or (name,))), np.nan),
-            )
-        block[1][self.rows] = values
-
-    def put_flags(self, name: str, values, columns: tuple[str, ...]) -> None:
-        self.flags.update(columns)
-        self.put(name, values, columns)
-
-    def put_text(self, name: str, value: str) -> None:
-        self.text.setdefault(name, []).append(value)
-
-    def frame(self) -> pd.DataFrame:
-        data: dict[str, np.ndarray | list[str]] = {}
-        for columns, values in self.blocks.values():
-            for k, col in enumerate(columns):
-                v = values[: self.rows, k]
-                data[col] = v > 0.5 if col in self.flags else v
-        data.update({k: v[: self.rows] for k, v in self.text.items()})
-        return pd.DataFrame(data)
 
 
 @dataclass(frozen=True, eq=False)
@@ -245,8 +146,9 @@ class TorqueDriver:
             raise DivergenceError(f"non-finite controller torque at t = {obs.time_s:.3f} s")
         applied = self.motors.clip(torque, obs.v[6:])
         saturated = np.array([np.count_nonzero(applied != torque)], dtype=float)
-        return DriverStep(tick, torque, applied, {"saturated_joints": (("saturated_joints",),
-                                                                       saturated)})  # fmt: skip
+        saturated_joints = tsc.SATURATED_JOINTS.columns
+        return DriverStep(tick, torque, TorqueCommand(applied),
+                          {"saturated_joints": (saturated_joints, saturated)})  # fmt: skip
 
     def truth(self, obs: Observation, step: DriverStep) -> RobotState:
         return step.tick.state  # the controller saw the true state
@@ -259,13 +161,18 @@ class PositionDriver:
     """A position-controlled NAO (the paper's Sec. VII): sensors → estimator → virtual
     model → WBOSC → joint positions. Ground truth is used for metrics only."""
 
-    def __init__(self, nao, controller, scenario: Scenario, q0):
+    def __init__(self, nao, controller, scenario: Scenario, q0, info: BackendInfo | None = None):
         from naowbc.control.ekf import EkfParams
         from naowbc.control.nao_loop import LoopConfig, PositionControlLoop
         from naowbc.control.virtual_model import VirtualModelConfig
 
         c = scenario.controller
-        profile = _profile(scenario)
+        profile = controller_robot(scenario)  # the description, not the plant
+        if info is not None and profile.has_yaw_gyro and not info.has_yaw_gyro:
+            raise NaowbcError(
+                f"the controller's robot ({profile.name}) has a yaw gyro, the backend's has "
+                "none: set controller.robot_overrides: {has_yaw_gyro: false}"
+            )
         config = LoopConfig(
             estimator=c.estimator,
             feedback=c.feedback,
@@ -282,9 +189,9 @@ class PositionDriver:
         self.loop = PositionControlLoop(nao, controller, config, q0, c.dt)
         self.measure_on(nao)
         self._names = {
-            "vm": tuple(f"vm_q_{j}" for j in nao.joint_names),
-            "meas": tuple(f"meas_q_{j}" for j in nao.joint_names),
-            "est": ("est_roll", "est_pitch", "est_yaw", "true_roll", "true_pitch", "true_yaw"),
+            "vm": tsc.VIRTUAL_POSITION.columns(nao.joint_names),
+            "meas": tsc.MEASURED_POSITION.columns(nao.joint_names),
+            "est": tsc.ESTIMATE.columns + tsc.TRUTH.columns,
         }
 
     def compute(self, obs, refs) -> DriverStep:
@@ -293,12 +200,15 @@ class PositionDriver:
                              sensors.angle_xy_rad, refs)  # fmt: skip
 
         est = quat.roll_pitch_yaw(quat.from_rotation_matrix(out.torso_rotation_estimate))
-        true = quat.roll_pitch_yaw(quat.from_xyzw(obs.q[3:7]))
+        if isinstance(obs, Observation):
+            true = quat.roll_pitch_yaw(quat.from_xyzw(obs.q[3:7]))
+        else:  # no ground truth
+            true = np.full(3, np.nan)
         extra = {
             "vm": (self._names["vm"], out.virtual_positions),
             "meas": (self._names["meas"], sensors.joint_positions),
             "est": (self._names["est"], np.array([*est, *true])),
-            "vm_clipped": (("vm_clipped",), np.array([out.command.clipped], dtype=float)),
+            "vm_clipped": (tsc.VM_CLIPPED.columns, np.array([out.command.clipped], dtype=float)),
         }
         command = PositionCommand(out.command.positions, out.stiffness)
         return DriverStep(out.control, out.control.torque, command, extra)
@@ -312,50 +222,58 @@ class PositionDriver:
         return compute_robot_state(self._plant, self._data, obs.q, obs.v)
 
     def apply(self, backend, step: DriverStep, dt: float, forces) -> Observation:
-        return backend.step_command(step.command, forces)
-
-
-def _profile(scenario: Scenario):
-    return profile_with_overrides(scenario.backend.profile, scenario.backend.profile_overrides)
+        return backend.step(step.command, dt, forces)
 
 
 def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None) -> RunOutcome:
-    """Run ``scenario`` to the end (or a fall, divergence or Ctrl-C) and return the log."""
+    """Run ``scenario`` to the end (or a fall, divergence, robot fault or Ctrl-C) and return
+    the log.
+
+    The loop follows what the backend declares (:class:`BackendInfo`, docs/design.md §6),
+    never its type name: ``actuation`` picks the driver (torque: WBOSC torques; position:
+    estimator → virtual model → WBOSC → joint positions); without ``has_ground_truth``
+    the metrics and falls come from the controller's belief (:class:`_Estimate`) and the
+    run is labelled ``metrics_source = "estimate"``. A :class:`RobotFault` ends the run
+    with status ``robot_fault``; everything up to it is kept.
+    """
     nao = build_model(scenario)
     q0 = standing_configuration(nao, scenario.initial.support, scenario.initial.posture)
     v0 = np.zeros(nao.nv)
-    include_bias = scenario.controller.gravity_compensation
-    position_controlled = scenario.backend.type == "emulated"
-    motors = actuator_motors(scenario, nao)
-    speed_limits = SPEED_LIMIT_FRACTION * motors.no_load_speed_rad_s
-    controller = WboscController(
-        nao,
-        build_tasks(scenario),
-        include_bias=include_bias,
-        hold_limits=scenario.controller.hold_joint_limits,
-        speed_limits=None if position_controlled else speed_limits,
-    )
-    initial_state = compute_robot_state(nao, nao.create_data(), q0, v0)
-    behaviour = make_behaviour(scenario, initial_state, controller)
-    driver = (
-        PositionDriver(nao, controller, scenario, q0)
-        if position_controlled
-        else TorqueDriver(controller, motors)
-    )
-    motor_monitor = _MotorMonitor(robot_motors(scenario, nao))
     dt = scenario.controller.dt
     n_ticks = round(scenario.duration / dt)
-    log = _Log(n_ticks + 1)
+    log = tsc.TimeSeriesLog(n_ticks + 1)
     joints = nao.joint_names
-    com_start_z = float(initial_state.com_world[2])
-    status, fall_time, fall_reason, divergence = "ok", None, None, None
-    controller_state = initial_state  # what the controller saw last tick
+    status, fall_time, fall_reason, divergence, fault = "ok", None, None, None, None
+    source = "truth"
     wall_start = time.perf_counter()
-    with make_backend(scenario, nao) as backend:
-        if position_controlled:
-            driver.measure_on(backend.plant_model())
-        obs = backend.reset(q0, v0)
-        try:
+    try:
+        with make_backend(scenario, nao) as backend:
+            info = backend.info
+            source = "truth" if info.has_ground_truth else "estimate"
+            position_controlled = info.actuation == "position"
+            motors = actuator_motors(scenario, nao)
+            speed_limits = SPEED_LIMIT_FRACTION * motors.no_load_speed_rad_s
+            controller = WboscController(
+                nao,
+                build_tasks(scenario),
+                include_bias=scenario.controller.gravity_compensation,
+                hold_limits=scenario.controller.hold_joint_limits,
+                speed_limits=None if position_controlled else speed_limits,
+            )
+            initial_state = compute_robot_state(nao, nao.create_data(), q0, v0)
+            behaviour = make_behaviour(scenario, initial_state, controller)
+            driver = (
+                PositionDriver(nao, controller, scenario, q0, info)
+                if position_controlled
+                else TorqueDriver(controller, motors)
+            )
+            estimate = None if info.has_ground_truth else _Estimate(nao)
+            if position_controlled and info.has_ground_truth and hasattr(backend, "plant_model"):
+                driver.measure_on(backend.plant_model())  # a simulated plant's own inertias
+            motor_monitor = _MotorMonitor(robot_motors(scenario, nao))
+            com_start_z = float(initial_state.com_world[2])
+            controller_state = initial_state  # what the controller saw last tick
+            obs = backend.reset(q0, v0)
             for k in range(n_ticks):
                 t = k * dt
                 refs = behaviour.references(t, controller_state)
@@ -363,13 +281,25 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
                 step = driver.compute(obs, refs)
                 tick_ms = (time.perf_counter() - t0) * 1e3
                 controller_state = step.tick.state
-                truth = driver.truth(obs, step)
+                if estimate is None:
+                    truth = driver.truth(obs, step)
+                    seen = obs
+                else:  # no ground truth: the controller's belief, named as an estimate
+                    truth = step.tick.state
+                    seen = estimate.observation(obs, truth)
                 true_terms = _true_task_terms(controller, step.tick, truth, refs)
                 forces = _active_pushes(scenario, t)
-                _record(log, t, obs, truth, step, true_terms, joints, forces, refs.phase, tick_ms)
-                motor_monitor.record(log, obs)
+                _record(log, t, seen, truth, step, true_terms, joints, forces, refs.phase, tick_ms)
+                if estimate is not None:
+                    estimate.record(log, obs, step)
+                if seen.physics_steps is not None:
+                    motor_monitor.record(log, seen)
                 log.rows += 1
-                fall = _first_fall(obs, com_start_z)
+                fall = (
+                    _first_fall(seen, com_start_z)
+                    if estimate is None
+                    else _estimated_fall(truth, com_start_z, seen.time_s)
+                )
                 if fall and fall_time is None:
                     status = "fell"
                     fall_time, fall_reason = fall
@@ -378,15 +308,17 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
                 obs = driver.apply(backend, step, dt, forces)
                 if progress is not None:
                     progress(obs.time_s)
-        except DivergenceError as exc:
-            divergence = str(exc)
-            if fall_time is None:  # a controller that blows up after a fall: still a fall
-                status = "diverged"
-        except KeyboardInterrupt:
-            status = "interrupted"
+    except DivergenceError as exc:
+        divergence = str(exc)
+        if fall_time is None:  # a controller that blows up after a fall: still a fall
+            status = "diverged"
+    except RobotFault as exc:
+        status, fault = "robot_fault", str(exc)
+    except KeyboardInterrupt:
+        status = "interrupted"
     wall = time.perf_counter() - wall_start
     ts = log.frame()
-    simulated = float(ts["time_s"].iloc[-1] + dt) if len(ts) else 0.0
+    simulated = float(ts[tsc.TIME.name].iloc[-1] + dt) if len(ts) else 0.0
     return RunOutcome(
         scenario=scenario,
         joint_names=joints,
@@ -397,7 +329,80 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
         divergence=divergence,
         wall_time_s=wall,
         simulated_s=simulated,
+        metrics_source=source,
+        fault=fault,
     )
+
+
+# FSR total (kg) above which a foot counts as touching the ground, without ground truth.
+CONTACT_FSR_KG = 0.5
+
+
+class _Estimate:
+    """A robot without ground truth (docs/design.md §3, ``metrics_source = estimate``):
+    what the metrics and the recording take in place of the truth, from the controller's
+    belief. The state is the WBOSC's input (the virtual model, its base oriented by the
+    EKF or the on-board angles); foot contacts and the CoP come from the FSRs at the
+    belief's foot poses; pushes and the ball are unknown. Also logs the sensors."""
+
+    def __init__(self, nao: NaoModel):
+        self.nao = nao
+        self._data = nao.create_data()
+        self._fsr_ids = {side: [nao.frame_id(f) for f in FSR_FRAMES[side]] for side in tsc.SIDES}
+        self._cols: dict[str, tuple[str, ...]] = {
+            "gyro": tsc.GYRO.columns,
+            "accel": tsc.ACCEL.columns,
+            "fsr": tuple(c for side in tsc.SIDES for c in tsc.FSR[side].columns),
+            "cmd_q": tsc.COMMAND_POSITION.columns(nao.joint_names),
+            "cmd_stiffness": tsc.COMMAND_STIFFNESS.columns(nao.joint_names),
+        }
+
+    def observation(self, reading: RobotReading, belief: RobotState) -> Observation:
+        import pinocchio as pin
+
+        sensors = reading.sensors
+        pin.framesForwardKinematics(self.nao.model, self._data, belief.q)
+        contact, wrench, moment, force = {}, {}, np.zeros(2), 0.0
+        for side in tsc.SIDES:
+            kg = np.asarray(sensors.fsr_kg[side], dtype=float)
+            newton = kg * GRAVITY_MPS2
+            contact[side] = bool(kg.sum() > CONTACT_FSR_KG)
+            wrench[side] = np.array([0.0, 0.0, float(newton.sum()), 0.0, 0.0, 0.0])
+            for f, frame in zip(newton, self._fsr_ids[side], strict=True):
+                moment += f * self._data.oMf[frame].translation[:2]
+                force += f
+        cop = np.array([*(moment / force), 0.0]) if force > 0.0 else np.full(3, np.nan)
+        return Observation(
+            time_s=reading.time_s,
+            q=belief.q,
+            v=belief.v,
+            foot_contact=contact,
+            foot_wrench_world=wrench,
+            cop_world=cop,
+        )
+
+    def record(self, log, reading: RobotReading, step: DriverStep) -> None:
+        """The sensors and the command sent, per tick."""
+        sensors, c = reading.sensors, self._cols
+        log.put("gyro", sensors.gyro_rad_s, c["gyro"])
+        log.put("accel", sensors.accel_mps2, c["accel"])
+        log.put("fsr", np.concatenate([sensors.fsr_kg[s] for s in tsc.SIDES]), c["fsr"])
+        log.put(tsc.BATTERY_CHARGE.name, sensors.battery_charge)
+        command = step.command
+        if isinstance(command, PositionCommand):
+            log.put("cmd_q", command.positions, c["cmd_q"])
+            log.put("cmd_stiffness", command.stiffness, c["cmd_stiffness"])
+
+
+def _estimated_fall(belief: RobotState, com_start_z: float, time_s: float):
+    """The fall criteria (docs/design.md §3) on the controller's belief: the estimated torso
+    tilt and CoM height (a non-foot contact cannot be seen without ground truth)."""
+    tilt = torso_tilt_deg(belief.torso_rotation_world)
+    if tilt > FALL_TILT_DEG:
+        return time_s, f"estimated torso tilt {tilt:.0f}° > {FALL_TILT_DEG:.0f}°"
+    if belief.com_world[2] < FALL_COM_HEIGHT_FRACTION * com_start_z:
+        return time_s, f"estimated CoM height below {FALL_COM_HEIGHT_FRACTION:.0%} of its start"
+    return None
 
 
 def _active_pushes(scenario: Scenario, t: float) -> tuple[ExternalForce, ...]:
@@ -432,17 +437,17 @@ def _first_fall(obs: Observation, com_start_z: float) -> tuple[float, str] | Non
     return None
 
 
-def _true_task_terms(controller: WboscController, tick: ControlTick, truth: RobotState, refs):
+def _true_task_terms(
+    controller: WboscController, tick: ControlTick, truth: RobotState, refs: References
+):
     """The tick's operational tasks evaluated on the true state (the controller's own terms
     when it saw the true state), so that every task metric is the robot's, not the
     controller's belief."""
     if truth is tick.state:
         return tick.terms
-    tasks = {task.name: task for task in controller.tasks}
-    return tuple(
-        t if t.joint_space else tasks[t.name].evaluate(truth, refs.targets.get(t.name))
-        for t in tick.terms
-    )
+    operational = {t.name for t in tick.terms if not t.joint_space}
+    true = iter(controller.task_terms(truth, refs.feet, refs.targets, operational))
+    return tuple(t if t.joint_space else next(true) for t in tick.terms)
 
 
 class _MotorMonitor:
@@ -462,69 +467,67 @@ class _MotorMonitor:
             speed_ratio = max(speed_ratio, self.motors.speed_ratio(v))
             excess = max(excess, self.motors.envelope_excess_nm(tau, start, v))
             self._last_speed = v
-        log.put("speed_ratio", speed_ratio)
-        log.put("envelope_excess_nm", excess)
+        log.put(tsc.SPEED_RATIO.name, speed_ratio)
+        log.put(tsc.ENVELOPE_EXCESS.name, excess)
 
 
-_XYZ = ("x", "y", "z")
-_QUAT = ("qx", "qy", "qz", "qw")
-_SIDES = ("left", "right")
-
-
-def _names(prefix: str, names) -> tuple[str, ...]:
-    return tuple(f"{prefix}{n}" for n in names)
+def _row_columns(joints) -> dict[str, tuple[str, ...]]:
+    """The column names of a run's blocks, fixed once."""
+    return {
+        "base": tsc.BASE_POSITION.columns + tsc.BASE_ORIENTATION.columns,
+        "q": tsc.JOINT_POSITION.columns(joints), "v": tsc.JOINT_VELOCITY.columns(joints),
+        "tau": tsc.JOINT_TORQUE.columns(joints),
+        "com": tsc.COM.columns + tsc.COM_VELOCITY.columns, "cam": tsc.CAM.columns,
+        "cop": tsc.COP.columns, "contact": tsc.CONTACT.columns,
+        "feet": tsc.FOOT["left"].columns + tsc.FOOT["right"].columns,
+        "push": tsc.PUSH.columns, "ball": tsc.BALL.columns,
+        "cp": tsc.CP.columns + tsc.CP_TARGET.columns,
+    }  # fmt: skip
 
 
 def _record(log, t, obs, truth, step, true_terms, joints, forces, phase, tick_ms) -> None:
     """One row: ground truth (``truth``, ``obs``, ``true_terms``: the tasks on the true
     state) for metrics; where the controller saw another state (the virtual model's on a
-    position-controlled robot), its view of each task as ``task_<name>_belief_<i>``."""
+    position-controlled robot), its view of each task as its ``belief`` columns."""
     s = truth
     tick = step.tick
     if not log.blocks:  # first row: fix the column names once
-        log.names = {
-            "base": _names("base_", _XYZ + _QUAT), "q": _names("q_", joints),
-            "v": _names("v_", joints), "tau": _names("tau_", joints),
-            "com": _names("com_", _XYZ) + _names("com_v", _XYZ), "cam": _names("cam_", _XYZ),
-            "cop": _names("cop_", _XYZ[:2]), "contact": _names("contact_", _SIDES),
-            "feet": _names("left_foot_", _XYZ) + _names("right_foot_", _XYZ),
-            "push": _names("push_", _XYZ), "ball": _names("ball_", _XYZ),
-        }  # fmt: skip
+        log.names = _row_columns(joints)
     n = log.names
-    log.put("time_s", t)
+    log.put(tsc.TIME.name, t)
     log.put("base", obs.q[:7], n["base"])
     log.put("q", obs.q[7:], n["q"])
     log.put("v", obs.v[6:], n["v"])
     log.put("tau", step.torque, n["tau"])  # the WBOSC torque (before any saturation)
     log.put("com", np.concatenate((s.com_world, s.com_velocity_world)), n["com"])
     log.put("cam", s.centroidal_momentum[3:], n["cam"])
-    log.put("torso_tilt_deg", torso_tilt_deg(s.torso_rotation_world))
+    log.put(tsc.TORSO_TILT.name, torso_tilt_deg(s.torso_rotation_world))
     log.put("cop", obs.cop_world[:2], n["cop"])
-    log.put_flags("contact", [obs.foot_contact[side] for side in _SIDES], n["contact"])
-    log.put("feet", np.concatenate([s.feet[side].position_world for side in _SIDES]), n["feet"])
+    log.put_flags("contact", [obs.foot_contact[side] for side in tsc.SIDES], n["contact"])
+    feet = np.concatenate([s.feet[side].position_world for side in tsc.SIDES])
+    log.put("feet", feet, n["feet"])
     # a non-foot ground contact at any physics step since the last tick
-    log.put_flags("non_foot_contact", bool(obs.non_foot_ground_contact), ("non_foot_contact",))
+    log.put_flags(tsc.NON_FOOT_CONTACT.name, bool(obs.non_foot_ground_contact),
+                  tsc.NON_FOOT_CONTACT.columns)  # fmt: skip
     log.put("push", sum((f.force_world for f in forces), np.zeros(3)), n["push"])
-    log.put_text("push_body", ",".join(dict.fromkeys(f.body for f in forces)))
+    log.put_text(tsc.PUSH_BODY.name, ",".join(dict.fromkeys(f.body for f in forces)))
     believed = true_terms is not tick.terms
+    kinds = tsc.TASK_KINDS if believed else tsc.TASK_KINDS[:2]
     for terms, belief in zip(true_terms, tick.terms, strict=True):
         if terms.joint_space:
             continue
         if terms.name == "capture_point":  # the true CP against the controller's target
             cp = CapturePointTask(1.0).capture_point(s, GROUND_Z_M)
-            log.put("cp", np.concatenate((cp, terms.desired)),
-                    ("cp_x", "cp_y", "cp_target_x", "cp_target_y"))  # fmt: skip
-        key = f"task_{terms.name}"
+            log.put("cp", np.concatenate((cp, terms.desired)), n["cp"])
+        key = f"task {terms.name}"  # the block's key; its columns are the task's
         cols = n.get(key)
-        kinds = ("actual", "desired", "belief") if believed else ("actual", "desired")
         if cols is None:
-            cols = n[key] = tuple(f"{key}_{kind}_{i}" for kind in kinds
-                                  for i in range(len(terms.actual)))  # fmt: skip
+            cols = n[key] = tsc.task_columns(terms.name, kinds, len(terms.actual))
         values = (terms.actual, terms.desired, belief.actual)[: len(kinds)]
         log.put(key, np.concatenate(values), cols)
     if obs.ball_position is not None:
         log.put("ball", obs.ball_position, n["ball"])
     for name, (columns, values) in step.extra.items():
         log.put(name, values, columns)
-    log.put_text("phase", phase)
-    log.put("tick_ms", tick_ms)
+    log.put_text(tsc.PHASE.name, phase)
+    log.put(tsc.TICK_MS.name, tick_ms)

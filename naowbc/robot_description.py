@@ -1,4 +1,19 @@
-"""NAO robot profiles: the numbers of a V4, V5 or NAO6 as the ``emulated`` backend plays it.
+"""The robot description: the numbers of a NAO V4, V5 or NAO6 (docs/design.md §6).
+
+One :class:`NaoProfile` describes a robot version; two parties read it, each its own copy:
+
+- the controller (:mod:`naowbc.experiment.runner`): the cycle, the command latency, the
+  servos' PT2 fits (its servo-delay compensation, :func:`servo_delays_s`), whether the
+  IMU has a yaw gyro (the EKF), the motors (saturation and speed limits). Scenario key
+  ``controller.robot_overrides`` changes this copy only: a deliberate mismatch;
+- a simulated robot (the ``emulated`` backend plays the profile: servos, sensors and their
+  noise; the ``dart`` backend uses its motors). ``backend.profile_overrides`` changes this
+  copy only: the robot changes, the controller does not know.
+
+Fields by role (:class:`NaoProfile`): the description a controller may rely on
+(``cycle_s``, ``latency_cycles``, ``has_yaw_gyro``, ``encoder_bits``, ``pt2``, ``motors``,
+the ranges), and what only an emulator needs (the noise and bias figures,
+``angle_filter_time_constant_s``, ``servo_tracking_time_s``, ``fsr_zero_threshold``).
 
 Every value names its source in ``docs/nao-hardware.md`` (section and the fact sheet's
 tag: [V] read in the cited document, [S] secondary source or derived, [U] not
@@ -29,6 +44,7 @@ from naowbc.errors import NaowbcError
 from naowbc.model import both_sides
 
 __all__ = [
+    "COULOMB_FRACTION_OF_STALL",
     "PROFILES",
     "Motor",
     "NaoProfile",
@@ -197,7 +213,7 @@ class NaoProfile:
       - ``pt2`` {joint: :class:`PT2Target`}: the measured position response per joint.
       - ``servo_tracking_time_s`` [s]: time constant with which a servo pulls its joint
         back onto the PT2 reference (the velocity it asks for is ``ẏ + (y − q) / this``);
-        see :mod:`naowbc.backends.emulated`.
+        see the ``emulated`` backend.
 
     Motors
       - ``motors`` {joint: :class:`Motor`}: each joint's DC motor and gearbox, joint side.
