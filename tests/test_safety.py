@@ -41,9 +41,9 @@ from naowbc.backends.base import (
     TorqueCommand,
 )
 from naowbc.backends.emulated import EmulatedBackend
-from naowbc.backends.nao_profiles import PROFILES, joint_motors
 from naowbc.control.stance import standing_configuration
 from naowbc.errors import RobotFault
+from naowbc.robot_description import PROFILES, joint_motors
 from naowbc.safety import checks, config, sanitize, sequences
 from naowbc.safety.robot import NonFiniteCommand, SafeRobot, StopRequested
 from naowbc.safety.supervisor import DONE, RobotSpec, watch
@@ -71,33 +71,6 @@ def q_stand(nao):
     return standing_configuration(nao, "double")
 
 
-# --- the one adapter: today's EmulatedBackend through the contract ---------------------------
-# (delete it when the emulated backend itself has ``info`` and ``step(command, duration_s)``)
-
-
-class ContractEmulated(Backend):
-    def __init__(self, inner: EmulatedBackend):
-        self.inner = inner
-
-    @property
-    def info(self) -> BackendInfo:
-        p = self.inner.profile
-        return BackendInfo("position", p.cycle_s, self.inner.physics_dt, p.has_yaw_gyro, True)
-
-    @property
-    def physics_dt(self) -> float:
-        return self.inner.physics_dt
-
-    def reset(self, q, v):
-        return self.inner.reset(q, v)
-
-    def step(self, command, duration_s, external_forces=()):
-        return self.inner.step_command(command, external_forces)
-
-    def close(self) -> None:
-        self.inner.close()
-
-
 class Spy(Backend):
     """Records every command that reaches the robot; ``mutate(k, sensors)`` may change the
     k-th step's sensors (k = 0 is the reset), ``interrupt_at`` raises a Ctrl-C there."""
@@ -112,10 +85,6 @@ class Spy(Backend):
     @property
     def info(self):
         return self.inner.info
-
-    @property
-    def physics_dt(self):
-        return self.inner.physics_dt
 
     def _out(self, reading):
         if self.mutate is not None:
@@ -143,7 +112,7 @@ class Spy(Backend):
 
 
 def emulated(nao, seed=0):
-    return ContractEmulated(EmulatedBackend(nao, "v5", seed=seed))
+    return EmulatedBackend(nao, "v5", seed=seed)
 
 
 def safe_robot(nao, motors, spy, **config_kwargs):
@@ -554,9 +523,9 @@ def test_stop_at_a_holding_stiffness_stays_crouched(nao, motors, limits, q_stand
     robot.reset(q_stand, np.zeros(nao.nv))
     run_until_stopped(robot, spy, 0)
     np.testing.assert_allclose(spy.sent[-1].stiffness, 0.2, atol=EXACT)
-    inner = spy.inner.inner
+    inner = spy.inner
     for _ in range(200):
-        obs = inner.step_command(spy.sent[-1])
+        obs = inner.step(spy.sent[-1], PERIOD)
         assert tilt_deg(obs) < STILL_TILT_DEG and not obs.non_foot_ground_contact
 
 
@@ -693,7 +662,6 @@ def test_non_finite_command_never_leaves(nao, motors, limits, q_stand):
 
 class _Torque(Backend):
     info = BackendInfo("torque", None, 0.001, True, True)
-    physics_dt = 0.001
 
     def __init__(self):
         self.sent = []
@@ -787,7 +755,6 @@ class LoopbackRobot(Backend):
     attempt is written (time and pid)."""
 
     info = BackendInfo("position", PERIOD, None, True, False)
-    physics_dt = None  # the pre-contract abstract property
 
     def __init__(self, nao, path: str, log: str | None = None):
         self.path, self.log = path, log  # nao: the supervisor's factory convention
@@ -890,7 +857,7 @@ _CONTROLLERS: list[subprocess.Popen] = []
 CONTROLLER = """
 import os, sys, time, json
 import numpy as np
-from naowbc.backends.nao_profiles import PROFILES, joint_motors
+from naowbc.robot_description import PROFILES, joint_motors
 from naowbc.model import load_model
 from naowbc.safety.robot import SafeRobot
 from naowbc.safety.supervisor import RobotSpec, Supervisor
@@ -1051,7 +1018,7 @@ def test_robot_spec_round_trips_json():
 LOLA_CONTROLLER = """
 import json, sys
 from naowbc.backends.lola import LolaBackend
-from naowbc.backends.nao_profiles import PROFILES, joint_motors
+from naowbc.robot_description import PROFILES, joint_motors
 from naowbc.model import load_model
 from naowbc.safety import SafeRobot
 from naowbc.safety.supervisor import RobotSpec, Supervisor

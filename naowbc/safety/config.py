@@ -132,7 +132,7 @@ class JointLimits:
 def joint_limits(nao: NaoModel, motors: JointMotors, period_s: float) -> JointLimits:
     """The limits of ``nao``'s joints: the model's position limits, and per cycle of
     ``period_s`` a step of :data:`STEP_SPEED_FRACTION` × the motor's no-load speed
-    (``motors`` in ``nao.joint_names`` order, e.g. ``nao_profiles.joint_motors``)."""
+    (``motors`` in ``nao.joint_names`` order, e.g. ``robot_description.joint_motors``)."""
     if not (math.isfinite(period_s) and period_s > 0):
         raise NaowbcError(f"safety: control period {period_s!r}: a positive number of seconds")
     speed = np.asarray(motors.no_load_speed_rad_s, dtype=float)

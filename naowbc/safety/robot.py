@@ -153,14 +153,6 @@ class SafeRobot(Backend):
         return self._info
 
     @property
-    def physics_dt(self) -> float:
-        return self._info.physics_dt_s  # the pre-contract abstract property
-
-    @property
-    def control_period_s(self) -> float | None:
-        return self._info.control_period_s
-
-    @property
     def last_command(self) -> PositionCommand | TorqueCommand | None:
         """The last command actually sent to the robot."""
         return self._last_sent

@@ -125,8 +125,8 @@ def watch(fd: int, controller_alive: Callable[[], bool], poll_s: float = POLL_S)
 def stop_robot(spec: RobotSpec, log: Callable[[str], None] = print) -> bool:
     """Connect through ``spec``, take the robot over as it is and stop it. True when the
     robot was left stopped (or was not stiff)."""
-    from naowbc.backends.nao_profiles import joint_motors, profile_with_overrides
     from naowbc.model import load_model
+    from naowbc.robot_description import joint_motors, profile_with_overrides
     from naowbc.safety.config import SafetyConfig
     from naowbc.safety.robot import SafeRobot
 
