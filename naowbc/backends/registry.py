@@ -32,7 +32,6 @@ __all__ = [
 
 BackendFactory = Callable[[Any, NaoModel], Backend]
 
-
 def plant_profile(scenario) -> NaoProfile:
     """The robot as a simulated backend plays it: ``backend.profile`` with
     ``backend.profile_overrides`` (the controller does not see these)."""
