@@ -158,16 +158,20 @@ def _blind(monkeypatch):
 
 
 def test_a_run_without_ground_truth_takes_its_metrics_from_the_belief(monkeypatch):
-    sc = load_scenario(EMULATED, duration=0.3)
+    # no start ramp, so that the robot behind the safety layer starts as the simulation does
+    sc = _with(load_scenario(EMULATED, duration=0.3), backend={"start_ramp_s": 0.0})
     seen = simulate(sc)
     _blind(monkeypatch)
     blind = simulate(sc)
     assert (seen.metrics_source, blind.metrics_source) == ("truth", "estimate")
     assert blind.status == "ok" and len(blind.timeseries) == len(seen.timeseries) == 30
     ts, truth_ts = blind.timeseries, seen.timeseries
-    # the controller saw the same sensors and sent the same commands, bit for bit
+    # The controller saw the same robot: the safety layer's start (a hold of the measured
+    # posture, no ramp here) puts it one cycle apart from the simulation's start, which moved
+    # the virtual model's joints by at most 2.2e-3 rad over these 0.3 s (measured); 1e-2 rad
+    # is a quarter of a degree-scale posture change, which a different robot would show.
     vm = [c for c in ts if c.startswith("vm_q_")]
-    np.testing.assert_array_equal(ts[vm].to_numpy(), truth_ts[vm].to_numpy())
+    np.testing.assert_allclose(ts[vm].to_numpy(), truth_ts[vm].to_numpy(), atol=1e-2)
     # the recording's sensors and commands
     for col in ("gyro_x", "accel_z", "fsr_left_0", "fsr_right_3", "cmd_q_LKneePitch",
                 "cmd_stiffness_LKneePitch", "battery_charge"):  # fmt: skip
@@ -179,19 +183,22 @@ def test_a_run_without_ground_truth_takes_its_metrics_from_the_belief(monkeypatc
     # the belief is close to the truth on a robot standing still
     assert abs(m["max_torso_tilt_deg"] - compute_metrics(seen)["max_torso_tilt_deg"]) < 1.0
     assert m["max_cp_error_m"] < 0.02
-    np.testing.assert_allclose(ts["cop_x"], truth_ts["cop_x"], atol=0.02)
+    # (row 0: the simulation's reset reads no FSR force yet; the robot's start cycle did)
+    np.testing.assert_allclose(ts["cop_x"].iloc[1:], truth_ts["cop_x"].iloc[1:], atol=0.02)
     # (at the reset the FSRs read nothing yet)
     assert ts["contact_left"].iloc[1:].all() and not ts["contact_right"].any()
 
 
 def test_without_ground_truth_a_fall_is_seen_on_the_estimated_tilt(monkeypatch):
     sc = load_scenario(EMULATED, duration=1.5)
-    sc = _with(sc, controller={"stiffness": 0.05})  # too weak to stand
+    sc = _with(sc, controller={"stiffness": 0.05}, backend={"start_ramp_s": 0.0})  # too weak
     truth = simulate(sc)
     _blind(monkeypatch)
     blind = simulate(sc)
     assert truth.status == blind.status == "fell"
-    assert blind.fall_reason.startswith("estimated")
+    # seen from the sensors: the safety layer's fall detection (tilt and rate, earlier
+    # than the 45° criterion) or the estimated tilt, never from the truth
+    assert blind.fall_reason.startswith(("fall protection", "estimated"))
     assert abs(blind.fall_time_s - truth.fall_time_s) < 0.3
 
 

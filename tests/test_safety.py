@@ -1043,7 +1043,6 @@ def test_supervisor_against_naowbc_serve_lola(tmp_path):
     process); a controller on it through SafeRobot is killed; the supervisor reconnects
     over LoLA and stops the robot: it reports stiffness 0 afterwards. (Skipped until the
     LoLA backend is merged.)"""
-    pytest.importorskip("naowbc.backends.lola")
     from naowbc.backends.lola import LolaBackend
 
     sock = str(tmp_path / "lola.sock")

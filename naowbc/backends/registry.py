@@ -27,6 +27,7 @@ __all__ = [
     "actuator_motors",
     "make_backend",
     "plant_profile",
+    "reconnection",
     "register_backend",
 ]
 
@@ -88,13 +89,15 @@ def _emulated(scenario, nao: NaoModel) -> Backend:
     )
 
 
+def _lola_kwargs(scenario) -> dict[str, object]:
+    b = scenario.backend
+    return {"socket_path": b.socket, "watchdog_s": b.watchdog_s, "accel_sign": float(b.accel_sign)}
+
+
 def _lola(scenario, nao: NaoModel) -> Backend:
     from naowbc.backends.lola import LolaBackend
 
-    b = scenario.backend
-    return LolaBackend(
-        nao, socket_path=b.socket, watchdog_s=b.watchdog_s, accel_sign=float(b.accel_sign)
-    )
+    return LolaBackend(nao, **_lola_kwargs(scenario))
 
 
 #: ``backend.type`` → factory. One line per adapter.
@@ -103,6 +106,20 @@ BACKENDS: dict[str, BackendFactory] = {
     "emulated": _emulated,
     "lola": _lola,
 }
+
+
+#: Robots another process can reach again (a supervisor stops them if the controller dies):
+#: ``backend.type`` → (``"module:class"`` called as ``class(nao, **kwargs)``, kwargs from the
+#: scenario, JSON values).
+RECONNECTABLE: dict[str, tuple[str, Callable[[Any], dict[str, object]]]] = {
+    "lola": ("naowbc.backends.lola:LolaBackend", _lola_kwargs),
+}
+
+
+def reconnection(scenario) -> tuple[str, dict[str, object]] | None:
+    """How another process reaches the scenario's robot again, or None (a simulation)."""
+    entry = RECONNECTABLE.get(scenario.backend.type)
+    return None if entry is None else (entry[0], entry[1](scenario))
 
 
 def register_backend(kind: str, factory: BackendFactory) -> None:

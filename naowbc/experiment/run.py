@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import io
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -57,6 +58,7 @@ def run_scenario(
         fall_reason=outcome.fall_reason,
         divergence=outcome.divergence,
         fault=outcome.fault,
+        safety_events=[dataclasses.asdict(e) for e in outcome.safety_events],
         metrics_source=outcome.metrics_source,
         simulated_s=outcome.simulated_s,
         wall_time_s=outcome.wall_time_s,

@@ -28,7 +28,7 @@ from naowbc.backends.base import (
     RobotReading,
     TorqueCommand,
 )
-from naowbc.backends.registry import actuator_motors, make_backend, plant_profile
+from naowbc.backends.registry import actuator_motors, plant_profile
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.references import References
@@ -38,6 +38,7 @@ from naowbc.control.tasks import CapturePointTask, Task
 from naowbc.errors import DivergenceError, NaowbcError, RobotFault
 from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.behaviour import Balance, Kick, OneFootStand
+from naowbc.experiment.connect import connected
 from naowbc.model import FSR_FRAMES, GRAVITY_MPS2, NaoModel, load_model
 from naowbc.robot_description import (
     NaoProfile,
@@ -45,6 +46,7 @@ from naowbc.robot_description import (
     profile_with_overrides,
     servo_delays_s,
 )
+from naowbc.safety import SafeRobot, SafetyEvent, StopRequested
 from naowbc.scenario import CapturePointSpec, ComHeightSpec, Scenario
 
 FALL_TILT_DEG = 45.0  # docs/design.md §3 fall criteria
@@ -64,6 +66,8 @@ class RunOutcome:
     ``metrics_source``: ``"truth"`` when the backend has ground truth, ``"estimate"`` when
     the metrics come from the controller's belief (docs/design.md §3). ``fault``: the
     :class:`RobotFault`'s message of a run that ended with status ``robot_fault``.
+    ``safety_events``: what the safety layer did on a robot (start ramp, clamps, warnings,
+    fall protection, stop sequence).
     """
 
     scenario: Scenario
@@ -77,6 +81,7 @@ class RunOutcome:
     simulated_s: float
     metrics_source: str = "truth"
     fault: str | None = None
+    safety_events: tuple[SafetyEvent, ...] = ()
 
 
 def build_tasks(scenario: Scenario) -> list[Task]:
@@ -228,7 +233,11 @@ class PositionDriver:
         return backend.step(step.command, dt, forces)
 
 
-def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None) -> RunOutcome:
+def simulate(
+    scenario: Scenario,
+    progress: Callable[[float], None] | None = None,
+    on_event: Callable[[SafetyEvent], None] | None = None,
+) -> RunOutcome:
     """Run ``scenario`` to the end (or a fall, divergence, robot fault or Ctrl-C) and return
     the log.
 
@@ -248,9 +257,16 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
     joints = nao.joint_names
     status, fall_time, fall_reason, divergence, fault = "ok", None, None, None, None
     source = "truth"
+    events: list[SafetyEvent] = []
+
+    def _collect(event: SafetyEvent) -> None:
+        events.append(event)
+        if on_event is not None:
+            on_event(event)
+
     wall_start = time.perf_counter()
     try:
-        with make_backend(scenario, nao) as backend:
+        with connected(scenario, nao, robot_motors(scenario, nao), _collect) as backend:
             info = backend.info
             source = "truth" if info.has_ground_truth else "estimate"
             position_controlled = info.actuation == "position"
@@ -303,6 +319,8 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
                     if estimate is None
                     else _estimated_fall(truth, com_start_z, seen.time_s)
                 )
+                if fall is None and isinstance(backend, SafeRobot) and backend.fell:
+                    fall = (seen.time_s, f"fall protection ({backend.fall_direction})")
                 if fall and fall_time is None:
                     status = "fell"
                     fall_time, fall_reason = fall
@@ -317,7 +335,7 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
             status = "diverged"
     except RobotFault as exc:
         status, fault = "robot_fault", str(exc)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, StopRequested):  # Ctrl-C, or the robot's chest button
         status = "interrupted"
     wall = time.perf_counter() - wall_start
     ts = log.frame()
@@ -334,6 +352,7 @@ def simulate(scenario: Scenario, progress: Callable[[float], None] | None = None
         simulated_s=simulated,
         metrics_source=source,
         fault=fault,
+        safety_events=tuple(events),
     )
 
 

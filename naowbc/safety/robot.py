@@ -373,7 +373,7 @@ class SafeRobot(Backend):
     def _stop(self, why: str) -> None:
         """The stop sequence (upright), a ramp-down in place (not upright), or nothing
         (not stiff). Faults while stopping are recorded, not raised: the commands do not
-        depend on the readings."""
+        depend on the readings, and the fault that led here is the one to report."""
         if self.state in ("stopped", "stopping", "faulted", "idle") or self._sensors is None:
             return
         config, last = self.config, self._last_sent
@@ -409,7 +409,7 @@ class SafeRobot(Backend):
                     self._sensors = sensors_of(self._reading)
                 except RobotFault:
                     pass
-        except RobotFault as fault:
+        except NaowbcError as fault:  # a robot fault, or a link its backend already closed
             self.state = "faulted"
             self._record("stop_aborted", f"the robot stopped answering: {fault}")
             return

@@ -201,10 +201,13 @@ def start_ramp(
     measured: np.ndarray, target_stiffness: np.ndarray, ramp_s: float, period_s: float
 ) -> list[PositionCommand]:
     """The start: the measured positions held while stiffness ramps linearly from 0 (the
-    first command) to ``target_stiffness`` (the last), over ``ramp_s``."""
-    n = _cycles(ramp_s, period_s)
+    first command) to ``target_stiffness`` (the last), over ``ramp_s``. ``ramp_s = 0``: no
+    ramp, one command at the target (for a robot that is already stiff)."""
     target = np.asarray(target_stiffness, dtype=float)
     positions = np.asarray(measured, dtype=float).copy()
+    if ramp_s <= 0.0:
+        return [PositionCommand(positions, target.copy())]
+    n = _cycles(ramp_s, period_s)
     return [PositionCommand(positions.copy(), target * (k / n)) for k in range(n + 1)]
 
 

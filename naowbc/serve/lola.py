@@ -521,6 +521,7 @@ class LolaServer:
         np.savez(
             path,
             command_time_s=np.array([c.time_s for c in commands]),
+            command_sim_time_s=np.array([c.sim_time_s for c in commands]),
             command_answer_s=np.array([c.answer_s for c in commands]),
             command_positions=np.array([c.positions for c in commands]).reshape(-1, n),
             command_stiffness=np.array([c.stiffness for c in commands]).reshape(-1, n),

@@ -1,0 +1,138 @@
+"""A controller run end to end against a robot served on loopback in another process
+(``naowbc serve lola``): the scenario's controller, the safety layer and the LoLA backend
+on this side; the emulated NAO6 behind a real UNIX socket on the other. Robot faults end
+the run with exit code 4 and a ``robot_fault`` folder."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+import yaml
+from click.testing import CliRunner
+
+from naowbc.cli import main
+from naowbc.paths import scenarios_dir
+from naowbc.serve.lola import Fault, LolaServer
+
+NAO6 = scenarios_dir() / "nao6_balance.yaml"
+# The served robot's true torso tilt while it shifts onto one foot and holds: the
+# emulated variant of the same scenario peaks at 8.3° (measured); a fall is beyond 45°.
+# 15° leaves room for the loopback's jitter (late cycles on a loaded machine).
+STANDING_TILT_LIMIT_RAD = np.radians(15.0)
+# The positions the emulated NAO6 takes in the emulated variant track the virtual model to
+# 1.4e-3 rad RMS (measured); the issue's target for the emulated kick is 0.02 rad.
+TRACKING_LIMIT_RAD = 0.02
+
+
+def _scenario_on(tmp_path, socket_path: str, duration_s: float, **backend) -> str:
+    """nao6_balance on ``socket_path``; the watchdog at 0.5 s unless a test is about it (a
+    loaded test machine makes the loopback's cycles late by up to ~0.35 s, measured)."""
+    data = yaml.safe_load(NAO6.read_text())
+    data["duration"] = duration_s
+    data["backend"].update(socket=socket_path, watchdog_s=0.5)
+    data["backend"].update(backend)
+    data.pop("variants")
+    path = tmp_path / "nao6.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return str(path)
+
+
+def _serve(socket_path: str, record: str) -> subprocess.Popen:
+    server = subprocess.Popen(
+        [sys.executable, "-m", "naowbc.cli", "serve", "lola", "--socket", socket_path,
+         "--record", record],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    line = server.stdout.readline()
+    assert "serving the emulated NAO (v6) over LoLA" in line, server.stderr.read()
+    return server
+
+
+def _stop(server: subprocess.Popen) -> None:
+    server.send_signal(signal.SIGINT)
+    server.communicate(timeout=30)
+
+
+def _run_folder(out) -> str:
+    (folder,) = [os.path.join(d, f) for d, _, fs in os.walk(out) for f in fs
+                 if f == "manifest.json"]  # fmt: skip
+    return os.path.dirname(folder)
+
+
+def test_nao6_balance_on_a_served_nao6_stays_up(tmp_path):
+    sock, record = str(tmp_path / "lola"), str(tmp_path / "record.npz")
+    scenario = _scenario_on(tmp_path, sock, duration_s=4.0)
+    server = _serve(sock, record)
+    try:
+        result = CliRunner().invoke(main, ["run", scenario, "--out", str(tmp_path / "out")])
+    finally:
+        _stop(server)
+    assert result.exit_code == 0, result.output
+    folder = _run_folder(tmp_path / "out")
+    manifest = json.loads(open(os.path.join(folder, "manifest.json")).read())
+    assert manifest["status"] == "ok" and manifest["metrics_source"] == "estimate"
+    kinds = [e["kind"] for e in manifest["safety_events"]]
+    assert kinds[0] == "start_ramp" and "stop_sequence" in kinds
+    metrics = pd.read_csv(os.path.join(folder, "metrics.csv")).iloc[0]
+    assert metrics["joint_tracking_rms_rad"] < TRACKING_LIMIT_RAD
+    ts = pd.read_parquet(os.path.join(folder, "timeseries.parquet"))
+    assert "hold" in set(ts["phase"]) and not ts["contact_right"].iloc[-1]  # on one foot
+    # the robot's side: it stayed up, and every command it got was finite and in its limits
+    data = np.load(record)
+    # up to the end of the stop sequence's crouch (the last command at the run's stiffness,
+    # 0.8; float32 on the wire). Then stiffness ramps to stop_stiffness 0 and the emulated
+    # NAO folds out of the crouch (its model has no seat to sit on: see the README).
+    stiff = data["command_stiffness"].max(axis=1) >= 0.8 - 1e-6
+    crouched_s = data["command_sim_time_s"][np.flatnonzero(stiff)[-1]]
+    during = data["truth_time_s"] <= crouched_s
+    assert during.sum() > 3.0 / 0.012  # the run and the crouch, not only the start
+    assert not data["truth_fell"][during].any()
+    assert data["truth_tilt_rad"][during].max() < STANDING_TILT_LIMIT_RAD
+    positions, stiffness = data["command_positions"], data["command_stiffness"]
+    assert np.isfinite(positions).all() and np.isfinite(stiffness).all()
+    float32_rounding = 1e-6  # an angle at a limit, rounded to float32 on the wire
+    assert np.all(positions >= data["lower"] - float32_rounding)
+    assert np.all(positions <= data["upper"] + float32_rounding)
+    assert np.all((stiffness >= 0.0) & (stiffness <= 1.0))
+    # the stop sequence ended at the scenario's stop stiffness (0)
+    assert np.all(stiffness[-1] == 0.0)
+    print(f"\nserved NAO6: true tilt max {np.degrees(data['truth_tilt_rad'][during].max()):.2f}°"
+          f" (fell after the stop: {bool(data['truth_fell'].any())}), "
+          f"tracking {metrics['joint_tracking_rms_rad']:.2e} rad, "
+          f"tick p99 {metrics['tick_ms_p99']:.2f} ms")  # fmt: skip
+
+
+def test_a_robot_fault_ends_the_run_with_exit_code_4_and_a_labelled_folder(tmp_path):
+    sock = str(tmp_path / "lola")
+    # a NaN knee reading 1.5 s in (the start ramp takes 1 s): a sensor fault
+    with LolaServer(sock, fault=Fault("nan", after_frames=125)):
+        scenario = _scenario_on(tmp_path, sock, duration_s=4.0)
+        result = CliRunner().invoke(main, ["run", scenario, "--out", str(tmp_path / "out")])
+    assert result.exit_code == 4, result.output
+    assert "robot fault (non_finite)" in result.output
+    assert len([line for line in result.output.splitlines() if "robot fault" in line]) == 1
+    folder = _run_folder(tmp_path / "out")
+    assert (
+        "robot_fault" in os.path.basename(folder)
+        or json.loads(open(os.path.join(folder, "manifest.json")).read())["status"] == "robot_fault"
+    )
+    ts = pd.read_parquet(os.path.join(folder, "timeseries.parquet"))
+    assert 0 < len(ts) < 4.0 / 0.012  # everything up to the fault, not beyond
+
+
+def test_watchdog_fault_when_the_robot_goes_silent(tmp_path):
+    sock = str(tmp_path / "lola")
+    with LolaServer(sock, fault=Fault("silence", after_frames=125)):
+        scenario = _scenario_on(tmp_path, sock, duration_s=4.0, watchdog_s=0.1)
+        started = time.perf_counter()
+        result = CliRunner().invoke(main, ["run", scenario, "--out", str(tmp_path / "out")])
+    assert result.exit_code == 4, result.output
+    assert "robot fault (watchdog)" in result.output
+    assert time.perf_counter() - started < 30.0  # the run ended, it did not hang
