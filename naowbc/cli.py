@@ -472,5 +472,41 @@ def bench(repeats: int, as_json: bool) -> None:
         stdout().print(table)
 
 
+@main.group(short_help="Serve an emulated robot over a real low-level protocol.")
+def serve() -> None:
+    """Serve the emulated NAO over a robot's own protocol on a local socket, to test a
+    hardware backend without hardware. Ctrl-C stops the server (exit 0)."""
+
+
+@serve.command("naoqi", short_help="The emulated NAO V5 as NAOqi's ALMemory and DCM (libqi).")
+@click.option(
+    "--listen",
+    "listen_url",
+    default="tcp://127.0.0.1:9559",
+    show_default=True,
+    help="Loopback address to listen on; port 0 picks a free one.",
+)
+@click.option(
+    "--profile",
+    default="v5",
+    show_default=True,
+    type=click.Choice(["v4", "v5"]),
+    help="The emulated robot's profile.",
+)
+@click.option("--seed", type=int, default=0, show_default=True, help="Sensor-noise seed.")
+def serve_naoqi_command(listen_url: str, profile: str, seed: int) -> None:
+    """Serve the emulated NAO (standing, stiff) as ALMemory and DCM services in a libqi
+    session: a DCM cycle every 10 ms, timed commands through aliases, one controller at a
+    time (docs/nao-hardware.md §8.3). Prints the endpoint it listens on.
+
+    \b
+    Example:
+      naowbc serve naoqi --listen tcp://127.0.0.1:9559
+    """
+    from naowbc.serve.naoqi import serve_naoqi
+
+    serve_naoqi(listen_url, profile, seed)
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()
