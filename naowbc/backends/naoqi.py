@@ -32,8 +32,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import socket
 import time
 import uuid
+from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -72,7 +74,11 @@ FOOT_DEVICES = {"left": "LFoot", "right": "RFoot"}
 FOLLOWER, LEADER = "RHipYawPitch", "LHipYawPitch"
 CONTROL_PERIOD_S = 0.010  # DCM cycle on V4/V5 (§6)
 VERSIONS = ("v4", "v5")
+RETRY_S = 0.002  # between reads of a cycle not published yet (each one costs the robot too)
 CHARGE_WARNING = 0.2  # warn below 20 % battery
+# libqi's errors for a call that the session's end cut short (a closing NAOqi unregisters
+# its services first: "Service removed"), seen before the disconnected signal arrives
+LOST_CONNECTION_MESSAGES = ("service removed", "not connected", "disconnected", "socket")
 
 
 def import_qi():
@@ -304,7 +310,8 @@ class NaoqiBackend(Backend):
         self._t0_ms: int | None = None
         self._last_ms: int | None = None
         self._last_new_wall = 0.0
-        self._lag_ms = math.inf
+        self._lag_ms = 0.0
+        self._lags: deque[float] = deque(maxlen=50)
         self._sent_stiffness: np.ndarray | None = None
         self.polls = 0  # getListData calls since reset (cycles + early retries)
         self.cycles = 0
@@ -335,6 +342,7 @@ class NaoqiBackend(Backend):
         self.close()
         qi = import_qi()
         self._disconnected = False
+        self._probe()
         session = qi.Session()
         try:
             session.connect(self.url, _async=True).value(int(1000 * self.connect_timeout_s))
@@ -359,7 +367,7 @@ class NaoqiBackend(Backend):
         dcm_ms, sensors = self._read()
         self._t0_ms = self._last_ms = dcm_ms
         self._last_new_wall = time.monotonic()
-        self._lag_ms = math.inf
+        self._lags.clear()
         self._track_lag(dcm_ms, self._last_new_wall)
         return self._reading(dcm_ms, sensors, missed=0)
 
@@ -410,6 +418,20 @@ class NaoqiBackend(Backend):
 
     # --- transport ---------------------------------------------------------------------
 
+    def _probe(self) -> None:
+        """A plain TCP connection first: with Pinocchio loaded before libqi (both bring
+        their own Boost), freeing a qi session whose connect failed hangs the process
+        (docs/nao-hardware.md §8.3), so a robot that is not there must be seen before a
+        session exists."""
+        host, _, port = self.url.split("://", 1)[1].rpartition(":")
+        try:
+            with socket.create_connection((host.strip("[]"), int(port)), self.connect_timeout_s):
+                pass
+        except (OSError, ValueError) as exc:
+            raise RobotFault(
+                "connection", f"cannot connect to NAOqi at {self.url}: {exc}"
+            ) from None
+
     def _on_disconnected(self, reason=None) -> None:
         self._disconnected = True
 
@@ -430,7 +452,8 @@ class NaoqiBackend(Backend):
             return future.value(max(1, int(1000 * self.watchdog_s)))
         except RuntimeError as exc:
             message = str(exc).split("\n")[0]
-            if self._disconnected or self._session is None or not self._session.isConnected():
+            lost = any(m in message.lower() for m in LOST_CONNECTION_MESSAGES)
+            if lost or self._disconnected or not self._session or not self._session.isConnected():
                 raise RobotFault(
                     "connection", f"{what}: the session to {self.url} was lost ({message})"
                 ) from None
@@ -453,11 +476,11 @@ class NaoqiBackend(Backend):
 
     def _wait_next_cycle(self) -> RobotReading:
         """Read until ``DCM/Time`` advances: the first read when the next cycle's data is
-        due, retries every millisecond, a RobotFault ``watchdog`` after ``watchdog_s``.
+        due, retries every ``RETRY_S``, a RobotFault ``watchdog`` after ``watchdog_s``.
 
-        When data is due comes from the DCM clock: ``lag`` is the smallest delay seen
-        between a cycle's DCM time and its reading's arrival here (local clock minus DCM
-        clock, ms), so the next cycle's data is due at ``DCM/Time + period + lag``. (Timing
+        When data is due comes from the DCM clock: ``lag`` is the usual delay between a
+        cycle's DCM time and its reading's arrival here (local clock minus DCM clock, ms;
+        :meth:`_track_lag`), so the next cycle's data is due at ``DCM/Time + period + lag``. (Timing
         the read from the previous reading's arrival instead lets every read slip by a
         round trip until a cycle is skipped.)"""
         deadline = self._last_new_wall + self.watchdog_s
@@ -481,7 +504,7 @@ class NaoqiBackend(Backend):
                     f"no new DCM cycle for {1000 * (now - self._last_new_wall):.0f} ms "
                     f"({DCM_TIME_KEY} stuck at {dcm_ms}; watchdog {1000 * self.watchdog_s:.0f} ms)",
                 )
-            pause = min(0.001, deadline - now)
+            pause = min(RETRY_S, deadline - now)
         missed = max(0, round((dcm_ms - self._last_ms) / (1000 * CONTROL_PERIOD_S)) - 1)
         self._last_ms, self._last_new_wall = dcm_ms, now
         self._track_lag(dcm_ms, now)
@@ -489,10 +512,11 @@ class NaoqiBackend(Backend):
         return self._reading(dcm_ms, sensors, missed)
 
     def _track_lag(self, dcm_ms: int, now: float) -> None:
-        """The smallest arrival lag seen, let rise slowly (0.01 ms a cycle) so that a
-        drift between the two clocks cannot leave it too early for good."""
-        lag = 1000.0 * now - dcm_ms
-        self._lag_ms = min(self._lag_ms + 0.01, lag)
+        """``lag``: the lower quartile of the last 50 arrival lags (local clock minus DCM
+        clock, ms). The minimum would be the earliest a reading ever came, so that with a
+        jittery cycle most reads would come too early and be repeated."""
+        self._lags.append(1000.0 * now - dcm_ms)
+        self._lag_ms = float(np.percentile(self._lags, 25))
 
     def _reading(self, dcm_ms: int, sensors: NaoSensors, missed: int) -> RobotReading:
         time_s = (dcm_ms - self._t0_ms) / 1000.0

@@ -211,12 +211,13 @@ class ServedNao:
                 values[pk], values[hk] = positions[i], stiffness[i]
             left, right = self.nao.joint_index(LEADER), self.nao.joint_index(FOLLOWER)
             positions[right], stiffness[right] = positions[left], stiffness[left]
-            self._sent = values
-            self._write_actuators()
         obs = _emulated_cycle(self.backend, PositionCommand(positions, stiffness))
         with self.lock:
             self._record_truth(obs)
             if "time_stops" not in self.faults:
+                # the values sent at T with the sensors of T, in one step under the lock
+                for key, value in values.items():
+                    self.memory[key] = float(value)
                 self._publish(obs, now)
             self.cycles += 1
             self.cycle_ms_max = max(self.cycle_ms_max, 1000.0 * (time.monotonic() - started))
