@@ -5,9 +5,11 @@ a real libqi session on loopback, never a mock of the client library
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import math
 import re
 import select
+import signal
 import subprocess
 import sys
 import time
@@ -35,13 +37,22 @@ KNEE = joint_key("LKneePitch", "Position/Sensor")
 NAO_MASS_KG = 5.305
 
 
+def _die_with_parent() -> None:
+    """In the server's child process: SIGTERM when the test process dies (a killed test run
+    leaves no server behind). Linux prctl(PR_SET_PDEATHSIG); elsewhere nothing."""
+    with contextlib.suppress(OSError, AttributeError):
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)
+
+
 @contextlib.contextmanager
 def served(tmp_path, profile: str = "v5", seed: int = 0):
     """A served robot in a subprocess on a free loopback port; yields its URL."""
     log = open(tmp_path / f"serve-{profile}-{seed}-{time.monotonic_ns()}.log", "w")
     command = [sys.executable, "-m", "naowbc.cli", "serve", "naoqi"]
     command += ["--listen", "tcp://127.0.0.1:0", "--profile", profile, "--seed", str(seed)]
-    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=log, text=True)
+    proc = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=log, text=True, preexec_fn=_die_with_parent
+    )
     try:
         deadline, url = time.monotonic() + 120.0, None
         while url is None:
@@ -436,3 +447,14 @@ def test_holding_the_measured_posture_keeps_the_robot_up(tmp_path, nao):
             joint, what = key.split("/")[2], key.split("/")[3]
             low, high = limits[joint] if what == "Position" else (0.0, 1.0)
             assert all(low <= v <= high for v in per_actuator), (key, per_actuator)
+
+
+def test_a_v4_has_no_yaw_gyro(tmp_path, nao):
+    with served(tmp_path, profile="v4") as url:
+        with NaoqiBackend(nao, url, version="v4") as backend:
+            assert not backend.info.has_yaw_gyro
+            gyro = backend.reset().sensors.gyro_rad_s
+            assert np.isnan(gyro[2]) and np.isfinite(gyro[:2]).all()
+        with NaoqiBackend(nao, url) as backend, pytest.raises(RobotFault) as raised:
+            backend.reset()  # a V5 client asks for GyroscopeZ
+        assert raised.value.kind == "missing_key" and "GyroscopeZ" in str(raised.value)

@@ -543,3 +543,69 @@ def serve_naoqi(
         session.close()
         cycling.set()
         thread.join(timeout=2.0)
+
+
+def measure_round_trips(url: str, calls: int = 500) -> dict[str, float]:
+    """Round trips to a served (or real) NAOqi at ``url``, ms, p50 and p99 over ``calls``
+    calls each: ``getListData`` of every sensor key of the full model, ``setAlias`` of the
+    23 joint positions (time-separate, one date), and one cycle's worth of calls back to
+    back (``getTime``, ``setAlias``, ``getListData``), paced at 10 ms like a controller.
+    The positions sent are the robot's own commands read back, so it does not move."""
+    from naowbc.backends.naoqi import sensor_keys
+    from naowbc.model import load_model
+    from naowbc.paths import models_dir
+
+    qi = import_qi()
+    nao = load_model(models_dir() / "nao_h25_v50.urdf")
+    keys = list(sensor_keys(nao.joint_names).keys)
+    position_keys, _ = actuator_keys(nao.joint_names)
+    session = qi.Session()
+    session.connect(url)
+    try:
+        memory, dcm = session.service("ALMemory"), session.service("DCM")
+        alias = "naowbc/round-trip/positions"
+        dcm.createAlias([alias, list(position_keys)])
+        held = [[float(v)] for v in memory.getListData(list(position_keys))]
+        timings: dict[str, list[float]] = {"getListData": [], "setAlias": [], "cycle": []}
+        for _ in range(calls):
+            t0 = time.perf_counter()
+            memory.getListData(keys)
+            t1 = time.perf_counter()
+            dcm.setAlias([alias, "ClearAll", "time-separate", 0, [dcm.getTime(10)], held])
+            t2 = time.perf_counter()
+            date = dcm.getTime(10)
+            dcm.setAlias([alias, "ClearAll", "time-separate", 0, [date], held])
+            memory.getListData(keys)
+            t3 = time.perf_counter()
+            timings["getListData"].append(t1 - t0)
+            timings["setAlias"].append(t2 - t1)  # with its getTime, as a controller sends
+            timings["cycle"].append(t3 - t2)
+            time.sleep(max(0.0, 0.010 - (time.perf_counter() - t0)))
+        dcm.createAlias([alias, []])
+    finally:
+        session.close()
+    figures = {}
+    for name, samples in timings.items():
+        ms = 1000.0 * np.asarray(samples)
+        figures[f"{name}_ms_p50"] = float(np.percentile(ms, 50))
+        figures[f"{name}_ms_p99"] = float(np.percentile(ms, 99))
+    return figures
+
+
+if __name__ == "__main__":  # pragma: no cover - `python -m naowbc.serve.naoqi [CALLS]`
+    import json
+    import re
+    import subprocess
+
+    command = [sys.executable, "-m", "naowbc.cli", "serve", "naoqi", "--listen"]
+    server = subprocess.Popen([*command, "tcp://127.0.0.1:0"], stdout=subprocess.PIPE, text=True)
+    try:
+        line = server.stdout.readline()
+        found = re.search(r"listening on (tcp://\S+)", line)
+        if not found:
+            raise SystemExit(f"the server did not start: {line!r}")
+        calls = int(sys.argv[1]) if len(sys.argv) > 1 else 500
+        print(json.dumps(measure_round_trips(found.group(1), calls), indent=1))
+    finally:
+        server.terminate()
+        server.wait()
