@@ -540,9 +540,11 @@ def serve_naoqi(
         while not stop.is_set() and not robot.closing.is_set():
             stop.wait(0.05)
     finally:
-        session.close()
+        # the cycle thread first (it ends within a cycle): a thread still inside DART or
+        # libqi when the interpreter exits aborts the process ("terminate called ...")
         cycling.set()
-        thread.join(timeout=2.0)
+        thread.join(timeout=30.0)
+        session.close()
 
 
 def measure_round_trips(url: str, calls: int = 500) -> dict[str, float]:
