@@ -136,3 +136,47 @@ def test_watchdog_fault_when_the_robot_goes_silent(tmp_path):
     assert result.exit_code == 4, result.output
     assert "robot fault (watchdog)" in result.output
     assert time.perf_counter() - started < 30.0  # the run ended, it did not hang
+
+
+# --- NAOqi: the emulated V5 as ALMemory and DCM in a real qi session -----------------------
+
+NAO5 = scenarios_dir() / "nao5_balance.yaml"
+
+
+def test_nao5_balance_on_a_served_v5_stays_up(tmp_path):
+    """nao5_balance through NAOqi's DCM on the served V5, stopped at stiffness 0.2 (where
+    the emulated NAO holds the crouch; at 0 it folds out of it: see the README), so that
+    the robot's own truth covers the whole session."""
+    from tests.test_naoqi import served, session
+
+    data = yaml.safe_load(NAO5.read_text())
+    data.pop("variants")
+    data["duration"] = 4.0
+    with served(tmp_path) as url:
+        data["backend"].update(url=url, watchdog_s=0.5, stop_stiffness=0.2)
+        path = tmp_path / "nao5.yaml"
+        path.write_text(yaml.safe_dump(data))
+        result = CliRunner().invoke(main, ["run", str(path), "--out", str(tmp_path / "out")])
+        with session(url) as s:
+            emu = s.service("NaowbcEmulator")
+            truth, records, limits = emu.truth(), emu.commands(0), emu.jointLimits()
+    assert result.exit_code == 0, result.output
+    folder = _run_folder(tmp_path / "out")
+    manifest = json.loads(open(os.path.join(folder, "manifest.json")).read())
+    assert manifest["status"] == "ok" and manifest["metrics_source"] == "estimate"
+    metrics = pd.read_csv(os.path.join(folder, "metrics.csv")).iloc[0]
+    assert metrics["joint_tracking_rms_rad"] < TRACKING_LIMIT_RAD
+    ts = pd.read_parquet(os.path.join(folder, "timeseries.parquet"))
+    assert "hold" in set(ts["phase"]) and not ts["contact_right"].iloc[-1]  # on one foot
+    assert not truth["fell"] and truth["error"] == ""
+    assert truth["min_torso_up_z"] > np.cos(STANDING_TILT_LIMIT_RAD)
+    for _, _, _alias, _update, keys, _times, values, accepted, reason in records:
+        assert accepted, reason
+        for key, per_actuator in zip(keys, values, strict=True):
+            assert all(np.isfinite(v) for v in per_actuator)
+            joint, what = key.split("/")[2], key.split("/")[3]
+            low, high = limits[joint] if what == "Position" else (0.0, 1.0)
+            assert all(low <= v <= high for v in per_actuator), (key, per_actuator)
+    tracking, tick = metrics["joint_tracking_rms_rad"], metrics["tick_ms_p99"]
+    print(f"\nserved V5: min torso up z {truth['min_torso_up_z']:.4f}, tracking "
+          f"{tracking:.2e} rad, tick p99 {tick:.2f} ms")  # fmt: skip

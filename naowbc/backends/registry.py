@@ -100,11 +100,23 @@ def _lola(scenario, nao: NaoModel) -> Backend:
     return LolaBackend(nao, **_lola_kwargs(scenario))
 
 
+def _naoqi_kwargs(scenario) -> dict[str, object]:
+    b = scenario.backend
+    return {"url": b.url, "version": b.profile, "watchdog_s": b.watchdog_s}
+
+
+def _naoqi(scenario, nao: NaoModel) -> Backend:
+    from naowbc.backends.naoqi import NaoqiBackend
+
+    return NaoqiBackend(nao, **_naoqi_kwargs(scenario))
+
+
 #: ``backend.type`` → factory. One line per adapter.
 BACKENDS: dict[str, BackendFactory] = {
     "dart": _dart,
     "emulated": _emulated,
     "lola": _lola,
+    "naoqi": _naoqi,
 }
 
 
@@ -113,6 +125,7 @@ BACKENDS: dict[str, BackendFactory] = {
 #: scenario, JSON values).
 RECONNECTABLE: dict[str, tuple[str, Callable[[Any], dict[str, object]]]] = {
     "lola": ("naowbc.backends.lola:LolaBackend", _lola_kwargs),
+    "naoqi": ("naowbc.backends.naoqi:NaoqiBackend", _naoqi_kwargs),
 }
 
 
