@@ -150,5 +150,7 @@ def test_every_shipped_scenario_validates_and_runs_briefly(path, tmp_path):
         first_push_end = min((p.start + p.duration for p in loaded.resolve(variant).pushes),
                              default=0.0)  # fmt: skip
         sc = loaded.resolve(variant, duration=max(0.3, first_push_end + 0.05))
+        if sc.backend.type in ("lola", "naoqi"):
+            continue  # a robot: tests/test_robots_e2e.py runs these against served robots
         outcome = simulate(sc)
         assert outcome.status == "ok", (path.name, variant, outcome.fall_reason)
