@@ -10,10 +10,10 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pandas as pd
+import pytest
 import yaml
 from click.testing import CliRunner
 
@@ -109,33 +109,38 @@ def test_nao6_balance_on_a_served_nao6_stays_up(tmp_path):
           f"tick p99 {metrics['tick_ms_p99']:.2f} ms")  # fmt: skip
 
 
-def test_a_robot_fault_ends_the_run_with_exit_code_4_and_a_labelled_folder(tmp_path):
+# Each misbehaviour of the served NAO6 and the fault it must end the run with. They start
+# 1.5 s in (125 frames: after the 1 s start ramp, while the controller runs).
+ROBOT_FAULTS = {
+    "nan": "non_finite",  # a NaN knee reading (the safety layer's sensor check)
+    "out_of_range": "out_of_range",  # a knee reading 10 rad
+    "frozen": "frozen",  # the same frame, byte for byte, for 1 s
+    "temperature": "temperature",  # a knee's temperature status 2
+    "garbage": "malformed",  # bytes that are not MessagePack (the LoLA backend)
+    "truncate": "malformed",  # half a frame, then the socket closes
+    "missing_key": "missing_key",  # frames without Gyroscope
+    "silence": "watchdog",  # no frames, the socket open
+    "drop": "connection",  # the socket closes
+}
+
+
+@pytest.mark.parametrize("misbehaviour", sorted(ROBOT_FAULTS))
+def test_a_robot_fault_ends_the_run_with_exit_code_4_and_a_labelled_folder(tmp_path, misbehaviour):
     sock = str(tmp_path / "lola")
-    # a NaN knee reading 1.5 s in (the start ramp takes 1 s): a sensor fault
-    with LolaServer(sock, fault=Fault("nan", after_frames=125)):
-        scenario = _scenario_on(tmp_path, sock, duration_s=4.0)
+    with LolaServer(sock, fault=Fault(misbehaviour, after_frames=125)) as server:
+        scenario = _scenario_on(tmp_path, sock, duration_s=4.0, watchdog_s=0.3)
         result = CliRunner().invoke(main, ["run", scenario, "--out", str(tmp_path / "out")])
+        violations = server.command_violations()
+    kind = ROBOT_FAULTS[misbehaviour]
     assert result.exit_code == 4, result.output
-    assert "robot fault (non_finite)" in result.output
-    assert len([line for line in result.output.splitlines() if "robot fault" in line]) == 1
+    faults = [line for line in result.output.splitlines() if "robot fault" in line]
+    assert len(faults) == 1 and f"robot fault ({kind})" in faults[0], result.output
     folder = _run_folder(tmp_path / "out")
-    assert (
-        "robot_fault" in os.path.basename(folder)
-        or json.loads(open(os.path.join(folder, "manifest.json")).read())["status"] == "robot_fault"
-    )
+    manifest = json.loads(open(os.path.join(folder, "manifest.json")).read())
+    assert manifest["status"] == "robot_fault" and kind in manifest["fault"]
     ts = pd.read_parquet(os.path.join(folder, "timeseries.parquet"))
     assert 0 < len(ts) < 4.0 / 0.012  # everything up to the fault, not beyond
-
-
-def test_watchdog_fault_when_the_robot_goes_silent(tmp_path):
-    sock = str(tmp_path / "lola")
-    with LolaServer(sock, fault=Fault("silence", after_frames=125)):
-        scenario = _scenario_on(tmp_path, sock, duration_s=4.0, watchdog_s=0.1)
-        started = time.perf_counter()
-        result = CliRunner().invoke(main, ["run", scenario, "--out", str(tmp_path / "out")])
-    assert result.exit_code == 4, result.output
-    assert "robot fault (watchdog)" in result.output
-    assert time.perf_counter() - started < 30.0  # the run ended, it did not hang
+    assert not any(violations.values()), violations  # nothing bad was ever sent
 
 
 # --- NAOqi: the emulated V5 as ALMemory and DCM in a real qi session -----------------------
