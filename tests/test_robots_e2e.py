@@ -185,3 +185,18 @@ def test_nao5_balance_on_a_served_v5_stays_up(tmp_path):
     tracking, tick = metrics["joint_tracking_rms_rad"], metrics["tick_ms_p99"]
     print(f"\nserved V5: min torso up z {truth['min_torso_up_z']:.4f}, tracking "
           f"{tracking:.2e} rad, tick p99 {tick:.2f} ms")  # fmt: skip
+
+
+def test_check_reads_the_served_nao6_and_sends_only_zero_stiffness_holds(tmp_path):
+    sock = str(tmp_path / "lola")
+    with LolaServer(sock) as server:
+        scenario = _scenario_on(tmp_path, sock, duration_s=4.0)
+        result = CliRunner().invoke(main, ["run", scenario, "--check"])
+        commands = list(server.commands)
+    assert result.exit_code == 0, result.output
+    for shown in ("LKneePitch", "gyro", "FSR", "battery", "temp"):
+        assert shown.lower() in result.output.lower(), shown
+    one_second = round(1.0 / 0.012)
+    assert len(commands) >= one_second
+    assert all(np.all(c.stiffness == 0.0) for c in commands)
+    assert not (tmp_path / "results").exists()  # a check writes no run folder
