@@ -282,6 +282,12 @@ class LolaBackend(Backend):
             except (BlockingIOError, InterruptedError):
                 return newest
             except OSError as exc:
+                # a robot that hangs up with our answer unread resets the socket (after the
+                # bytes it sent): a message cut off before that is still a truncated message
+                if self._reader.pending:
+                    raise RobotFault(
+                        "malformed", f"a truncated message, then the robot reset the link: {exc}"
+                    ) from exc
                 raise RobotFault("connection", f"LoLA socket {self.socket_path}: {exc}") from exc
             if not data:
                 if self._reader.pending:
