@@ -46,6 +46,7 @@ from naowbc.model import both_sides
 __all__ = [
     "COULOMB_FRACTION_OF_STALL",
     "PROFILES",
+    "SERVO_LAWS",
     "Motor",
     "NaoProfile",
     "PT2Target",
@@ -213,7 +214,17 @@ class NaoProfile:
       - ``pt2`` {joint: :class:`PT2Target`}: the measured position response per joint.
       - ``servo_tracking_time_s`` [s]: time constant with which a servo pulls its joint
         back onto the PT2 reference (the velocity it asks for is ``ẏ + (y − q) / this``);
-        see the ``emulated`` backend.
+        see the ``emulated`` backend (``servo_law: constraint``).
+      - ``servo_law``: how the emulator's servos act on the joints: ``"constraint"`` (a
+        rigid DART servo constraint holds the joint on its PT2 reference, torque bounded
+        by stiffness and motor) or ``"pd"`` (the motor board's position loop as a torque
+        law, ``τ = K (y − q) + B (ẏ − q̇) + J ÿ``, stepped implicitly; a loaded joint
+        deflects by ``τ / K``); see the ``emulated`` backend.
+      - ``servo_saturation_error_rad`` [rad] (``"pd"``): the position error at which the
+        position loop asks for the stall torque: each joint's stiffness is
+        ``K = τ_stall / this``.
+      - ``servo_damping_ratio`` (``"pd"``): the loop's damping ratio on the unloaded
+        joint, ``B = 2 ζ √(K J)`` with ``J`` the joint's unloaded inertia.
 
     Motors
       - ``motors`` {joint: :class:`Motor`}: each joint's DC motor and gearbox, joint side.
@@ -237,6 +248,9 @@ class NaoProfile:
     encoder_bits: int
     pt2: Mapping[str, PT2Target]
     servo_tracking_time_s: float
+    servo_law: str
+    servo_saturation_error_rad: float
+    servo_damping_ratio: float
     fsr_range_kg: float
     fsr_noise_kg: float
     fsr_zero_threshold: float
@@ -264,6 +278,9 @@ class NaoProfile:
             raise ProfileError(self.name, "motors", sorted(self.motors), "a motor per joint")
 
 
+# The emulator's servo laws (see NaoProfile.servo_law).
+SERVO_LAWS = ("constraint", "pd")
+
 # Validation: (kind, message). Kinds: "pos" > 0 finite, "nonneg" >= 0 finite, "pos_or_inf".
 _RULES: dict[str, tuple[str, str]] = {
     "cycle_s": ("pos", "a positive number of seconds"),
@@ -278,6 +295,9 @@ _RULES: dict[str, tuple[str, str]] = {
     "angle_filter_time_constant_s": ("pos", "a positive number of seconds"),
     "encoder_bits": ("bits", "an integer from 1 to 32"),
     "servo_tracking_time_s": ("pos", "a positive number of seconds"),
+    "servo_law": ("servo_law", "one of " + ", ".join(SERVO_LAWS)),
+    "servo_saturation_error_rad": ("pos", "a positive angle (rad)"),
+    "servo_damping_ratio": ("pos", "a positive damping ratio"),
     "fsr_range_kg": ("pos", "a positive number (kg)"),
     "fsr_noise_kg": ("nonneg", "a number >= 0 (kg)"),
     "fsr_zero_threshold": ("nonneg", "a number >= 0 (kg)"),
@@ -297,6 +317,8 @@ def _is_number(value: object) -> bool:
 def _check(profile: str, key: str, value: Any, kind: str, allowed: str) -> None:
     if kind == "bool":
         ok = isinstance(value, bool)
+    elif kind == "servo_law":
+        ok = isinstance(value, str) and value in SERVO_LAWS
     elif kind in ("count", "bits"):
         ok = isinstance(value, int) and not isinstance(value, bool) and value >= 0
         ok = ok and (kind == "count" or 1 <= value <= 32)
@@ -327,6 +349,12 @@ _V5 = NaoProfile(
     # bandwidths (1/T ~ 30-50 /s), so an unloaded joint follows its measured PT2 fit; the
     # torque it may use is bounded by the stiffness, which is what makes it compliant.
     servo_tracking_time_s=0.005,
+    servo_law="constraint",  # the rigid servo constraint (see the emulated backend)
+    # [U] the motor board's position gain is not published (§5.1): 0.02 rad (1.1°) of
+    # error asks for the stall torque, so a leg joint carrying the ~1-3 N·m of a NAO on
+    # one foot deflects by 0.1-0.3°; K = τ_s / 0.02 = 445-684 N·m/rad on the V5 legs.
+    servo_saturation_error_rad=0.02,
+    servo_damping_ratio=1.0,  # [U] critically damped on the unloaded joint
     fsr_range_kg=25.0 / 9.81,  # §7.3 [V] "working range from 0 N to 25 N", values in kg
     fsr_noise_kg=0.01,  # [U] not published
     fsr_zero_threshold=0.04,  # §7.3 [S] NAO6 datasheet "Sensitivity: 40 g approx."

@@ -61,6 +61,28 @@ What happens in one cycle, and the assumptions behind it:
   about a third of their real limit, which made a one-legged NAO's ankle saw-tooth and
   creep. The servo constraint is solved with the contacts, so the recorded torque is
   what the physics applied (checked against the statics in the tests).
+- **Servos as a torque law** (``servo_law: pd`` in the profile; the default is the
+  constraint above). The motor board's position loop acts on each joint as a torque,
+  ``τ = K (y − q) + B (ẏ − q̇) + J ÿ + f(ẏ)``, on the same PT2 reference ``(y, ẏ, ÿ)``:
+  ``K = τ_s / servo_saturation_error_rad`` (the error that asks for the stall torque, [U]
+  0.02 rad: 445 N·m/rad on a V5 leg pitch joint, 684 on a roll), ``B = 2 ζ √(K J)``
+  (``ζ = servo_damping_ratio``, [U] 1), ``J`` the joint's unloaded inertia (the diagonal
+  of DART's mass matrix at the zero posture, nominal plant), so the unloaded joint moves
+  along its fit, and ``f(ẏ)`` the gearbox friction the reference motion meets (the fits
+  were measured on joints with friction). The torque is clipped to ``±s τ_stall`` and to
+  the motor envelope at the step's start speed, as above; the gearbox's Coulomb friction
+  is DART's joint friction constraint (solved with the contacts: real stiction), its
+  viscous friction an explicit ``−d q̇``. A loaded joint at rest sits ``τ / K`` off its
+  reference. Stepped as a backward-Euler (stable) PD: ``q̇, q`` at the end of the step
+  stand in for the start's, with the step's acceleration predicted from the robot's
+  dynamics, ``(M + h B + h² K) a = τ₀ − c``, the feet on the ground held in place (a
+  KKT system; without them a stance leg "falls" in the prediction and its servos give
+  only part of ``K (y − q)``). An explicit PD at 1 ms is unstable here (a foot's ~3e-4
+  kg·m² behind 684 N·m/rad), and DART's own implicit springs are not seen by its contact
+  solver (above). With both feet down the load is now shared (both edges of each foot
+  read on the FSRs). Known limits: the prediction ignores the joints' stiction, so a
+  stance joint held partly by it (the hip pitch on one foot) sits off ``τ / K``; and the
+  emulated kick falls on this law (the balance stands), so it is not the default.
 - **Encoders.** The true angle rounded to ``2π / 2**encoder_bits``.
 - **Gyro.** Torso angular velocity in the IMU frame (at the end of the cycle) + a bias
   (drawn at reset, then a random walk) + white noise, clipped to the range; NaN z on V4.
@@ -133,7 +155,9 @@ __all__ = [
     "FsrCells",
     "JointServos",
     "PlantError",
+    "PositionLoopGains",
     "fsr_cell_positions",
+    "position_loop_gains",
     "pt2_step_metrics",
     "pt2_step_response",
     "pt2_transition",
@@ -180,6 +204,28 @@ def joint_servos(profile: NaoProfile, joint_names: Sequence[str]) -> JointServos
     fits = [profile.pt2[name] for name in joint_names]
     T, D, K, V = (np.array([getattr(fit, key) for fit in fits]) for key in "TDKV")
     return JointServos(T, D, K, V, joint_motors(profile, joint_names))
+
+
+@dataclass(frozen=True, eq=False)
+class PositionLoopGains:
+    """``servo_law: pd``, per plant joint: the position loop's stiffness ``K`` N·m/rad,
+    damping ``B`` N·m·s/rad, and the unloaded inertia ``J`` kg·m² its gains and its
+    acceleration feedforward are set for."""
+
+    stiffness: np.ndarray
+    damping: np.ndarray
+    inertia: np.ndarray
+
+
+def position_loop_gains(
+    profile: NaoProfile, servos: JointServos, inertia: np.ndarray
+) -> PositionLoopGains:
+    """``K = τ_s / servo_saturation_error_rad`` (the error that asks for the stall torque)
+    and ``B = 2 ζ √(K J)`` (``ζ = servo_damping_ratio`` on the unloaded inertia ``J``)."""
+    inertia = np.asarray(inertia, dtype=float)
+    stiffness = servos.stall / profile.servo_saturation_error_rad
+    damping = 2.0 * profile.servo_damping_ratio * np.sqrt(stiffness * inertia)
+    return PositionLoopGains(stiffness, damping, inertia)
 
 
 def pt2_transition(T: np.ndarray, D: np.ndarray, dt: float) -> np.ndarray:
@@ -447,9 +493,18 @@ class EmulatedBackend(Backend):
         self._joints = [self.skeleton.getJoint(name) for name in self._plant_joints]
         self._lower = np.array([j.getPositionLowerLimit(0) for j in self._joints])
         self._upper = np.array([j.getPositionUpperLimit(0) for j in self._joints])
-        for joint in self._joints:
-            joint.setActuatorType(dart.dynamics.ActuatorType.SERVO)
+        self._pd = profile.servo_law == "pd"
+        if self._pd:
+            self._pd_gains = self._position_loop_gains()
+        coulomb_nm = self.servos.motors.coulomb_friction_nm
+        for joint, coulomb in zip(self._joints, coulomb_nm, strict=True):
+            if self._pd:  # torques set each step; the gearbox's Coulomb friction by DART
+                joint.setActuatorType(dart.dynamics.ActuatorType.FORCE)
+                joint.setCoulombFriction(0, float(coulomb))
+            else:
+                joint.setActuatorType(dart.dynamics.ActuatorType.SERVO)
         n_dofs = self.skeleton.getNumDofs()
+        self._forces = np.zeros(n_dofs)  # "pd": the joint torques applied; root 0
         self._commands = np.zeros(n_dofs)  # joint velocities asked of the servos; root 0
         self._force_lower = np.full(n_dofs, -np.inf)  # the root is not actuated
         self._force_upper = np.full(n_dofs, np.inf)
@@ -466,6 +521,15 @@ class EmulatedBackend(Backend):
         self._fsr = {side: FsrCells(p) for side, p in fsr_cell_positions(nao).items()}
 
         self.fixed_base = bool(fixed_base)
+        self._joint_dofs_all = np.arange(6, n_dofs)  # all but the root's
+        self._pushes = []
+        self._foot_jacobian_dofs = {}
+        for foot in FOOT_BODIES.values():
+            body = self.skeleton.getBodyNode(foot)
+            columns = [
+                body.getDependentGenCoordIndex(i) for i in range(body.getNumDependentGenCoords())
+            ]
+            self._foot_jacobian_dofs[foot] = (body, np.array(columns))
         if self.fixed_base:
             self.skeleton.getRootJoint().setActuatorType(dart.dynamics.ActuatorType.LOCKED)
         self._rng: np.random.Generator | None = None
@@ -642,7 +706,7 @@ class EmulatedBackend(Backend):
             self._queue.append(latched)
         u, s = self._applied
         limit = s * self.servos.stall
-        pushes = self.sim.resolve_pushes(external_forces)
+        pushes = self._pushes = self.sim.resolve_pushes(external_forces)
 
         h = self.physics_dt
         idx = self._plant_dofs
@@ -657,6 +721,13 @@ class EmulatedBackend(Backend):
         specific_force_sum = np.zeros(3)
         for k in range(n):
             q, qd = self._positions[idx], self._velocities[idx]
+            if self._pd:
+                target, tau, motor = self._position_loop_step(u, s, q, qd, limit)
+                trace_q[k], trace_v[k] = self._positions[idx[:na]], self._velocities[idx[:na]]
+                trace_tau[k], trace_target[k] = tau[:na], target[:na]
+                times[k] = self.time_s
+                specific_force_sum += self._accel_step(gravity)
+                continue
             target, rate = self._servo_targets(u, s, q, qd)
             self._commands[idx] = np.clip(rate + tracking_rate * (target - q), -speed, speed)
             self.skeleton.setCommands(self._commands)
@@ -680,12 +751,7 @@ class EmulatedBackend(Backend):
             # stiction, a share we cannot tell apart: all of it counts as the motor's)
             tau = np.asarray(self.skeleton.getJointConstraintImpulses())[idx] / h
             self.sim.record_physics_step(self.sim.last_contacts(), (tau - friction)[:na])
-            point_velocity = np.asarray(self._torso.getLinearVelocity(self._accel_offset))
-            rotation = np.asarray(self._torso.getTransform().rotation())
-            specific_force_sum += rotation.T @ (
-                (point_velocity - self._accel_point_velocity) / h - gravity
-            )
-            self._accel_point_velocity = point_velocity
+            specific_force_sum += self._accel_step(gravity)
             times[k] = self.time_s
             trace_q[k], trace_v[k] = self._positions[idx[:na]], self._velocities[idx[:na]]
             trace_tau[k], trace_target[k] = tau[:na], target[:na]
@@ -694,7 +760,85 @@ class EmulatedBackend(Backend):
         specific_force = self._imu_rotation.T @ (specific_force_sum / n)
         return self._with_sensors(obs, specific_force, dt=self.profile.cycle_s)
 
+    def _accel_step(self, gravity: np.ndarray) -> np.ndarray:
+        """The accelerometer point's specific force over the last physics step, torso
+        frame; remembers the point's velocity for the next."""
+        point_velocity = np.asarray(self._torso.getLinearVelocity(self._accel_offset))
+        rotation = np.asarray(self._torso.getTransform().rotation())
+        acceleration = (point_velocity - self._accel_point_velocity) / self.physics_dt
+        force = rotation.T @ (acceleration - gravity)
+        self._accel_point_velocity = point_velocity
+        return force
+
     # --- servos ----------------------------------------------------------------------------
+
+    def _position_loop_gains(self) -> PositionLoopGains:
+        """``servo_law: pd``: each plant joint's stiffness ``K = τ_s / e_sat``, its
+        unloaded inertia ``J`` (the diagonal of DART's mass matrix with the torso welded,
+        at the zero posture, before any plant error: the nominal robot) and damping
+        ``B = 2 ζ √(K J)``."""
+        positions = self.skeleton.getPositions()
+        self.skeleton.setPositions(np.zeros_like(positions))
+        inertia = np.diag(np.asarray(self.skeleton.getMassMatrix()))[self._plant_dofs].copy()
+        self.skeleton.setPositions(positions)
+        return position_loop_gains(self.profile, self.servos, inertia)
+
+    def _position_loop_step(self, u, s, q, qd, limit):
+        """One physics step of ``servo_law: pd``; returns (reference y, the drive train's
+        torque, the motor's torque) per plant joint."""
+        h, idx, gains = self.physics_dt, self._plant_dofs, self._pd_gains
+        motors = self.servos.motors
+        yd_old = self._ref_v.copy()
+        y, yd = self._servo_targets(u, s, q, qd)
+        ydd = (yd - yd_old) / h  # the reference's acceleration over the step
+        K, B, J = gains.stiffness, gains.damping, gains.inertia
+        # Backward Euler: τ = K (y − q₁) + B (ẏ − q̇₁) + J ÿ with q̇₁ = q̇ + h a, q₁ = q + h q̇₁,
+        # and a from the robot's unconstrained dynamics (M + h B + h² K) a = τ₀ − c.
+        explicit = K * (y - q - h * qd) + B * (yd - qd) + J * ydd
+        # the feedforward also carries the gearbox friction the reference motion meets (the
+        # PT2 fits were measured on joints with their friction)
+        explicit -= self._gearbox_friction(yd)
+        implicit = h * B + h * h * K
+        mass = np.array(self.skeleton.getMassMatrix())
+        rhs = -np.asarray(self.skeleton.getCoriolisAndGravityForces())
+        rhs[idx] += explicit - motors.viscous_friction_nms * qd
+        mass[idx, idx] += implicit
+        acc = np.zeros_like(rhs)
+        if self.fixed_base:
+            dofs = self._joint_dofs_all
+            acc[dofs] = np.linalg.solve(mass[np.ix_(dofs, dofs)], rhs[dofs])
+        else:
+            # the feet on the ground held in place (a stance foot does not fall in the
+            # prediction, so a loaded servo gets its full K (y − q) at rest)
+            rows = []
+            for foot in self.sim.feet_on_ground(self.sim.last_contacts()):
+                body, columns = self._foot_jacobian_dofs[foot]
+                jac = np.zeros((6, len(rhs)))
+                jac[:, columns] = body.getJacobian(np.zeros(3))
+                rows.append(jac)
+            if rows:
+                jac = np.vstack(rows)
+                m = len(jac)
+                kkt = np.block([[mass, jac.T], [jac, np.zeros((m, m))]])
+                acc = np.linalg.lstsq(kkt, np.concatenate([rhs, np.zeros(m)]), rcond=None)[0]
+                acc = acc[: len(rhs)]
+            else:
+                acc = np.linalg.solve(mass, rhs)
+        motor = explicit - implicit * acc[idx]
+        lower, upper = motors.torque_bounds(qd)  # the motor at this speed
+        motor = np.clip(motor, np.clip(lower, -limit, limit), np.clip(upper, -limit, limit))
+        self._forces[idx] = motor - motors.viscous_friction_nms * qd
+        self.skeleton.setForces(self._forces)
+        self.sim.advance(self._pushes)
+        self._positions = self.skeleton.getPositions()
+        self._velocities = self.skeleton.getVelocities()
+        if not (np.isfinite(self._positions).all() and np.abs(self._velocities).max() <= MAX_SPEED):
+            self.sim.check_divergence()
+        # the drive train: motor, viscous friction, and DART's Coulomb friction and end stops
+        impulses = np.asarray(self.skeleton.getJointConstraintImpulses())[idx]
+        tau = self._forces[idx] + impulses / h
+        self.sim.record_physics_step(self.sim.last_contacts(), motor[: self.nao.na])
+        return y, tau, motor
 
     def _latch(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
         """Validate a command; return (positions clipped to the limits, stiffness), with the
