@@ -354,7 +354,11 @@ _V5 = NaoProfile(
     # error asks for the stall torque, so a leg joint carrying the ~1-3 N·m of a NAO on
     # one foot deflects by 0.1-0.3°; K = τ_s / 0.02 = 445-684 N·m/rad on the V5 legs.
     servo_saturation_error_rad=0.02,
-    servo_damping_ratio=1.0,  # [U] critically damped on the unloaded joint
+    # [U] not published. B = 2 ζ √(K J) on the unloaded inertia J; a stance joint carries
+    # 20-700x that inertia, so its damping ratio is ζ √(J / J_stance). At ζ = 1 and 3 the
+    # emulated kick fell in its recovery (3.9 s); at 10 it stands (the velocity feedforward
+    # B ẏ keeps the unloaded step on its PT2 fit). The constraint law's damping is infinite.
+    servo_damping_ratio=10.0,
     fsr_range_kg=25.0 / 9.81,  # §7.3 [V] "working range from 0 N to 25 N", values in kg
     fsr_noise_kg=0.01,  # [U] not published
     fsr_zero_threshold=0.04,  # §7.3 [S] NAO6 datasheet "Sensitivity: 40 g approx."

@@ -921,11 +921,11 @@ def test_the_controller_s_locked_joints_are_held_by_their_own_servos(q_stand):
 # feedforward moves the joint's nominal unloaded inertia along the PT2 reference and
 # carries the gearbox friction of the reference motion, so what remains is the stiction the
 # joint at rest must break and the coupling with the other held joints. Measured (0.05 rad
-# steps, V5): t63 within 0.3 ms of the fit on knee, hip roll, hip pitch, head yaw, 0.7 ms
-# on the ankle pitch, 2.4 ms on the ankle roll (its foot is light: its 0.14 N·m of Coulomb
-# friction is ~4x the torque that accelerates it); overshoot within 0.007.
-PD_T63_TOLERANCE_S = 3e-3
-PD_OVERSHOOT_TOLERANCE = 0.01
+# steps, V5, the profile's gains): t63 within 0.35 ms of the fit on all six joints,
+# overshoot within 0.0031 (knee 0.0155 against 0.0186). Tolerances: 1.5 ms and 0.005, the
+# constraint law's (test_unloaded_joint_follows_its_pt2_fit).
+PD_T63_TOLERANCE_S = 1.5e-3
+PD_OVERSHOOT_TOLERANCE = 0.005
 
 
 @pytest.mark.parametrize(
@@ -948,11 +948,9 @@ def test_a_loaded_joint_deflects_by_its_load_over_its_stiffness(nao):
     as in the statics test above) and K = τ_s / servo_saturation_error_rad, within the
     Coulomb friction's share (±τ_c / K: a joint at rest may be held partly by stiction)
     plus 0.2 mrad (the sway). Measured (V5): knee 1.26 mrad (0.56 N·m / 445 N·m/rad),
-    ankle pitch 2.88 mrad (1.44 N·m), hip roll 4.33 mrad (2.89 N·m / 684 N·m/rad).
-    Not checked, a known miss: the stance hip pitch deflects 1.45 mrad where its 0.34 N·m
-    says 0.76 (its motor gives 0.39 N·m but K (y − q) is 0.64: the backward-Euler step's
-    predicted acceleration, from the dynamics without the joints' stiction, is not zero
-    at rest, and the hip yaw-pitch pair shares the load)."""
+    ankle pitch 2.91 mrad (1.44 N·m; its fit's gain K = 0.999 moves the reference by
+    0.5 mrad), hip roll 4.02 mrad (2.89 N·m / 684 N·m/rad), hip pitch 0.87 mrad (0.34 N·m),
+    ankle roll 0.30 mrad (0.28 N·m)."""
     q0 = standing_configuration(nao, "left")
     backend = make(nao, q0, servo_law="pd")
     backend.reset(q0, np.zeros(nao.nv))
@@ -968,7 +966,7 @@ def test_a_loaded_joint_deflects_by_its_load_over_its_stiffness(nao):
     gains = backend._pd_gains
     motors = backend.servos.motors
     reference = backend.last_cycle.targets[-1]
-    for name in ("LKneePitch", "LAnklePitch", "LHipRoll", "LAnkleRoll"):
+    for name in ("LKneePitch", "LAnklePitch", "LHipRoll", "LHipPitch", "LAnkleRoll"):
         i = nao.joint_index(name)
         k = gains.stiffness[i]
         deflection = obs.q[7 + i] - reference[i]

@@ -258,17 +258,6 @@ class DartWorld:
         """The contacts of the last physics step."""
         return self.world.getLastCollisionResult().getContacts()
 
-    def feet_on_ground(self, contacts) -> list[str]:
-        """The foot bodies (``FOOT_BODIES`` names) in ground contact in ``contacts``."""
-        feet = set()
-        for contact in contacts:
-            owner1 = self._owner(contact.collisionObject1.getShapeFrame())
-            owner2 = self._owner(contact.collisionObject2.getShapeFrame())
-            body = owner2 if owner1 == "ground" else owner1 if owner2 == "ground" else None
-            if body in self._foot_index:
-                feet.add(body)
-        return sorted(feet)
-
     def _damp_ball(self) -> None:
         """The ball's rolling resistance: F = −k_lin m v at the centre and τ = −k_ang I ω,
         with the continuous rates ``k = −ln(1 − c)`` of the Webots fractions (see

@@ -66,7 +66,7 @@ What happens in one cycle, and the assumptions behind it:
   ``τ = K (y − q) + B (ẏ − q̇) + J ÿ + f(ẏ)``, on the same PT2 reference ``(y, ẏ, ÿ)``:
   ``K = τ_s / servo_saturation_error_rad`` (the error that asks for the stall torque, [U]
   0.02 rad: 445 N·m/rad on a V5 leg pitch joint, 684 on a roll), ``B = 2 ζ √(K J)``
-  (``ζ = servo_damping_ratio``, [U] 1), ``J`` the joint's unloaded inertia (the diagonal
+  (``ζ = servo_damping_ratio``, [U] 10), ``J`` the joint's unloaded inertia (the diagonal
   of DART's mass matrix at the zero posture, nominal plant), so the unloaded joint moves
   along its fit, and ``f(ẏ)`` the gearbox friction the reference motion meets (the fits
   were measured on joints with friction). The torque is clipped to ``±s τ_stall`` and to
@@ -75,14 +75,15 @@ What happens in one cycle, and the assumptions behind it:
   viscous friction an explicit ``−d q̇``. A loaded joint at rest sits ``τ / K`` off its
   reference. Stepped as a backward-Euler (stable) PD: ``q̇, q`` at the end of the step
   stand in for the start's, with the step's acceleration predicted from the robot's
-  dynamics, ``(M + h B + h² K) a = τ₀ − c``, the feet on the ground held in place (a
-  KKT system; without them a stance leg "falls" in the prediction and its servos give
-  only part of ``K (y − q)``). An explicit PD at 1 ms is unstable here (a foot's ~3e-4
-  kg·m² behind 684 N·m/rad), and DART's own implicit springs are not seen by its contact
-  solver (above). With both feet down the load is now shared (both edges of each foot
-  read on the FSRs). Known limits: the prediction ignores the joints' stiction, so a
-  stance joint held partly by it (the hip pitch on one foot) sits off ``τ / K``; and the
-  emulated kick falls on this law (the balance stands), so it is not the default.
+  dynamics, ``(M + h B + h² K) a = τ₀ − c + F_c``, ``F_c`` the last step's constraint
+  forces (contacts, stiction, end stops): a robot at rest is predicted at rest, so a
+  loaded servo gives its whole ``K (y − q)`` (without ``F_c`` a stance leg "falls" in
+  the prediction and its servos give only part of it; welding the grounded feet in the
+  prediction instead made the kick fall at 1.0 s). An explicit PD at 1 ms is unstable
+  here (a foot's ~3e-4 kg·m² behind 684 N·m/rad), and DART's own implicit springs are not
+  seen by its contact solver (above). With both feet down the load is now shared (both
+  edges of each foot read on the FSRs). Not the default: see the README for its
+  closed-loop figures (the kick needs ``ζ`` ≈ 10: at 1 and 3 it fell).
 - **Encoders.** The true angle rounded to ``2π / 2**encoder_bits``.
 - **Gyro.** Torso angular velocity in the IMU frame (at the end of the cycle) + a bias
   (drawn at reset, then a random walk) + white noise, clipped to the range; NaN z on V4.
@@ -523,13 +524,6 @@ class EmulatedBackend(Backend):
         self.fixed_base = bool(fixed_base)
         self._joint_dofs_all = np.arange(6, n_dofs)  # all but the root's
         self._pushes = []
-        self._foot_jacobian_dofs = {}
-        for foot in FOOT_BODIES.values():
-            body = self.skeleton.getBodyNode(foot)
-            columns = [
-                body.getDependentGenCoordIndex(i) for i in range(body.getNumDependentGenCoords())
-            ]
-            self._foot_jacobian_dofs[foot] = (body, np.array(columns))
         if self.fixed_base:
             self.skeleton.getRootJoint().setActuatorType(dart.dynamics.ActuatorType.LOCKED)
         self._rng: np.random.Generator | None = None
@@ -803,27 +797,16 @@ class EmulatedBackend(Backend):
         rhs = -np.asarray(self.skeleton.getCoriolisAndGravityForces())
         rhs[idx] += explicit - motors.viscous_friction_nms * qd
         mass[idx, idx] += implicit
+        # the last step's constraint forces (contacts, stiction, end stops) stand in for
+        # this step's: a robot at rest is predicted at rest, so a loaded servo gives its
+        # whole K (y − q)
+        rhs += np.asarray(self.skeleton.getConstraintForces())
         acc = np.zeros_like(rhs)
         if self.fixed_base:
             dofs = self._joint_dofs_all
             acc[dofs] = np.linalg.solve(mass[np.ix_(dofs, dofs)], rhs[dofs])
         else:
-            # the feet on the ground held in place (a stance foot does not fall in the
-            # prediction, so a loaded servo gets its full K (y − q) at rest)
-            rows = []
-            for foot in self.sim.feet_on_ground(self.sim.last_contacts()):
-                body, columns = self._foot_jacobian_dofs[foot]
-                jac = np.zeros((6, len(rhs)))
-                jac[:, columns] = body.getJacobian(np.zeros(3))
-                rows.append(jac)
-            if rows:
-                jac = np.vstack(rows)
-                m = len(jac)
-                kkt = np.block([[mass, jac.T], [jac, np.zeros((m, m))]])
-                acc = np.linalg.lstsq(kkt, np.concatenate([rhs, np.zeros(m)]), rcond=None)[0]
-                acc = acc[: len(rhs)]
-            else:
-                acc = np.linalg.solve(mass, rhs)
+            acc = np.linalg.solve(mass, rhs)
         motor = explicit - implicit * acc[idx]
         lower, upper = motors.torque_bounds(qd)  # the motor at this speed
         motor = np.clip(motor, np.clip(lower, -limit, limit), np.clip(upper, -limit, limit))
