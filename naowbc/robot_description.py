@@ -225,6 +225,8 @@ class NaoProfile:
         ``K = τ_stall / this``.
       - ``servo_damping_ratio`` (``"pd"``): the loop's damping ratio on the unloaded
         joint, ``B = 2 ζ √(K J)`` with ``J`` the joint's unloaded inertia.
+      - ``gear_backlash_rad`` [rad] (``"pd"``): the gearbox's dead band at the joint: the
+        joint is free while the motor side is within half of it either way.
 
     Motors
       - ``motors`` {joint: :class:`Motor`}: each joint's DC motor and gearbox, joint side.
@@ -251,6 +253,7 @@ class NaoProfile:
     servo_law: str
     servo_saturation_error_rad: float
     servo_damping_ratio: float
+    gear_backlash_rad: float
     fsr_range_kg: float
     fsr_noise_kg: float
     fsr_zero_threshold: float
@@ -298,6 +301,7 @@ _RULES: dict[str, tuple[str, str]] = {
     "servo_law": ("servo_law", "one of " + ", ".join(SERVO_LAWS)),
     "servo_saturation_error_rad": ("pos", "a positive angle (rad)"),
     "servo_damping_ratio": ("pos", "a positive damping ratio"),
+    "gear_backlash_rad": ("nonneg", "an angle >= 0 (rad)"),
     "fsr_range_kg": ("pos", "a positive number (kg)"),
     "fsr_noise_kg": ("nonneg", "a number >= 0 (kg)"),
     "fsr_zero_threshold": ("nonneg", "a number >= 0 (kg)"),
@@ -359,6 +363,12 @@ _V5 = NaoProfile(
     # emulated kick fell in its recovery (3.9 s); at 10 it stands (the velocity feedforward
     # B ẏ keeps the unloaded step on its PT2 fit). The constraint law's damping is infinite.
     servo_damping_ratio=10.0,
+    # [U] no NAO figure found, so 0 by default. The "pd" law closes its loop on the motor
+    # side (the reference) and the joint follows through the play, but NAO's encoders sit
+    # on the joint side (§7.1), so its board would take the play up: with 0.5° here, an
+    # unloaded 0.05 rad step stops 4.4 mrad short (t63 6-7 ms late against the fits). Set
+    # it (e.g. 0.5°, a guess for a multi-stage spur gearbox) to study the dead band.
+    gear_backlash_rad=0.0,
     fsr_range_kg=25.0 / 9.81,  # §7.3 [V] "working range from 0 N to 25 N", values in kg
     fsr_noise_kg=0.01,  # [U] not published
     fsr_zero_threshold=0.04,  # §7.3 [S] NAO6 datasheet "Sensitivity: 40 g approx."

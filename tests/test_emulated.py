@@ -1026,3 +1026,33 @@ def test_a_left_hip_yaw_pitch_command_moves_both_hips_on_an_unlocked_controller(
         np.testing.assert_array_equal(traces[0], traces[1])
         np.testing.assert_allclose(traces[0][:, 0], traces[0][:, 1], atol=same[law])
         assert traces[0][-1, 0] == pytest.approx(q[7 + left] - 0.2, abs=2e-3)
+
+
+def test_gear_backlash_is_a_dead_band_between_motor_side_and_joint(nao, q_stand):
+    """``gear_backlash_rad`` (``servo_law: pd``): a joint on the stand (no gravity) driven
+    up and down a 0.1 rad ramp at 0.5 rad/s: on the way up the joint trails the motor side
+    (the servo reference, ``targets``) by half the dead band, on the way down it leads by
+    as much, so the motor side minus the joint differs by the whole band between the two
+    legs (to 5 %: the servo's tracking error while engaged; measured 8.5 mrad for the
+    band's 8.7); without backlash by less than 0.3 mrad (measured)."""
+    band = math.radians(0.5)
+    index = nao.joint_index("HeadYaw")
+    gaps = {}
+    for backlash in (0.0, band):
+        backend, q, _ = bench(
+            nao, q_stand, gravity=False, servo_law="pd", gear_backlash_rad=backlash
+        )
+        legs = {"up": [], "down": []}
+        for k in range(80):  # 20 cycles up, 20 down, 20 up, 20 down
+            leg = "up" if (k // 20) % 2 == 0 else "down"
+            phase = k % 20
+            offset = 0.005 * phase if leg == "up" else 0.1 - 0.005 * phase
+            backend.step(command(nao, q, HeadYaw=offset))
+            # past the first leg, and past each reversal: the motor side turns ~7 cycles
+            # after the command (latency and the PT2's lag), crosses the band in ~2
+            if k >= 20 and phase >= 12:
+                trace = backend.last_cycle
+                legs[leg].extend(trace.targets[:, index] - trace.joint_positions[:, index])
+        gaps[backlash] = np.mean(legs["up"]) - np.mean(legs["down"])
+    assert abs(gaps[0.0]) < 0.05 * band
+    assert gaps[band] == pytest.approx(band, rel=0.05)

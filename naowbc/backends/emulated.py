@@ -73,7 +73,10 @@ What happens in one cycle, and the assumptions behind it:
   the motor envelope at the step's start speed, as above; the gearbox's Coulomb friction
   is DART's joint friction constraint (solved with the contacts: real stiction), its
   viscous friction an explicit ``−d q̇``. A loaded joint at rest sits ``τ / K`` off its
-  reference. Stepped as a backward-Euler (stable) PD: ``q̇, q`` at the end of the step
+  reference. Gear backlash (``gear_backlash_rad``, [U], 0 by default): the reference is
+  the motor side, and the joint gets the law's torque (with ``y`` moved by half the band
+  towards it) only while the motor side is more than half the band away, else none.
+  Stepped as a backward-Euler (stable) PD: ``q̇, q`` at the end of the step
   stand in for the start's, with the step's acceleration predicted from the robot's
   dynamics, ``(M + h B + h² K) a = τ₀ − c + F_c``, ``F_c`` the last step's constraint
   forces (contacts, stiction, end stops): a robot at rest is predicted at rest, so a
@@ -783,15 +786,23 @@ class EmulatedBackend(Backend):
         h, idx, gains = self.physics_dt, self._plant_dofs, self._pd_gains
         motors = self.servos.motors
         yd_old = self._ref_v.copy()
-        y, yd = self._servo_targets(u, s, q, qd)
+        motor_side, yd = self._servo_targets(u, s, q, qd)
+        y = motor_side
         ydd = (yd - yd_old) / h  # the reference's acceleration over the step
         K, B, J = gains.stiffness, gains.damping, gains.inertia
+        # Gear backlash: the reference is the motor side; the joint is driven only once the
+        # motor side has crossed the dead band (half of it either way), else it is free.
+        half = 0.5 * self.profile.gear_backlash_rad
+        gap = y - q
+        engaged = np.abs(gap) > half
+        y = y - np.sign(gap) * half
+        K, B, J = K * engaged, B * engaged, J * engaged
         # Backward Euler: τ = K (y − q₁) + B (ẏ − q̇₁) + J ÿ with q̇₁ = q̇ + h a, q₁ = q + h q̇₁,
         # and a from the robot's unconstrained dynamics (M + h B + h² K) a = τ₀ − c.
         explicit = K * (y - q - h * qd) + B * (yd - qd) + J * ydd
         # the feedforward also carries the gearbox friction the reference motion meets (the
         # PT2 fits were measured on joints with their friction)
-        explicit -= self._gearbox_friction(yd)
+        explicit -= self._gearbox_friction(yd) * engaged
         implicit = h * B + h * h * K
         mass = np.array(self.skeleton.getMassMatrix())
         rhs = -np.asarray(self.skeleton.getCoriolisAndGravityForces())
@@ -821,7 +832,7 @@ class EmulatedBackend(Backend):
         impulses = np.asarray(self.skeleton.getJointConstraintImpulses())[idx]
         tau = self._forces[idx] + impulses / h
         self.sim.record_physics_step(self.sim.last_contacts(), motor[: self.nao.na])
-        return y, tau, motor
+        return motor_side, tau, motor
 
     def _latch(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
         """Validate a command; return (positions clipped to the limits, stiffness), with the
