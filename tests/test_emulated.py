@@ -1007,7 +1007,7 @@ def test_a_left_hip_yaw_pitch_command_moves_both_hips_on_an_unlocked_controller(
     LHipYawPitch step moves LHipYawPitch and RHipYawPitch identically, and the
     RHipYawPitch command and stiffness change nothing (bit for bit). The plant drives the
     two joints by two servos on one command, so "identically" is to their tracking error:
-    measured 1.4e-9 rad (constraint) and 2.3e-5 rad (pd: each deflects under its own
+    measured 1.4e-9 rad (constraint) and 6.1e-6 rad (pd: each deflects under its own
     inertia), held to 1e-8 and 1e-4."""
     same = {"constraint": 1e-8, "pd": 1e-4}
     assert {"LHipYawPitch", "RHipYawPitch"} <= set(nao.joint_names)
