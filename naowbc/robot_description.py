@@ -359,9 +359,10 @@ _V5 = NaoProfile(
     # one foot deflects by 0.1-0.3°; K = τ_s / 0.02 = 445-684 N·m/rad on the V5 legs.
     servo_saturation_error_rad=0.02,
     # [U] not published. B = 2 ζ √(K J) on the unloaded inertia J; a stance joint carries
-    # 20-700x that inertia, so its damping ratio is ζ √(J / J_stance). At ζ = 1 and 3 the
-    # emulated kick fell in its recovery (3.9 s); at 10 it stands (the velocity feedforward
-    # B ẏ keeps the unloaded step on its PT2 fit). The constraint law's damping is infinite.
+    # 20-700x that inertia, so its damping ratio is ζ √(J / J_stance). The emulated kick
+    # (seed 0) fell at ζ = 1 (1.6 s, before a prediction fix; then 3.9 s) and 3 (3.9 s);
+    # at 10 it gets through the swing and falls later (4.3 s), the best found (the velocity
+    # feedforward B ẏ keeps the unloaded step on its PT2 fit). The constraint's is infinite.
     servo_damping_ratio=10.0,
     # [U] no NAO figure found, so 0 by default. The "pd" law closes its loop on the motor
     # side (the reference) and the joint follows through the play, but NAO's encoders sit

@@ -85,8 +85,8 @@ What happens in one cycle, and the assumptions behind it:
   prediction instead made the kick fall at 1.0 s). An explicit PD at 1 ms is unstable
   here (a foot's ~3e-4 kg·m² behind 684 N·m/rad), and DART's own implicit springs are not
   seen by its contact solver (above). With both feet down the load is now shared (both
-  edges of each foot read on the FSRs). Not the default: see the README for its
-  closed-loop figures (the kick needs ``ζ`` ≈ 10: at 1 and 3 it fell).
+  edges of each foot read on the FSRs). Not the default: the emulated kick falls on it
+  after its swing (4.0-4.3 s) and the balance on two of six plant-error seeds (README).
 - **Encoders.** The true angle rounded to ``2π / 2**encoder_bits``.
 - **Gyro.** Torso angular velocity in the IMU frame (at the end of the cycle) + a bias
   (drawn at reset, then a random walk) + white noise, clipped to the range; NaN z on V4.
