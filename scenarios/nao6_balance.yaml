@@ -11,7 +11,7 @@
 # Or in-process, with ground truth: --variant emulated.
 #
 # The safety layer runs on every robot (README "Safety"): it starts only with the torso
-# upright, ramps stiffness from 0 over start_ramp_s, clamps every command inside the joint
+# upright, ramps stiffness up over start_ramp_s, clamps every command inside the joint
 # limits and speeds, and at the end (or Ctrl-C, or a fault) crouches and ramps the
 # stiffness down. There is no ground truth on a robot: metrics are the controller's
 # estimates (metrics_source = estimate).

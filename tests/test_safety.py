@@ -426,13 +426,21 @@ def test_chest_button_hold():
 # --- 4. SafeRobot on the emulated NAO --------------------------------------------------------
 
 
+def _limp_at_reset(k, sensors):
+    """The robot reports stiffness 0 at the reset (a limp robot, as a NAO6 under LoLA is
+    before its client stiffens it), so the start ramps from 0."""
+    if k == 0:
+        return dataclasses.replace(sensors, stiffness=np.zeros_like(sensors.stiffness))
+    return sensors
+
+
 def test_start_ramp_on_the_emulated_robot_keeps_it_standing(nao, motors, limits, q_stand):
-    """The emulated robot starts standing at stiffness 1 (its reset); the ramp starts from
-    0 anyway, as on a real robot. What happens: at low stiffness the legs give way (the
-    knees fold by up to 0.36 rad, the torso drops 2.2 cm in the first 0.16 s), then the
+    """The emulated robot stands at stiffness 1 but reports 0 at the reset (a limp robot
+    held upright): the ramp starts from 0. What happens: at low stiffness the legs give way
+    (the knees fold by up to 0.36 rad, the torso drops 2.2 cm in the first 0.16 s), then the
     rising stiffness lifts the robot back; it never tilts by more than 5°, touches the
     ground only with its feet, and ends the ramp at the measured start posture."""
-    spy = Spy(emulated(nao))
+    spy = Spy(emulated(nao), mutate=_limp_at_reset)
     robot = safe_robot(nao, motors, spy)
     obs = robot.reset(q_stand, np.zeros(nao.nv))
     measured = spy.readings[0].sensors.joint_positions
@@ -450,11 +458,23 @@ def test_start_ramp_on_the_emulated_robot_keeps_it_standing(nao, motors, limits,
     assert [e.kind for e in robot.events] == ["start_ramp"]
 
 
+def test_a_stiff_robot_is_never_softened_at_the_start(nao, motors, q_stand):
+    """A robot that reports stiffness 1 (standing, stiff) is taken over at its stiffness:
+    the ramp never drops below it, so the robot does not sag (tilt under 1°, the noise of
+    a robot standing still)."""
+    spy = Spy(emulated(nao))
+    robot = safe_robot(nao, motors, spy)
+    robot.reset(q_stand, np.zeros(nao.nv))
+    stiffness = np.array([c.stiffness for c in spy.sent])
+    np.testing.assert_allclose(stiffness, 1.0, atol=EXACT)
+    assert max(tilt_deg(r) for r in spy.readings) < 1.0
+
+
 def test_a_slow_ramp_from_zero_lets_the_emulated_robot_fall(nao, motors, q_stand):
     """Why the ramp is short: over 2 s the emulated robot stays at low stiffness too long,
     its legs give way and it falls backwards; the layer sees the fall during the start and
     switches to fall protection (a 1 s ramp keeps it up, the test above)."""
-    spy = Spy(emulated(nao))
+    spy = Spy(emulated(nao), mutate=_limp_at_reset)
     robot = safe_robot(nao, motors, spy, start_ramp_s=2.0)
     robot.reset(q_stand, np.zeros(nao.nv))
     assert robot.state == "fall_protection" and robot.fall_direction == "backward"

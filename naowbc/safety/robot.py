@@ -5,8 +5,9 @@ It wraps any backend that follows the contract of :mod:`naowbc.backends.base` an
 backend itself, so the runner drives it as it drives the robot:
 
 - :meth:`SafeRobot.reset` checks the first reading, refuses to start unless the torso is
-  upright, holds the measured positions and ramps stiffness from 0 to the target over
-  ``start_ramp_s``; it returns the last reading.
+  upright, holds the measured positions and ramps stiffness from the robot's own (0 when
+  limp; never below what it has) to the target over ``start_ramp_s``; it returns the last
+  reading.
 - :meth:`SafeRobot.step` sanitizes every command (:mod:`naowbc.safety.sanitize`), checks
   every reading (:mod:`naowbc.safety.checks`), switches to fall protection on a detected
   fall (the controller's commands are then ignored), stops through the stop sequence when
@@ -204,11 +205,19 @@ class SafeRobot(Backend):
         if why is not None:
             self._record("fault", f"not started: {why}")
             raise RobotFault("not_upright", f"the robot must stand upright to start: {why}")
-        ramp = start_ramp(measured, self.target_stiffness, self.config.start_ramp_s, self.period_s)
+        # From the stiffness the robot has (0 on a limp robot, as the ramp from 0),
+        # never below it: dropping a standing, stiff robot to 0 folds its knees (0.36 rad
+        # in 0.16 s on the emulated V5) and, with a few late cycles, lets it fall.
+        start_stiffness = np.minimum(np.clip(sensors.stiffness, 0.0, 1.0), self.target_stiffness)
+        ramp = start_ramp(
+            measured, self.target_stiffness, self.config.start_ramp_s, self.period_s,
+            start_stiffness,
+        )  # fmt: skip
         self._record(
             "start_ramp",
-            f"measured positions held, stiffness 0 → {self.target_stiffness.max():g} over "
-            f"{self.config.start_ramp_s:g} s ({len(ramp)} commands)",
+            f"measured positions held, stiffness {start_stiffness.min():g} → "
+            f"{self.target_stiffness.max():g} over {self.config.start_ramp_s:g} s "
+            f"({len(ramp)} commands)",
         )
         try:
             for command in ramp:

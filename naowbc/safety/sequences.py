@@ -198,17 +198,23 @@ def _cycles(duration_s: float, period_s: float) -> int:
 
 
 def start_ramp(
-    measured: np.ndarray, target_stiffness: np.ndarray, ramp_s: float, period_s: float
+    measured: np.ndarray,
+    target_stiffness: np.ndarray,
+    ramp_s: float,
+    period_s: float,
+    start_stiffness: np.ndarray | float = 0.0,
 ) -> list[PositionCommand]:
-    """The start: the measured positions held while stiffness ramps linearly from 0 (the
-    first command) to ``target_stiffness`` (the last), over ``ramp_s``. ``ramp_s = 0``: no
-    ramp, one command at the target (for a robot that is already stiff)."""
+    """The start: the measured positions held while stiffness ramps linearly from
+    ``start_stiffness`` (the first command; 0 for a limp robot) to ``target_stiffness``
+    (the last), over ``ramp_s``. ``ramp_s = 0``: no ramp, one command at the target."""
     target = np.asarray(target_stiffness, dtype=float)
     positions = np.asarray(measured, dtype=float).copy()
     if ramp_s <= 0.0:
         return [PositionCommand(positions, target.copy())]
+    start = np.broadcast_to(np.asarray(start_stiffness, dtype=float), target.shape)
     n = _cycles(ramp_s, period_s)
-    return [PositionCommand(positions.copy(), target * (k / n)) for k in range(n + 1)]
+    return [PositionCommand(positions.copy(), start + (target - start) * (k / n))
+            for k in range(n + 1)]  # fmt: skip
 
 
 def interpolate(
