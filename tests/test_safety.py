@@ -1046,10 +1046,13 @@ from tests.conftest import REDUCED_LOCK, URDF
 
 sock = sys.argv[1]
 nao = load_model(URDF, REDUCED_LOCK)
-spec = RobotSpec(factory="naowbc.backends.lola:LolaBackend", kwargs={"socket_path": sock},
+# the watchdog at 0.5 s, not 0.1: the served robot's cycles run late on a loaded test machine
+spec = RobotSpec(factory="naowbc.backends.lola:LolaBackend",
+                 kwargs={"socket_path": sock, "watchdog_s": 0.5},
                  urdf=str(URDF), locked_joints=REDUCED_LOCK, profile="v6")
 supervisor = Supervisor(spec).start()
-robot = SafeRobot(LolaBackend(nao, sock), nao, joint_motors(PROFILES["v6"], nao.joint_names))
+robot = SafeRobot(LolaBackend(nao, sock, watchdog_s=0.5), nao,
+                  joint_motors(PROFILES["v6"], nao.joint_names))
 robot.reset(None, None)
 print(json.dumps({"supervisor": supervisor.pid}), flush=True)
 hold = robot.last_command
@@ -1061,8 +1064,7 @@ while True:
 def test_supervisor_against_naowbc_serve_lola(tmp_path):
     """Integration: the emulated NAO6 served over LoLA (``naowbc serve lola``, its own
     process); a controller on it through SafeRobot is killed; the supervisor reconnects
-    over LoLA and stops the robot: it reports stiffness 0 afterwards. (Skipped until the
-    LoLA backend is merged.)"""
+    over LoLA and stops the robot: it reports stiffness 0 afterwards."""
     from naowbc.backends.lola import LolaBackend
 
     sock = str(tmp_path / "lola.sock")

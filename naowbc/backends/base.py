@@ -17,6 +17,8 @@ from typing import Literal
 
 import numpy as np
 
+from naowbc.errors import NaowbcError
+
 FOOT_SIDES = ("left", "right")
 
 
@@ -201,6 +203,24 @@ class TorqueCommand:
 
 
 Command = TorqueCommand | PositionCommand
+
+
+def command_arrays(command: object, na: int, who: str) -> tuple[np.ndarray, np.ndarray]:
+    """The positions and stiffness of a :class:`PositionCommand` for ``na`` joints, as float
+    arrays (copies); a :class:`NaowbcError` naming ``who`` (what refuses it) otherwise."""
+    if not isinstance(command, PositionCommand):
+        raise NaowbcError(
+            f"{who} takes a PositionCommand (joint positions and stiffness), got "
+            f"{type(command).__name__}"
+        )
+    positions = np.array(command.positions, dtype=float)
+    stiffness = np.array(command.stiffness, dtype=float)
+    if positions.shape != (na,) or stiffness.shape != (na,):
+        raise NaowbcError(
+            f"{who}: a PositionCommand needs positions and stiffness of shape ({na},), got "
+            f"{positions.shape} and {stiffness.shape}"
+        )
+    return positions, stiffness
 
 
 @dataclass(frozen=True)

@@ -45,7 +45,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-import dartpy as dart
 import numpy as np
 
 from naowbc.actuators import JointMotors
@@ -56,14 +55,20 @@ from naowbc.backends.base import (
     Observation,
     TorqueCommand,
 )
-from naowbc.backends.dart_world import COLLISION_DETECTORS, MAX_SPEED, DartWorld, damping_rate
+from naowbc.backends.dart_world import (
+    COLLISION_DETECTORS,
+    MAX_SPEED,
+    DartWorld,
+    OnDartWorld,
+    damping_rate,
+)
 from naowbc.errors import DivergenceError, NaowbcError
 from naowbc.model import NaoModel
 
 __all__ = ["COLLISION_DETECTORS", "MAX_SPEED", "DartBackend", "damping_rate"]
 
 
-class DartBackend(Backend):
+class DartBackend(OnDartWorld, Backend):
     """NAO in DART, torque controlled, with ground contact, pushes and an optional ball.
 
     Args:
@@ -99,28 +104,6 @@ class DartBackend(Backend):
             ):
                 joint.setCoulombFriction(0, float(coulomb))
                 joint.setDampingCoefficient(0, float(viscous))
-
-    # --- the world, for tests and tools ----------------------------------------------------
-
-    @property
-    def world(self) -> dart.simulation.World:
-        return self.sim.world
-
-    @property
-    def skeleton(self) -> dart.dynamics.Skeleton:
-        return self.sim.skeleton
-
-    @property
-    def ball(self) -> dart.dynamics.Skeleton | None:
-        return self.sim.ball
-
-    @property
-    def state_map(self):
-        return self.sim.state_map
-
-    @property
-    def time_s(self) -> float:
-        return self.sim.time_s
 
     # --- Backend interface ---------------------------------------------------------------
 

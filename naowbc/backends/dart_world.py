@@ -418,3 +418,30 @@ def _cop(wrench_origin: np.ndarray) -> np.ndarray:
     if fz < MIN_COP_FORCE_N:
         return np.full(3, np.nan)
     return np.array([-wrench_origin[4] / fz, wrench_origin[3] / fz, 0.0])
+
+
+class OnDartWorld:
+    """What a backend built on a :class:`DartWorld` (``self.sim``) shows of it, for tests
+    and tools: the DART world, the robot's skeleton, the ball, the state map, the time."""
+
+    sim: DartWorld
+
+    @property
+    def world(self) -> dart.simulation.World:
+        return self.sim.world
+
+    @property
+    def skeleton(self) -> dart.dynamics.Skeleton:
+        return self.sim.skeleton
+
+    @property
+    def ball(self) -> dart.dynamics.Skeleton | None:
+        return self.sim.ball
+
+    @property
+    def state_map(self) -> DartStateMap:
+        return self.sim.state_map
+
+    @property
+    def time_s(self) -> float:
+        return self.sim.time_s

@@ -141,8 +141,9 @@ from naowbc.backends.base import (
     Observation,
     PositionCommand,
     RobotReading,
+    command_arrays,
 )
-from naowbc.backends.dart_world import COLLISION_DETECTORS, MAX_SPEED, DartWorld
+from naowbc.backends.dart_world import COLLISION_DETECTORS, MAX_SPEED, DartWorld, OnDartWorld
 from naowbc.errors import ModelError, NaowbcError
 from naowbc.model import FOOT_BODIES, FOOT_FRAMES, FSR_FRAMES, GRAVITY_MPS2, NaoModel
 from naowbc.robot_description import (
@@ -425,7 +426,7 @@ class CycleTrace:
     targets: np.ndarray
 
 
-class EmulatedBackend(Backend):
+class EmulatedBackend(OnDartWorld, Backend):
     """A position-controlled NAO in the DART world (see the module docstring).
 
     Args:
@@ -583,26 +584,6 @@ class EmulatedBackend(Backend):
         return self.nao.joint_index(HIP_YAW_PITCH[0]), self.nao.joint_index(HIP_YAW_PITCH[1])
 
     # --- Backend interface -----------------------------------------------------------------
-
-    @property
-    def world(self) -> dart.simulation.World:
-        return self.sim.world
-
-    @property
-    def skeleton(self) -> dart.dynamics.Skeleton:
-        return self.sim.skeleton
-
-    @property
-    def ball(self) -> dart.dynamics.Skeleton | None:
-        return self.sim.ball
-
-    @property
-    def state_map(self):
-        return self.sim.state_map
-
-    @property
-    def time_s(self) -> float:
-        return self.sim.time_s
 
     @property
     def info(self) -> BackendInfo:
@@ -837,19 +818,9 @@ class EmulatedBackend(Backend):
     def _latch(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
         """Validate a command; return (positions clipped to the limits, stiffness), with the
         right hip yaw-pitch following the left one."""
-        if not isinstance(command, PositionCommand):
-            raise NaowbcError(
-                "the emulated NAO is position controlled: it takes a PositionCommand (joint "
-                f"positions and stiffness), got {type(command).__name__}"
-            )
-        na = self.nao.na
-        positions = np.array(command.positions, dtype=float)
-        stiffness = np.array(command.stiffness, dtype=float)
-        if positions.shape != (na,) or stiffness.shape != (na,):
-            raise NaowbcError(
-                f"a PositionCommand needs positions and stiffness of shape ({na},), got "
-                f"{positions.shape} and {stiffness.shape}"
-            )
+        positions, stiffness = command_arrays(
+            command, self.nao.na, "the emulated NAO is position controlled: it"
+        )
         if not np.isfinite(positions).all():
             bad = [self.nao.joint_names[i] for i in np.flatnonzero(~np.isfinite(positions))]
             raise NaowbcError(f"non-finite position command on {', '.join(bad)}")

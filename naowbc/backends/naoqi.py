@@ -50,6 +50,7 @@ from naowbc.backends.base import (
     NaoSensors,
     PositionCommand,
     RobotReading,
+    command_arrays,
 )
 from naowbc.errors import NaowbcError, RobotFault
 from naowbc.model import NaoModel
@@ -526,16 +527,7 @@ class NaoqiBackend(Backend):
     def _wire_values(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
         """The command's values for the aliases; never anything non-finite (checked here,
         at the wire), stiffness in [0, 1]."""
-        if not isinstance(command, PositionCommand):
-            raise NaowbcError(f"the DCM takes a PositionCommand, got {type(command).__name__}")
-        na = self.nao.na
-        positions = np.asarray(command.positions, dtype=float)
-        stiffness = np.asarray(command.stiffness, dtype=float)
-        if positions.shape != (na,) or stiffness.shape != (na,):
-            raise NaowbcError(
-                f"a PositionCommand needs positions and stiffness of shape ({na},), got "
-                f"{positions.shape} and {stiffness.shape}"
-            )
+        positions, stiffness = command_arrays(command, self.nao.na, "the DCM")
         positions, stiffness = positions[self._command_index], stiffness[self._command_index]
         joints = driven_joints(self.nao.joint_names)
         bad = [

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naowbc.backends.base import PositionCommand, TorqueCommand
+from naowbc.backends.base import PositionCommand, TorqueCommand, command_arrays
 from naowbc.errors import NaowbcError
 from naowbc.safety.config import JointLimits
 
@@ -48,16 +48,7 @@ def _names(limits: JointLimits, mask: np.ndarray) -> tuple[str, ...]:
 
 
 def _arrays(command: PositionCommand, n: int) -> tuple[np.ndarray, np.ndarray]:
-    if not isinstance(command, PositionCommand):
-        raise NaowbcError(f"safety: expected a PositionCommand, got {type(command).__name__}")
-    positions = np.array(command.positions, dtype=float)
-    stiffness = np.array(command.stiffness, dtype=float)
-    if positions.shape != (n,) or stiffness.shape != (n,):
-        raise NaowbcError(
-            f"safety: a PositionCommand needs positions and stiffness of shape ({n},), got "
-            f"{positions.shape} and {stiffness.shape}"
-        )
-    return positions, stiffness
+    return command_arrays(command, n, "safety")
 
 
 def couple_hip_yaw_pitch(values: np.ndarray, limits: JointLimits) -> np.ndarray:

@@ -225,19 +225,16 @@ class BallSpec(Spec):
     )
 
 
-class KickSpec(Spec):
-    """The dynamic kick (paper Sec. VI-B, VII-D): phases run one after the other.
-
-    balance (double support) → shift (CP target moves to the stance-foot centre along a
+class ShiftSpec(Spec):
+    """Double support → shift (the CP target moves to the stance-foot centre along a
     sinusoid) → settle (still double support, CP target held, so the CP catches up: the
     paper's law has no feed-forward) → switch (torques blend from the double- to the
-    single-support controller) →
-    lift (swing sole up) → windup (swing sole back) → swing (forward by swing_distance in
-    swing_duration) → recover (back above its start) → hold. Every swing-foot segment is a
-    sinusoidal (1 − cos) profile: position and velocity are continuous at each boundary.
-    """
+    single-support controller) → lift (the free sole up by ``lift_height``): the phases a
+    kick and a one-foot stand share."""
 
-    stance: choice("left", "right") = Field("left", description="stance foot; the other foot kicks")
+    stance: choice("left", "right") = Field(
+        "left", description="stance foot; the other foot lifts (and kicks, in a kick)"
+    )
     shift_start: number(ge=0, unit="s") = Field(0.5, description="start of the CP shift, s")
     shift_duration: number(gt=0, unit="s") = Field(1.0, description="CP shift duration, s")
     settle_duration: number(ge=0, unit="s") = Field(
@@ -246,8 +243,17 @@ class KickSpec(Spec):
     switch_duration: number(gt=0, unit="s") = Field(
         0.05, description="torque blend from double to single support, s"
     )
-    lift_duration: number(gt=0, unit="s") = Field(0.4, description="swing-foot lift, s")
-    lift_height: number(gt=0, unit="m") = Field(0.03, description="swing-sole lift, m")
+    lift_duration: number(gt=0, unit="s") = Field(0.4, description="free-foot lift, s")
+    lift_height: number(gt=0, unit="m") = Field(0.03, description="free-sole lift, m")
+
+
+class KickSpec(ShiftSpec):
+    """The dynamic kick (paper Sec. VI-B, VII-D): the shift onto the stance foot
+    (:class:`ShiftSpec`), then windup (swing sole back) → swing (forward by swing_distance
+    in swing_duration) → recover (back above its start) → hold. Every swing-foot segment is
+    a sinusoidal (1 − cos) profile: position and velocity are continuous at each boundary.
+    """
+
     windup_duration: number(gt=0, unit="s") = Field(0.4, description="wind-up duration, s")
     windup_back: number(ge=0, unit="m") = Field(
         0.10, description="how far the swing sole moves back (−x) to wind up, m"
@@ -263,22 +269,10 @@ class KickSpec(Spec):
     )
 
 
-class OneFootSpec(Spec):
-    """Stand, shift onto one foot and hold it (the start of a kick without the kick): double
-    support → shift (CP target to the stance-foot centre) → settle → switch → lift (the
-    free sole up by ``lift_height``) → hold on one foot to the end of the run."""
-
-    stance: choice("left", "right") = Field("left", description="the foot to stand on")
-    shift_start: number(ge=0, unit="s") = Field(0.5, description="start of the CP shift, s")
-    shift_duration: number(gt=0, unit="s") = Field(1.5, description="CP shift duration, s")
-    settle_duration: number(ge=0, unit="s") = Field(
-        0.5, description="double support with the CP target on the stance foot, s"
-    )
-    switch_duration: number(gt=0, unit="s") = Field(
-        0.05, description="torque blend from double to single support, s"
-    )
-    lift_duration: number(gt=0, unit="s") = Field(0.4, description="free-foot lift, s")
-    lift_height: number(gt=0, unit="m") = Field(0.02, description="free-sole lift, m")
+class OneFootSpec(ShiftSpec):
+    """Stand, shift onto one foot and hold it (the start of a kick without the kick): the
+    shift onto the stance foot (:class:`ShiftSpec`), then hold on one foot to the end of the
+    run."""
 
 
 class Scenario(Spec):
