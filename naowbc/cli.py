@@ -4,6 +4,9 @@ Adding a command: decorate a function with ``@main.command()``; raise a
 :class:`naowbc.errors.NaowbcError` subclass for anything the user must fix. The group
 turns it into one ``error: ...`` line on stderr and the error's exit code (2 bad input,
 3 diverged, 4 robot fault, 1 otherwise); ``--debug`` adds the traceback.
+
+Why this module is long (~600 lines): one click command per subcommand, each with the
+options and help text a user reads; no command holds logic (each delegates).
 """
 
 from __future__ import annotations

@@ -25,16 +25,13 @@ from naowbc.backends.base import (
     PositionCommand,
     TorqueCommand,
 )
-from naowbc.backends.emulated import (
-    EmulatedBackend,
-    FsrCells,
-    PlantError,
-    fsr_cell_positions,
+from naowbc.backends.emulated import EmulatedBackend, PlantError
+from naowbc.backends.nao_sensors import FsrCells, fsr_cell_positions, quantize_angle
+from naowbc.backends.servos import (
     joint_servos,
     pt2_step_metrics,
     pt2_step_response,
     pt2_transition,
-    quantize_angle,
     step_response_metrics,
 )
 from naowbc.control.stance import standing_configuration

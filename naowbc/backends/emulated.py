@@ -113,6 +113,11 @@ What happens in one cycle, and the assumptions behind it:
 
 ``fixed_base=True`` welds the torso where :meth:`reset` puts it (DART ``LOCKED`` root): a
 robot on a test stand.
+
+Why this module is long (~700 lines): half of it is this docstring, the plant's every
+assumption in one place; the rest is one physics cycle (latency, servo laws, friction,
+sensors) acting on one DART world. The pure parts are :mod:`naowbc.backends.servos` and
+:mod:`naowbc.backends.nao_sensors`.
 """
 
 from __future__ import annotations
@@ -122,14 +127,11 @@ import math
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
-from itertools import combinations
 
 import dartpy as dart
 import numpy as np
 import pinocchio as pin
-from scipy.linalg import expm
 
-from naowbc.actuators import JointMotors
 from naowbc.backends.base import (
     FOOT_SIDES,
     Backend,
@@ -144,248 +146,28 @@ from naowbc.backends.base import (
     command_arrays,
 )
 from naowbc.backends.dart_world import COLLISION_DETECTORS, MAX_SPEED, DartWorld, OnDartWorld
+from naowbc.backends.nao_sensors import FsrCells, fsr_cell_positions, quantize_angle
+from naowbc.backends.servos import (
+    PositionLoopGains,
+    joint_servos,
+    position_loop_gains,
+    pt2_transition,
+)
 from naowbc.errors import ModelError, NaowbcError
-from naowbc.model import FOOT_BODIES, FOOT_FRAMES, FSR_FRAMES, GRAVITY_MPS2, NaoModel
+from naowbc.model import FOOT_BODIES, GRAVITY_MPS2, NaoModel
 from naowbc.robot_description import (
     PROFILES,
     NaoProfile,
-    PT2Target,
-    joint_motors,
     profile_with_overrides,
 )
 
-__all__ = [
-    "CycleTrace",
-    "EmulatedBackend",
-    "FsrCells",
-    "JointServos",
-    "PlantError",
-    "PositionLoopGains",
-    "fsr_cell_positions",
-    "position_loop_gains",
-    "pt2_step_metrics",
-    "pt2_step_response",
-    "pt2_transition",
-    "joint_servos",
-    "quantize_angle",
-    "step_response_metrics",
-]
+__all__ = ["CycleTrace", "EmulatedBackend", "PlantError"]
 
 IMU_FRAME = "imu"
 ACCELEROMETER_FRAME = "accelerometer"
 HIP_YAW_PITCH = ("LHipYawPitch", "RHipYawPitch")
 # Normal force (N) below which a foot's CoP is undefined (its cells get no force).
 MIN_FOOT_FORCE_N = 1e-6
-
-
-# --- servo parameters ------------------------------------------------------------------
-
-
-@dataclass(frozen=True, eq=False)
-class JointServos:
-    """Per-joint servo parameters in ``nao.joint_names`` order: the PT2 targets ``T`` s,
-    ``D``, ``K``, ``V`` rad/s and the joints' motors and gearboxes ``motors``."""
-
-    T: np.ndarray
-    D: np.ndarray
-    K: np.ndarray
-    V: np.ndarray
-    motors: JointMotors
-
-    @property
-    def stall(self) -> np.ndarray:
-        """Stall torques, N·m: the torque limit at stiffness 1."""
-        return self.motors.stall_torque_nm
-
-
-def joint_servos(profile: NaoProfile, joint_names: Sequence[str]) -> JointServos:
-    """The servo parameters of ``joint_names`` under ``profile``, in that order."""
-    missing = [name for name in joint_names if name not in profile.pt2]
-    if missing:
-        raise ModelError(
-            f"NAO profile {profile.name!r} has no PT2 fit for {', '.join(missing)}; it has "
-            + ", ".join(profile.pt2)
-        )
-    fits = [profile.pt2[name] for name in joint_names]
-    T, D, K, V = (np.array([getattr(fit, key) for fit in fits]) for key in "TDKV")
-    return JointServos(T, D, K, V, joint_motors(profile, joint_names))
-
-
-@dataclass(frozen=True, eq=False)
-class PositionLoopGains:
-    """``servo_law: pd``, per plant joint: the position loop's stiffness ``K`` N·m/rad,
-    damping ``B`` N·m·s/rad, and the unloaded inertia ``J`` kg·m² its gains and its
-    acceleration feedforward are set for."""
-
-    stiffness: np.ndarray
-    damping: np.ndarray
-    inertia: np.ndarray
-
-
-def position_loop_gains(
-    profile: NaoProfile, servos: JointServos, inertia: np.ndarray
-) -> PositionLoopGains:
-    """``K = τ_s / servo_saturation_error_rad`` (the error that asks for the stall torque)
-    and ``B = 2 ζ √(K J)`` (``ζ = servo_damping_ratio`` on the unloaded inertia ``J``)."""
-    inertia = np.asarray(inertia, dtype=float)
-    stiffness = servos.stall / profile.servo_saturation_error_rad
-    damping = 2.0 * profile.servo_damping_ratio * np.sqrt(stiffness * inertia)
-    return PositionLoopGains(stiffness, damping, inertia)
-
-
-def pt2_transition(T: np.ndarray, D: np.ndarray, dt: float) -> np.ndarray:
-    """(2, 2, n): the exact one-step map of ``[y − K u, ẏ]`` for ``T² ÿ + 2 D T ẏ + y = K u``
-    with ``u`` held over ``dt``, per joint (``expm`` of the 2x2 system matrix)."""
-    T, D = np.atleast_1d(np.asarray(T, dtype=float)), np.atleast_1d(np.asarray(D, dtype=float))
-    maps = [
-        expm(np.array([[0.0, 1.0], [-1.0 / t**2, -2.0 * d / t]]) * dt)
-        for t, d in zip(T, D, strict=True)
-    ]
-    return np.stack(maps, axis=-1)
-
-
-def pt2_step_response(target: PT2Target, t: np.ndarray) -> np.ndarray:
-    """Unit-step response of ``T² ÿ + 2 D T ẏ + y = K u`` from rest (no velocity cap)."""
-    t = np.asarray(t, dtype=float)
-    T, D, K = target.T, target.D, target.K
-    if D < 1.0:
-        wd = math.sqrt(1.0 - D * D) / T
-        shape = np.cos(wd * t) + D / math.sqrt(1.0 - D * D) * np.sin(wd * t)
-        return K * (1.0 - np.exp(-D * t / T) * shape)
-    if D == 1.0:
-        return K * (1.0 - np.exp(-t / T) * (1.0 + t / T))
-    root = math.sqrt(D * D - 1.0)
-    p1, p2 = (D - root) / T, (D + root) / T  # both poles, -p
-    return K * (1.0 - (p2 * np.exp(-p1 * t) - p1 * np.exp(-p2 * t)) / (p2 - p1))
-
-
-def pt2_step_metrics(target: PT2Target) -> tuple[float, float]:
-    """``(t63, overshoot)`` of the PT2 unit step: the first time the response reaches
-    1 − 1/e (63.2 %) of its final value ``K``, and the peak's excess over ``K`` as a
-    fraction (``exp(−π D / √(1 − D²))`` for ``D < 1``, else 0)."""
-    level = 1.0 - math.exp(-1.0)
-    lo, hi = 0.0, target.T
-    while pt2_step_response(target, hi) / target.K < level:
-        lo, hi = hi, 2.0 * hi
-    for _ in range(60):  # bisection; the response rises monotonically before its peak
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if pt2_step_response(target, mid) / target.K < level else (lo, mid)
-    overshoot = 0.0
-    if target.D < 1.0:
-        overshoot = math.exp(-math.pi * target.D / math.sqrt(1.0 - target.D**2))
-    return 0.5 * (lo + hi), overshoot
-
-
-def step_response_metrics(
-    t: np.ndarray, y: np.ndarray, start: float, final: float
-) -> tuple[float, float]:
-    """``(t63, overshoot)`` of a sampled step response from ``start`` to ``final``: the
-    first time (linear interpolation between samples) ``y`` covers 63.2 % of the step, and
-    the largest excess beyond ``final`` as a fraction of the step (0 if none)."""
-    t = np.asarray(t, dtype=float)
-    s = (np.asarray(y, dtype=float) - start) / (final - start)
-    level = 1.0 - math.exp(-1.0)
-    above = np.flatnonzero(s >= level)
-    if above.size == 0:
-        raise NaowbcError(f"the response never reaches 63 % of the step (max {s.max():.3f})")
-    k = int(above[0])
-    t63 = t[0] if k == 0 else t[k - 1] + (level - s[k - 1]) / (s[k] - s[k - 1]) * (t[k] - t[k - 1])
-    return float(t63), float(max(0.0, s.max() - 1.0))
-
-
-def quantize_angle(q: np.ndarray, bits: int) -> np.ndarray:
-    """Round angles to the nearest multiple of ``2π / 2**bits`` (an absolute encoder)."""
-    resolution = 2.0 * math.pi / 2**bits
-    return np.round(np.asarray(q, dtype=float) / resolution) * resolution
-
-
-# --- foot force sensors -----------------------------------------------------------------
-
-
-def fsr_cell_positions(nao: NaoModel) -> dict[str, np.ndarray]:
-    """Per foot, (4, 2) FSR cell positions (x, y) in m in the sole frame, cells in
-    :data:`naowbc.model.FSR_FRAMES` order (FL, FR, RL, RR; docs/nao-hardware.md §7.3)."""
-    data = nao.create_data()
-    pin.framesForwardKinematics(nao.model, data, nao.neutral())
-    cells = {}
-    for side in FOOT_SIDES:
-        sole = data.oMf[nao.frame_id(FOOT_FRAMES[side])]
-        local = [sole.actInv(data.oMf[nao.frame_id(f)]).translation for f in FSR_FRAMES[side]]
-        local = np.array(local)
-        if np.abs(local[:, 2]).max() > 1e-9:
-            raise ModelError(f"the FSR frames of the {side} foot are not on the sole plane")
-        cells[side] = local[:, :2].copy()
-    return cells
-
-
-class FsrCells:
-    """The four cells of one foot: distribute a normal force with a CoP onto them.
-
-    :meth:`forces` returns the minimum-norm non-negative cell forces with the given total
-    and CoP. The unconstrained minimum-norm solution (a fixed 4x3 pseudo-inverse) is used
-    when it is non-negative; otherwise the optimum has a zero cell and is the cheapest
-    non-negative solution on three cells (unique: three equations). A CoP outside the
-    cells' quadrilateral has no non-negative solution: it is moved to the nearest point
-    of the quadrilateral first (total force kept, CoP as close as possible).
-    """
-
-    def __init__(self, positions: np.ndarray):
-        self.positions = np.asarray(positions, dtype=float)
-        if self.positions.shape != (4, 2):
-            raise ModelError(f"FSR positions must be (4, 2), got {self.positions.shape}")
-        rows = np.vstack([np.ones(4), self.positions.T])  # total, x moment, y moment
-        self._pinv = rows.T @ np.linalg.inv(rows @ rows.T)
-        self._triangles = [
-            (list(idx), np.linalg.inv(rows[:, idx]))
-            for idx in combinations(range(4), 3)
-            if abs(np.linalg.det(rows[:, idx])) > 1e-12
-        ]
-        # Quadrilateral boundary: FL, FR, RR, RL.
-        ring = self.positions[[0, 1, 3, 2]]
-        self._edges = list(zip(ring, np.roll(ring, -1, axis=0), strict=True))
-
-    def forces(self, normal_force: float, cop: np.ndarray) -> np.ndarray:
-        """(4,) cell forces (same unit as ``normal_force``) for a CoP (x, y) in m."""
-        if not normal_force > 0.0:
-            return np.zeros(4)
-        weights = self._weights(np.asarray(cop, dtype=float))
-        if weights is None:
-            weights = self._weights(self._nearest_on_boundary(np.asarray(cop, dtype=float)))
-        return normal_force * weights
-
-    def cop(self, forces: np.ndarray) -> np.ndarray:
-        """The CoP (x, y) of cell forces (NaN without force)."""
-        total = float(np.sum(forces))
-        if total <= 0.0:
-            return np.full(2, np.nan)
-        return np.asarray(forces) @ self.positions / total
-
-    def _weights(self, cop: np.ndarray, tol: float = 1e-12) -> np.ndarray | None:
-        b = np.array([1.0, cop[0], cop[1]])
-        weights = self._pinv @ b
-        if weights.min() >= -tol:
-            return np.maximum(weights, 0.0)
-        best = None
-        for idx, inverse in self._triangles:
-            w = inverse @ b
-            if w.min() >= -tol and (best is None or w @ w < best[1] @ best[1]):
-                best = (idx, w)
-        if best is None:
-            return None
-        weights = np.zeros(4)
-        weights[best[0]] = np.maximum(best[1], 0.0)
-        return weights
-
-    def _nearest_on_boundary(self, p: np.ndarray) -> np.ndarray:
-        best, best_d = None, math.inf
-        for a, b in self._edges:
-            ab = b - a
-            s = min(1.0, max(0.0, float((p - a) @ ab) / float(ab @ ab)))
-            c = a + s * ab
-            d = float((p - c) @ (p - c))
-            if d < best_d:
-                best, best_d = c, d
-        return best
 
 
 # --- the backend ------------------------------------------------------------------------

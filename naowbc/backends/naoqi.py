@@ -26,6 +26,9 @@ module judges is the transport, raising :class:`RobotFault`:
   call not answered within it;
 - ``connection``: the session cannot connect or was disconnected, or the robot refuses
   this controller because another one drives it.
+
+Why this module is long (~560 lines): the key lists, the decoding of every sensor and the
+DCM's timed aliases and clock are one protocol; splitting them would split one link.
 """
 
 from __future__ import annotations

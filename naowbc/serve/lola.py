@@ -23,6 +23,10 @@ touch sensors released. The hands (not in the model) report the commanded openin
 a close, a missing key, silence, NaN or an out-of-range value in a sensor, frozen sensors
 (one frame repeated), a hot joint (temperature status 2), a dropped connection; and
 ``chunking`` splits or joins messages across writes.
+
+Why this module is long (~560 lines): one server (socket, one client at a time, the
+real-time cycle, the record) and its fault injections and chunkings, which share its
+send path.
 """
 
 from __future__ import annotations

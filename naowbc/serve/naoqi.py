@@ -35,6 +35,10 @@ Services (every public method of each):
   ``injectFault(kind, key)`` and ``clearFaults()``, with ``kind`` in :data:`FAULTS`.
 
 Everything the DCM receives is recorded, accepted or not.
+
+Why this module is long (~600 lines): a NAOqi robot is two services (ALMemory, DCM) with
+the DCM's timed-command buffers, its real-time cycle and the fault injections the tests
+need, all around one emulated robot and one lock.
 """
 
 from __future__ import annotations
