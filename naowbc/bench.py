@@ -9,6 +9,12 @@
    cycle (10 physics steps with servos and sensors), and the real-time factor of whole
    scenario runs (simulated time / wall time, time series and metrics included, no
    recording).
+4. Issue 14's ratios, measured in the same run (machines differ up to 5x in Python speed,
+   so the ratios are what to quote): DART's own bare ``world.step()`` on a torque-controlled
+   run's world (``dart_world_step_us_p50``), the wall time of that run per simulated
+   millisecond over it, and the position-controlled loop's compute per 10 ms cycle; with
+   the interpreter's speed (``python_pass_ns``, ``python -m timeit "pass"``) to compare
+   machines.
 
 Timings are wall-clock ``perf_counter``; median and p99.
 """
@@ -16,6 +22,7 @@ Timings are wall-clock ``perf_counter``; median and p99.
 from __future__ import annotations
 
 import time
+import timeit
 from collections.abc import Callable
 
 import numpy as np
@@ -177,6 +184,82 @@ def bench_realtime_factors() -> dict[str, float]:
     return factors
 
 
+# The torque-controlled run whose world and wall time give the issue-14 ratio.
+RATIO_RUN = "balance_left"
+POSITION_CYCLE_S = 0.01  # NAO V5's cycle, that of bench_loop
+RATIO_KEYS = (
+    "dart_world_step_us_p50",
+    "dart_world_step_us_p99",
+    "run_us_per_sim_ms",
+    "run_per_sim_ms_over_world_step",
+    "position_loop_p50_over_cycle",
+    "position_loop_p99_over_cycle",
+    "python_pass_ns",
+)
+
+
+def bench_world_step(repeats: int, batch: int = 100) -> np.ndarray:
+    """µs per bare ``world.step()`` of DART, nothing of the backend's Python around it, on
+    the world of the :data:`RATIO_RUN` scenario (its backend, model, physics_dt, motors'
+    friction), the robot standing in its initial support with the controller's first
+    torques (set before each step, outside the timing), in batches of ``batch`` steps from
+    the initial state."""
+    from naowbc.backends.registry import make_backend
+    from naowbc.experiment.runner import build_model, build_tasks
+    from naowbc.paths import scenarios_dir
+    from naowbc.scenario import load_scenario
+
+    scenario = load_scenario(scenarios_dir() / f"{RATIO_RUN}.yaml")
+    nao = build_model(scenario)
+    support = scenario.initial.support
+    q0 = standing_configuration(nao, support, scenario.initial.posture)
+    v0 = np.zeros(nao.nv)
+    controller = WboscController(nao, build_tasks(scenario),
+                                 include_bias=scenario.controller.gravity_compensation)  # fmt: skip
+    s = compute_robot_state(nao, nao.create_data(), q0, v0)
+    targets = Balance(s, support).references(0.0).targets
+    torque = controller.tick(q0, v0, support_feet(support), targets).torque
+    backend = make_backend(scenario, nao)
+    try:
+        forces = backend.state_map.torque_to_dart(torque)
+        world, skeleton = backend.world, backend.skeleton
+        samples = []
+        for _ in range(max(repeats // batch, 3)):
+            backend.reset(q0, v0)
+            out = np.empty(batch)
+            for i in range(batch):
+                skeleton.setForces(forces)
+                t0 = time.perf_counter()
+                world.step()
+                out[i] = time.perf_counter() - t0
+            samples.append(out)
+    finally:
+        backend.close()
+    return np.concatenate(samples) * 1e6
+
+
+def python_pass_ns(number: int = 1_000_000, repeat: int = 5) -> float:
+    """ns per loop of ``python -m timeit "pass"`` (best of ``repeat``): the interpreter's
+    speed, to compare machines."""
+    return min(timeit.repeat("pass", number=number, repeat=repeat)) / number * 1e9
+
+
+def ratio_figures(figures: dict[str, float], world_step_us: np.ndarray) -> dict[str, float]:
+    """Issue 14's ratios from the figures of this bench run (see the module docstring)."""
+    p50 = float(np.median(world_step_us))
+    run_us = 1e3 / figures[f"realtime_factor_{RATIO_RUN}"]  # wall µs per simulated ms
+    cycle_us = POSITION_CYCLE_S * 1e6
+    return {
+        "dart_world_step_us_p50": p50,
+        "dart_world_step_us_p99": float(np.percentile(world_step_us, 99)),
+        "run_us_per_sim_ms": run_us,
+        "run_per_sim_ms_over_world_step": run_us / p50,
+        "position_loop_p50_over_cycle": figures["loop_tick_frozen_us_p50"] / cycle_us,
+        "position_loop_p99_over_cycle": figures["loop_tick_frozen_us_p99"] / cycle_us,
+        "python_pass_ns": python_pass_ns(),
+    }
+
+
 def run_bench(repeats: int = 2000) -> dict[str, float]:
     """Flat figures: ``<component>_<single|double>_us_p50/p99`` and the contract keys
     ``tick_single_us_p50``, ``tick_single_us_p99``, ``tick_double_us_p50``, ... ."""
@@ -197,6 +280,7 @@ def run_bench(repeats: int = 2000) -> dict[str, float]:
         figures[f"{name}_us_p99"] = float(np.percentile(us, 99))
     for label, factor in bench_realtime_factors().items():
         figures[f"realtime_factor_{label}"] = factor
+    figures.update(ratio_figures(figures, bench_world_step(repeats)))
     figures["repeats"] = repeats
     figures["pinocchio_version"] = pin.__version__
     return figures

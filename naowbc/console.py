@@ -101,7 +101,13 @@ def moved_table(moved) -> Table:
 
 
 def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
-    from naowbc.bench import COMPONENTS, LOOP_COMPONENTS, RTF_RUNS, SIMULATION_COMPONENTS
+    from naowbc.bench import (
+        COMPONENTS,
+        LOOP_COMPONENTS,
+        RATIO_RUN,
+        RTF_RUNS,
+        SIMULATION_COMPONENTS,
+    )
 
     tick = Table(title=f"WBOSC tick, reduced NAO (na = 22), {repeats} ticks per case, µs",
                  title_justify="left")  # fmt: skip
@@ -131,7 +137,22 @@ def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
     for label, _, variant, duration in RTF_RUNS:
         rtf.add_row(label, variant or "—", f"{duration:.1f}",
                     f"{figures[f'realtime_factor_{label}']:.2f}")  # fmt: skip
-    return [tick, loop, sim, rtf]
+    ratios = Table(title="Ratios measured in this run (issue 14; quote these, not µs)",
+                   title_justify="left")  # fmt: skip
+    ratios.add_column("figure")
+    ratios.add_column("value", justify="right")
+    for label, value in (
+        ("DART bare world.step() p50, µs", f"{figures['dart_world_step_us_p50']:.1f}"),
+        ("DART bare world.step() p99, µs", f"{figures['dart_world_step_us_p99']:.1f}"),
+        (f"{RATIO_RUN} run, wall µs per simulated ms", f"{figures['run_us_per_sim_ms']:.1f}"),
+        (f"{RATIO_RUN} run per simulated ms / world.step() p50",
+         f"{figures['run_per_sim_ms_over_world_step']:.2f}"),
+        ("position loop p50 / 10 ms cycle", f"{figures['position_loop_p50_over_cycle']:.3f}"),
+        ("position loop p99 / 10 ms cycle", f"{figures['position_loop_p99_over_cycle']:.3f}"),
+        ('interpreter: python -m timeit "pass", ns', f"{figures['python_pass_ns']:.1f}"),
+    ):  # fmt: skip
+        ratios.add_row(label, value)
+    return [tick, loop, sim, rtf, ratios]
 
 
 def check_table(report) -> Table:

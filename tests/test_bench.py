@@ -4,10 +4,17 @@ speed is measured by the benchmark, not by tests)."""
 from __future__ import annotations
 
 import json
+import math
 
 from click.testing import CliRunner
 
-from naowbc.bench import COMPONENTS, LOOP_COMPONENTS, RTF_RUNS, SIMULATION_COMPONENTS
+from naowbc.bench import (
+    COMPONENTS,
+    LOOP_COMPONENTS,
+    RATIO_KEYS,
+    RTF_RUNS,
+    SIMULATION_COMPONENTS,
+)
 from naowbc.cli import main
 
 
@@ -21,5 +28,6 @@ def test_bench_reports_every_component_and_the_realtime_factors():
              for p in ("p50", "p99")]  # fmt: skip
     keys += [f"{c}_us_{p}" for c in SIMULATION_COMPONENTS for p in ("p50", "p99")]
     keys += [f"realtime_factor_{label}" for label, *_ in RTF_RUNS]
+    keys += list(RATIO_KEYS)
     for key in keys:
-        assert figures[key] > 0.0, key
+        assert math.isfinite(figures[key]) and figures[key] > 0.0, key
