@@ -207,7 +207,9 @@ def run(scenario, variant, check, out, seed, duration, no_recording, as_json) ->
             click.echo(_json_line(report.summary()))
         return
     with sim_progress(resolved.duration, f"{resolved.name}:{resolved.variant}") as progress:
-        result = run_scenario(resolved, out, recording=not no_recording, progress=progress)
+        result = run_scenario(
+            resolved, out, recording=not no_recording, progress=progress, on_event=_say_safety
+        )
     console = stdout()
     title = f"{resolved.name} ({resolved.variant}) — {result.outcome.status}"
     if result.outcome.fall_reason:
@@ -223,6 +225,17 @@ def run(scenario, variant, check, out, seed, duration, no_recording, as_json) ->
     if as_json:
         click.echo(_json_line(result.metrics))
     raise click.exceptions.Exit(STATUS_EXIT[result.outcome.status])
+
+
+# What the safety layer did on a robot that a user must see as it happens (clamps and step
+# limits are many and go to the manifest only).
+_SAY_SAFETY = ("start_ramp", "warning", "fault", "fall_protection", "chest_button",
+               "stop_sequence", "ramp_down", "stop_aborted", "non_finite_command")  # fmt: skip
+
+
+def _say_safety(event) -> None:
+    if event.kind in _SAY_SAFETY:
+        click.echo(f"safety: {event.kind}: {event.message}", err=True)
 
 
 @main.command(short_help="Run variants or files side by side; table, CSV and plot.")

@@ -11,6 +11,7 @@ from pathlib import Path
 from naowbc.experiment.metrics import compute_metrics, metrics_frame
 from naowbc.experiment.results import Manifest, atomic_write_bytes, atomic_write_text, new_run_dir
 from naowbc.experiment.runner import RunOutcome, simulate
+from naowbc.safety import SafetyEvent
 from naowbc.scenario import Scenario
 
 
@@ -27,6 +28,7 @@ def run_scenario(
     *,
     recording: bool = True,
     progress: Callable[[float], None] | None = None,
+    on_event: Callable[[SafetyEvent], None] | None = None,
 ) -> RunResult:
     """Run ``scenario`` and write its run folder (docs/design.md §3). A run that ends on a
     robot fault is written as any other, up to the fault, with status ``robot_fault`` in
@@ -34,7 +36,7 @@ def run_scenario(
     folder = new_run_dir(out_root, scenario.name, scenario.variant)
     manifest = Manifest(folder, scenario.name, scenario.variant, scenario.seed)
     atomic_write_text(folder / "scenario.yaml", scenario.to_yaml())
-    outcome = simulate(scenario, progress=progress)
+    outcome = simulate(scenario, progress=progress, on_event=on_event)
     metrics = compute_metrics(outcome)
     buf = io.BytesIO()
     outcome.timeseries.to_parquet(buf, index=False)
