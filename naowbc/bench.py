@@ -85,8 +85,11 @@ LOOP_COMPONENTS = ("ekf", "wbosc_tick", "virtual_model", "loop_tick")
 
 
 def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dict[str, np.ndarray]:
-    """The position-controlled loop of Sec. VII on the paper's virtual model: EKF predict +
-    update, WBOSC tick (bias off) and 70 virtual-model substeps, one 10 ms V5 cycle."""
+    """Time the position-controlled loop of Sec. VII, one 10 ms V5 cycle.
+
+    The position-controlled loop of Sec. VII on the paper's virtual model: EKF predict +
+    update, WBOSC tick (bias off) and 70 virtual-model substeps, one 10 ms V5 cycle.
+    """
     from naowbc.control.ekf import OrientationEkf
     from naowbc.control.nao_loop import LoopConfig, PositionControlLoop
     from naowbc.control.virtual_model import VirtualModelConfig, VirtualRobot
@@ -178,8 +181,11 @@ def bench_realtime_factors() -> dict[str, float]:
 
 
 def run_bench(repeats: int = 2000) -> dict[str, float]:
-    """Flat figures: ``<component>_<single|double>_us_p50/p99`` and the contract keys
-    ``tick_single_us_p50``, ``tick_single_us_p99``, ``tick_double_us_p50``, ... ."""
+    """Flatten the timings to one figure per key.
+
+    Flat figures: ``<component>_<single|double>_us_p50/p99`` and the contract keys
+    ``tick_single_us_p50``, ``tick_single_us_p99``, ``tick_double_us_p50``, ... .
+    """
     figures: dict[str, float] = {}
     for support, label in (("left", "single"), ("double", "double")):
         samples = bench_tick(support, repeats)

@@ -40,8 +40,11 @@ def sim_progress(total_s: float, label: str) -> Iterator[Callable[[float], None]
 
 @contextlib.contextmanager
 def map_progress(searches: int) -> Iterator[Callable | None]:
-    """A bar over the (variant, direction) searches on a terminal (stderr), with the runs
-    done, reused and running; nothing otherwise."""
+    """A progress bar over the balance-map searches.
+
+    A bar over the (variant, direction) searches on a terminal (stderr), with the runs
+    done, reused and running; nothing otherwise.
+    """
     if not sys.stderr.isatty():
         yield None
         return
@@ -135,8 +138,11 @@ def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
 
 
 def check_table(report) -> Table:
-    """``run --check``: the robot's state as read (a
-    :class:`~naowbc.experiment.check.CheckReport`), joints first, then IMU, FSRs, battery."""
+    """Print the report of ``run --check``.
+
+    ``run --check``: the robot's state as read (a
+    :class:`~naowbc.experiment.check.CheckReport`), joints first, then IMU, FSRs, battery.
+    """
     import math
 
     s = report.sensors

@@ -37,12 +37,15 @@ class DivergenceError(NaowbcError):
 
 
 class RobotFault(NaowbcError):
-    """A real (or served) robot misbehaved: a sensor value non-finite or out of range, a
+    """A real (or served) robot misbehaved.
+
+    A real (or served) robot misbehaved: a sensor value non-finite or out of range, a
     malformed, truncated or incomplete message, no message within the watchdog, frozen
     sensors, a lost connection, a joint's temperature status at 2 or above. Exit code 4;
     the run is kept in a folder labelled ``robot_fault``. ``kind`` names the fault in one
     word (``watchdog``, ``malformed``, ``missing_key``, ``non_finite``, ``out_of_range``,
-    ``frozen``, ``connection``, ``temperature``)."""
+    ``frozen``, ``connection``, ``temperature``).
+    """
 
     exit_code = 4
 

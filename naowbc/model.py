@@ -35,8 +35,11 @@ GRAVITY_MPS2 = 9.81
 
 
 def both_sides(table: Mapping[str, float]) -> dict[str, float]:
-    """Expand a per-motor table keyed without side (``"HipRoll"``) to joint names
-    (``"LHipRoll"``, ``"RHipRoll"``); head joints have no side."""
+    """Expand a per-motor table keyed without side to joint names.
+
+    Expand a per-motor table keyed without side (``"HipRoll"``) to joint names
+    (``"LHipRoll"``, ``"RHipRoll"``); head joints have no side.
+    """
     return {
         joint: value
         for name, value in table.items()
@@ -106,8 +109,11 @@ def load_model(
     locked_joints: Iterable[str] = (),
     locked_positions: Mapping[str, float] | None = None,
 ) -> NaoModel:
-    """Load the URDF with a free-flyer root; lock ``locked_joints`` at ``locked_positions``
-    (default 0 rad) to make the reduced model (``pin.buildReducedModel``)."""
+    """Load the URDF and make the reduced model.
+
+    Load the URDF with a free-flyer root; lock ``locked_joints`` at ``locked_positions``
+    (default 0 rad) to make the reduced model (``pin.buildReducedModel``).
+    """
     urdf_path = Path(urdf_path)
     if not urdf_path.is_file():
         raise ModelError(f"model file not found: {urdf_path}")

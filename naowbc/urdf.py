@@ -59,8 +59,10 @@ def _floats(text: str | None, default: tuple[float, ...]) -> tuple[float, ...]:
 
 
 class Urdf:
-    """A parsed URDF document (the ``<robot>`` element). Build it with :func:`read_urdf`
-    (a file, cached) or :func:`parse_urdf` (text)."""
+    """A parsed URDF document (the ``<robot>`` element).
+
+    Build it with :func:`read_urdf` (a file, cached) or :func:`parse_urdf` (text).
+    """
 
     def __init__(self, root: ET.Element, source: str):
         if root.tag != "robot":
@@ -89,9 +91,12 @@ class Urdf:
         self.limits: Mapping[str, tuple[float, float]] = MappingProxyType(self._limits())
 
     def _limits(self) -> dict[str, tuple[float, float]]:
-        """Position limits ``(lower, upper)`` of the movable revolute and prismatic joints
+        """Position limits ``(lower, upper)`` of the movable joints.
+
+        Position limits ``(lower, upper)`` of the movable revolute and prismatic joints
         with a ``<limit>`` element; a missing bound is 0, as Pinocchio's URDF parser reads
-        it."""
+        it.
+        """
         limits: dict[str, tuple[float, float]] = {}
         for el in self._root.findall("joint"):
             limit = el.find("limit")
@@ -117,8 +122,11 @@ class Urdf:
         return tuple(j.name for j in self.joints if j.name and j.type != "fixed")
 
     def link_shapes(self) -> dict[str, list[UrdfShape]]:
-        """The primitive ``<visual>`` shapes of each link (``<collision>`` ones for links
-        without visuals). Meshes are skipped; links without shapes are left out."""
+        """The primitive shapes of each link.
+
+        The primitive ``<visual>`` shapes of each link (``<collision>`` ones for links
+        without visuals). Meshes are skipped; links without shapes are left out.
+        """
         materials: dict[str, tuple[float, ...]] = {}
         for mat in self._root.iter("material"):
             color = mat.find("color")

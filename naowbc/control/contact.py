@@ -72,8 +72,11 @@ class ContactDynamics:
 def contact_dynamics(
     state: RobotState, feet: tuple[str, ...], held_joints: tuple[int, ...] = ()
 ) -> ContactDynamics:
-    """Build :class:`ContactDynamics` for the flat feet ``feet`` ("left", "right") and the
-    actuated joints ``held_joints`` (indices into the joint vector) held still."""
+    """Build the contact dynamics of flat feet with some joints held.
+
+    Build :class:`ContactDynamics` for the flat feet ``feet`` ("left", "right") and the
+    actuated joints ``held_joints`` (indices into the joint vector) held still.
+    """
     if not feet:
         raise ValueError("a contact set needs at least one foot")
     held = tuple(sorted(set(int(i) for i in held_joints)))

@@ -81,7 +81,9 @@ class WboscController:
         active: Collection[str] | None = None,
         state: RobotState | None = None,
     ) -> ControlTick:
-        """Torque for state ``(q, v)`` with ``feet`` in contact; each task tracks its own
+        """Torque for state ``(q, v)`` with ``feet`` in contact.
+
+        Torque for state ``(q, v)`` with ``feet`` in contact; each task tracks its own
         target in ``targets``.
 
         ``active``: the names of the tasks to use (default all), in their priority order.
@@ -111,8 +113,11 @@ class WboscController:
         targets: Targets,
         active: Collection[str] | None = None,
     ) -> tuple[TaskTerms, ...]:
-        """The terms of the tasks named in ``active`` (default all), in priority order, at
-        ``state`` with ``feet`` in contact, each on its own target in ``targets``."""
+        """The task terms at ``state``, in priority order.
+
+        The terms of the tasks named in ``active`` (default all), in priority order, at
+        ``state`` with ``feet`` in contact, each on its own target in ``targets``.
+        """
         tasks = self.tasks if active is None else [t for t in self.tasks if t.name in active]
         return tuple(task.evaluate(state, task.target(targets, feet)) for task in tasks)
 
@@ -132,9 +137,12 @@ class WboscController:
         v: np.ndarray,
         refs: References,
     ) -> tuple[ControlTick, np.ndarray]:
-        """The tick for ``refs`` and the torque to apply. During a contact switch, ``refs.blend =
-        (old, α)`` gives ``(1 − α) τ(old) + α τ(refs)``, both from the same rigid-body
-        quantities, so the torque is continuous across the change of contact set."""
+        """The tick for ``refs`` and the torque to apply.
+
+        During a contact switch, ``refs.blend = (old, α)`` gives ``(1 − α) τ(old) + α τ(refs)``,
+        both from the same rigid-body quantities, so the torque is continuous across the change of
+        contact set.
+        """
         tick = self.tick(q, v, refs.feet, refs.targets, refs.active)
         if refs.blend is None:
             return tick, tick.torque

@@ -275,7 +275,9 @@ def foot_is_flat(fsr_kg: np.ndarray, params: EkfParams) -> bool:
 
 
 class YawRateFilter:
-    """1-state Kalman filter of the IMU-frame yaw rate ``r`` (rad/s) for robots without a
+    """1-state Kalman filter of the IMU-frame yaw rate (robots without a yaw gyro).
+
+    1-state Kalman filter of the IMU-frame yaw rate ``r`` (rad/s) for robots without a
     yaw gyro (NAO V4).
 
     Model: random walk ``r_{k+1} = r_k + w``, ``w ~ N(0, σ_a² Δt)``; measurement
@@ -365,7 +367,9 @@ class OrientationEkf:
         attitude_std_rad: float = 0.2,
         bias_std_rad_s: float = 0.05,
     ) -> OrientationEkf:
-        """Start from an IMU guess ``q0`` and place the stance foot through kinematics:
+        """Start from an IMU guess ``q0`` and place the stance foot through kinematics.
+
+        Start from an IMU guess ``q0`` and place the stance foot through kinematics:
         ``z0 = q0 ⊗ m⁻¹``. Then ``δφ_z = δφ_q`` + kinematic error, so the prior couples
         them: ``P_qq = P_qz = σ_a² I``, ``P_zz = (σ_a² + σ_switch²) I``, ``P_bb = σ_b² I``.
         """

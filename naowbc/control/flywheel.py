@@ -54,8 +54,11 @@ def support_polygon_world(
     feet: Sequence[str],
     margin_m: float = 0.0,
 ) -> np.ndarray:
-    """The convex hull (world xy, counter-clockwise, (n, 2)) of the sole rectangles of
-    ``feet``, each shrunk by ``margin_m`` on every side."""
+    """The convex hull of the shrunk sole rectangles of ``feet``, world xy.
+
+    The convex hull (world xy, counter-clockwise, (n, 2)) of the sole rectangles of
+    ``feet``, each shrunk by ``margin_m`` on every side.
+    """
     half = np.array([SOLE_HALF_LENGTH_M - margin_m, SOLE_HALF_WIDTH_M - margin_m])
     if not (half > 0.0).all():
         raise ValueError(f"a margin of {margin_m} m leaves no sole")
@@ -88,8 +91,11 @@ def _cross(o, a, b) -> float:
 
 
 def closest_point_in_polygon(point: np.ndarray, polygon: np.ndarray) -> np.ndarray:
-    """Π_S: ``point`` itself if it lies in the convex counter-clockwise ``polygon``, else
-    the nearest point of its boundary."""
+    """Π_S: the projection of ``point`` onto a convex polygon.
+
+    Π_S: ``point`` itself if it lies in the convex counter-clockwise ``polygon``, else
+    the nearest point of its boundary.
+    """
     edges = np.roll(polygon, -1, axis=0) - polygon
     rel = point - polygon
     if (edges[:, 0] * rel[:, 1] - edges[:, 1] * rel[:, 0] >= 0.0).all():
@@ -118,10 +124,13 @@ def flywheel_moment(
     max_moment_nm: float,
     max_momentum: float,
 ) -> np.ndarray:
-    """The horizontal centroidal moment k̇_xy (N·m) for the CMP ``cmp_xy`` the CP law asks
+    """The horizontal centroidal moment k̇_xy (N·m) for the CMP the CP law asks for (eq. 25).
+
+    The horizontal centroidal moment k̇_xy (N·m) for the CMP ``cmp_xy`` the CP law asks
     for (eq. 25), the momentum ``momentum_xy`` (kg·m²/s), the moment that would return it
     ``return_moment_xy`` and the support ``polygon``: the CoP Π_S(r_cmp − δ(k̇_ret)) and
-    the rest of the CMP as a moment, capped (module doc)."""
+    the rest of the CMP as a moment, capped (module doc).
+    """
     wanted_cop = cmp_xy - cmp_offset(return_moment_xy, weight_n)
     cop = closest_point_in_polygon(wanted_cop, polygon)
     moment = moment_for_offset(cmp_xy - cop, weight_n)

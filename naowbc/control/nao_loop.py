@@ -1,4 +1,6 @@
-"""The paper's closed loop on a position-controlled NAO (Sec. VII, Fig. 6), sensors in,
+"""The paper's closed loop on a position-controlled NAO (Sec. VII, Fig. 6).
+
+The paper's closed loop on a position-controlled NAO (Sec. VII, Fig. 6), sensors in,
 joint-position commands out. Pure: arrays in, arrays out; no backend imports.
 
 Each control cycle:
@@ -41,10 +43,12 @@ FEEDBACKS = ("virtual_model", "measured_state")
 
 @dataclass(frozen=True, eq=False)
 class LoopConfig:
-    """``command_lead_s`` (scalar or per joint, s): the servo delay to compensate. The
-    command is the virtual model's position extrapolated that far, ``q + lead · q̇``
-    (clipped to the limits), so a servo that lags its command by ``lead`` puts the real
-    joint where the virtual model is (0: the paper's plain virtual-model positions)."""
+    """``command_lead_s`` (scalar or per joint, s): the servo delay to compensate.
+
+    The command is the virtual model's position extrapolated that far, ``q + lead · q̇`` (clipped to
+    the limits), so a servo that lags its command by ``lead`` puts the real joint where the virtual
+    model is (0: the paper's plain virtual-model positions).
+    """
 
     estimator: str = "ekf"
     feedback: str = "virtual_model"
@@ -105,8 +109,11 @@ class PositionControlLoop:
 
     # --- estimation -----------------------------------------------------------------------
     def _foot_imu_rotation(self, joints: np.ndarray, stance: str) -> np.ndarray:
-        """m = (stance foot ← IMU) from the encoders: the IMU is parallel to the torso, so
-        it is the inverse of the sole's orientation in the torso frame."""
+        """M = (stance foot ← IMU) from the encoders.
+
+        m = (stance foot ← IMU) from the encoders: the IMU is parallel to the torso, so
+        it is the inverse of the sole's orientation in the torso frame.
+        """
         q = self.nao.neutral()
         q[7:] = joints
         pin.framesForwardKinematics(self.nao.model, self._data, q)
@@ -114,8 +121,11 @@ class PositionControlLoop:
         return quat.from_rotation_matrix(sole.T)
 
     def _kinematic_yaw_rate(self, joints: np.ndarray, rates: np.ndarray, stance: str) -> float:
-        """Torso yaw rate in the world if the stance sole does not turn (for robots without
-        a yaw gyro): the base twist that keeps the sole still, rotated to the world."""
+        """Torso yaw rate in the world if the stance sole does not turn.
+
+        Torso yaw rate in the world if the stance sole does not turn (for robots without
+        a yaw gyro): the base twist that keeps the sole still, rotated to the world.
+        """
         q = self.virtual.q.copy()
         q[7:] = joints
         model, data = self.nao.model, self._data
@@ -152,8 +162,11 @@ class PositionControlLoop:
         angle_xy_rad: np.ndarray,
         refs: References,
     ) -> LoopTick:
-        """One cycle for ``refs`` (``feet``: stance first; a ``blend`` as in
-        :meth:`WboscController.tick_blended`)."""
+        """One cycle of the loop for ``refs``.
+
+        One cycle for ``refs`` (``feet``: stance first; a ``blend`` as in
+        :meth:`WboscController.tick_blended`).
+        """
         stance = refs.feet[0]
         rates = (
             np.zeros(self.nao.na)

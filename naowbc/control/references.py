@@ -35,8 +35,11 @@ class CapturePointTarget:
 
 @dataclass(frozen=True, eq=False)
 class CamTarget:
-    """What the flywheel CAM task needs each tick: the CP target of the CP law whose CMP it
-    completes, and the feet in contact (their soles are the support polygon)."""
+    """What the flywheel CAM task needs each tick.
+
+    What the flywheel CAM task needs each tick: the CP target of the CP law whose CMP it
+    completes, and the feet in contact (their soles are the support polygon).
+    """
 
     capture_point: CapturePointTarget
     feet: tuple[str, ...]
@@ -58,9 +61,11 @@ class PostureTarget:
 
 @dataclass(frozen=True, eq=False)
 class Targets:
-    """One tick's targets, one per task kind (None: no such target; a task given None
-    fails). ``foot_pose`` is by foot side (``left``, ``right``). The CAM task's target is
-    not stored: it is the capture-point target and the contact set (:class:`CamTarget`)."""
+    """One tick's targets, one per task kind (None: no such target; a task given None fails).
+
+    ``foot_pose`` is by foot side (``left``, ``right``). The CAM task's target is not stored: it is
+    the capture-point target and the contact set (:class:`CamTarget`).
+    """
 
     com_height: ComHeightTarget | None = None
     capture_point: CapturePointTarget | None = None
@@ -75,9 +80,12 @@ class Targets:
         com_height_m: float | None = None,
         cp_target_xy: np.ndarray | None = None,
     ) -> Targets:
-        """Hold the stance of ``initial`` on ``feet``: the CoM at its height (or
+        """Targets that hold the stance of ``initial`` on ``feet``.
+
+        Hold the stance of ``initial`` on ``feet``: the CoM at its height (or
         ``com_height_m``), the CP over the support's centre (or at ``cp_target_xy``) on the
-        soles' mean height, the joints at their angles and each sole at its pose."""
+        soles' mean height, the joints at their angles and each sole at its pose.
+        """
         feet_pos = {k: f.position_world.copy() for k, f in initial.feet.items()}
         feet_rot = {k: f.rotation_world.copy() for k, f in initial.feet.items()}
         centre = support_centre_world(feet_pos, feet_rot, feet)
@@ -100,8 +108,11 @@ class Targets:
 
 @dataclass(frozen=True, eq=False)
 class References:
-    """One tick's references. ``active`` names the tasks in use (None: all); ``blend``
-    asks for ``(1 − α) τ(blend.refs) + α τ(self)`` during a contact switch."""
+    """One tick's references.
+
+    ``active`` names the tasks in use (None: all); ``blend`` asks for ``(1 − α) τ(blend.refs) + α
+    τ(self)`` during a contact switch.
+    """
 
     feet: tuple[str, ...]
     targets: Targets

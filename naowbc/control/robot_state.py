@@ -54,8 +54,11 @@ class FrameState:
 
     @functools.cached_property
     def drift_world(self) -> np.ndarray:
-        """(6,) classical origin acceleration and ω̇ at v̇ = 0, world axes: the spatial
-        acceleration plus ω × ṗ on the linear part."""
+        """(6,) classical origin acceleration and ω̇ at v̇ = 0, world axes.
+
+        (6,) classical origin acceleration and ω̇ at v̇ = 0, world axes: the spatial
+        acceleration plus ω × ṗ on the linear part.
+        """
         twist = self.twist_local
         drift = self.drift_local.copy()
         drift[:3] += _skew(twist[3:]) @ twist[:3]
@@ -149,8 +152,11 @@ def _symmetrized(upper: np.ndarray, upper_mask: np.ndarray) -> np.ndarray:
 def compute_robot_state(
     nao: NaoModel, data: pin.Data, q: np.ndarray, v: np.ndarray, include_bias: bool = True
 ) -> RobotState:
-    """Evaluate the model at ``(q, v)``. ``include_bias=False`` sets h = 0 (the paper drops
-    gravity and Coriolis terms in its virtual-model mode, Sec. VII-C)."""
+    """Evaluate the model at ``(q, v)``.
+
+    ``include_bias=False`` sets h = 0 (the paper drops gravity and Coriolis terms in its
+    virtual-model mode, Sec. VII-C).
+    """
     model = nao.model
     # Forward kinematics at v̇ = 0 leaves the drifts (zero-acceleration body accelerations)
     # in data.a; read the frames before dccrba overwrites them.

@@ -44,8 +44,11 @@ def support_centre_world(
     foot_rotations: Mapping[str, np.ndarray],
     feet: tuple[str, ...],
 ) -> np.ndarray:
-    """Centre of the sole rectangle(s) of ``feet`` on the ground, world xy (the default CP
-    target, docs/design.md §5). Two feet: the midpoint of both centres."""
+    """Centre of the support of ``feet`` on the ground, world xy.
+
+    Centre of the sole rectangle(s) of ``feet`` on the ground, world xy (the default CP
+    target, docs/design.md §5). Two feet: the midpoint of both centres.
+    """
     centres = [
         foot_positions[f][:2] + foot_rotations[f][:2, :2] @ SOLE_CENTRE_OFFSET_M[f] for f in feet
     ]

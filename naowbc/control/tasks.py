@@ -1,5 +1,7 @@
-"""Operational tasks. Each gives, at one state, its Jacobian J (rows × nv), drift J̇v,
-actual value, error and desired acceleration u (docs/design.md §5).
+"""Operational tasks.
+
+Each gives, at one state, its Jacobian J (rows × nv), drift J̇v, actual value, error and desired
+acceleration u (docs/design.md §5).
 
 Tasks are small frozen values holding only gains; what they track arrives as a target
 value at each tick, so a trajectory (CP shift, kick swing) is just a sequence of targets.
@@ -140,7 +142,9 @@ class CamTask:
 
 @dataclass(frozen=True)
 class FlywheelCamTask:
-    """Centroidal angular momentum as a resource (``mode: flywheel``): the rows of
+    """Centroidal angular momentum as a resource (``mode: flywheel``).
+
+    Centroidal angular momentum as a resource (``mode: flywheel``): the rows of
     :class:`CamTask`, asked for the centroidal moment k̇^d of
     :func:`naowbc.control.flywheel.flywheel_moment` (derivation and sources there).
 
@@ -203,7 +207,9 @@ def foot_pose_task_name(foot: str) -> str:
 
 @dataclass(frozen=True)
 class FootPoseTask:
-    """6-D sole-frame pose in world axes (origin position and orientation), PD on the SE(3)
+    """6-D sole-frame pose in world axes, PD on the SE(3) error.
+
+    6-D sole-frame pose in world axes (origin position and orientation), PD on the SE(3)
     error: e = [p_d − p; log(R_d Rᵀ)], u = a_d + K_p e + K_d (v_d − v).
 
     ``yaw=False`` drops the rotation about the world vertical (a 5-D task): with the hip

@@ -65,9 +65,12 @@ class VirtualRobot:
 
     # --- synchronization with the real robot ------------------------------------------
     def sync(self, base_rotation_world: np.ndarray, stance: str, anchor: pin.SE3) -> None:
-        """Reset the base orientation (from the estimator), then place the base so that the
+        """Reset the base orientation and place the base on the ``stance`` sole.
+
+        Reset the base orientation (from the estimator), then place the base so that the
         ``stance`` sole is at ``anchor`` and give it the velocity that keeps that sole
-        still: J_b v_b + J_j v_j = 0 for the sole's twist."""
+        still: J_b v_b + J_j v_j = 0 for the sole's twist.
+        """
         model, data = self.nao.model, self._data
         fid = self.nao.frame_id(FOOT_FRAMES[stance])
         q = self.q.copy()
@@ -98,7 +101,9 @@ class VirtualRobot:
         self, tau: np.ndarray, feet: tuple[str, ...], dt_s: float,
         contact: ContactDynamics | None = None, held_joints: tuple[int, ...] = (),
     ) -> JointCommand:  # fmt: skip
-        """Advance the copy by ``dt_s`` under ``tau`` with ``feet`` in contact and the
+        """Advance the copy by ``dt_s`` under ``tau``.
+
+        Advance the copy by ``dt_s`` under ``tau`` with ``feet`` in contact and the
         ``held_joints`` held at their limits (see :mod:`naowbc.control.contact`).
 
         ``contact`` (frozen mode) is the contact model at the current state, usually the
@@ -135,8 +140,11 @@ class VirtualRobot:
         return self.joint_command()
 
     def joint_command(self) -> JointCommand:
-        """Joint positions and velocities clipped into the limits; a joint at a limit stops
-        there (its velocity is zeroed in the copy, so the copy never leaves the limits)."""
+        """Clip joint positions and velocities into the limits.
+
+        Joint positions and velocities clipped into the limits; a joint at a limit stops
+        there (its velocity is zeroed in the copy, so the copy never leaves the limits).
+        """
         joints, rates = self.q[7:], self.v[6:]
         low, high = joints < self._lower, joints > self._upper
         fast = np.abs(rates) > self._vmax

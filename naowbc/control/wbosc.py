@@ -55,9 +55,12 @@ class WboscSolution:
 def _whitened_level(
     h_p: np.ndarray, residual: np.ndarray, scale: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """For one level with whitened, projected rows ``h_p``: the step ``h_pᵀ Λ r`` and the
+    """The step and projector decrement of one priority level.
+
+    For one level with whitened, projected rows ``h_p``: the step ``h_pᵀ Λ r`` and the
     projector decrement ``h_pᵀ Λ h_p`` with Λ = (h_p h_pᵀ)⁺. ``scale`` is the size of the
-    unprojected rows, against which lost rank is judged."""
+    unprojected rows, against which lost rank is judged.
+    """
     gram = h_p @ h_p.T
     upper, info = dpotrf(gram, lower=0, clean=1)  # gram = Uᵀ U, so Λ = U⁻¹ U⁻ᵀ
     if info == 0 and upper.diagonal().min() ** 2 > LEVEL_RANK_RTOL * scale:

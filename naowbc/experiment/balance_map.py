@@ -77,8 +77,11 @@ def directions_deg(n: int) -> tuple[float, ...]:
 
 
 def pushed_scenario(scenario: Scenario, direction_deg: float, force_n: float) -> Scenario:
-    """``scenario`` with its first push turned about z to ``direction_deg`` (its
-    horizontal part; a vertical part keeps its share) and scaled to ``force_n``."""
+    """``scenario`` with its first push turned to ``direction_deg`` and scaled to ``force_n``.
+
+    ``scenario`` with its first push turned about z to ``direction_deg`` (its
+    horizontal part; a vertical part keeps its share) and scaled to ``force_n``.
+    """
     first = scenario.pushes[0]
     f = np.asarray(first.force, dtype=float)
     turn = math.radians(direction_deg) - math.atan2(f[1], f[0])
@@ -162,8 +165,11 @@ class BalanceMap:
 
 
 def region_area_n2(forces_n: Sequence[float]) -> float:
-    """Area (N²) of the polygon through the max forces at evenly spaced directions:
-    ½ Σ r_i r_{i+1} sin(2π/n)."""
+    """Area (N²) of the polygon through the max forces.
+
+    Area (N²) of the polygon through the max forces at evenly spaced directions:
+    ½ Σ r_i r_{i+1} sin(2π/n).
+    """
     r = np.asarray(forces_n, dtype=float)
     if len(r) < 3:
         return float("nan")
@@ -190,9 +196,12 @@ def build_map(
     store: RunStore,
     on_update: Callable[[MapProgress], None] | None = None,
 ) -> BalanceMap:
-    """Bisect every (variant, direction) at once, as many runs in flight as the engine has
+    """Bisect every (variant, direction) at once.
+
+    Bisect every (variant, direction) at once, as many runs in flight as the engine has
     workers; finished runs are stored as they arrive. Ctrl-C stops submitting, keeps
-    what finished and returns the partial map (``interrupted``)."""
+    what finished and returns the partial map (``interrupted``).
+    """
     dirs = directions_deg(spec.directions)
     searches = {
         (v, d): Bisection(
@@ -255,8 +264,11 @@ def _finish_one(engine, in_flight, searches, store, progress, advance) -> None:
 
 
 def _table(searches: dict) -> pd.DataFrame:
-    """One row per (variant, direction), in the searches' order (variants as given,
-    directions ascending)."""
+    """The map's table: one row per (variant, direction).
+
+    One row per (variant, direction), in the searches' order (variants as given,
+    directions ascending).
+    """
     rows = [
         (v, d, s.survived_n, np.nan if s.fell_n is None else s.fell_n, s.runs)
         for (v, d), s in searches.items()
@@ -271,10 +283,13 @@ def make_map(
     engine: Engine,
     on_update: Callable[[MapProgress], None] | None = None,
 ) -> tuple[BalanceMap, dict[str, Path]]:
-    """The map of ``spec`` into ``folder``: runs.jsonl (as runs finish), then map.csv,
+    """Write the map of ``spec`` into ``folder``.
+
+    The map of ``spec`` into ``folder``: runs.jsonl (as runs finish), then map.csv,
     map.png and manifest.json (``running`` at the start, ``ok`` or ``interrupted`` at the
     end). Check the scenarios first with :func:`resolve_for_map` to fail before starting
-    an engine."""
+    an engine.
+    """
     from naowbc.experiment.map_plot import balance_map_figure
 
     scenarios = resolve_for_map(loaded, spec)

@@ -29,8 +29,11 @@ OTHER = {"left": "right", "right": "left"}
 
 @dataclass(frozen=True, eq=False)
 class Segment:
-    """A sinusoidal (1 − cos) move from ``start`` to ``end`` over ``[t0, t0 + duration]``:
-    position and velocity are continuous, velocity is zero at both ends."""
+    """A sinusoidal (1 − cos) move from ``start`` to ``end``.
+
+    A sinusoidal (1 − cos) move from ``start`` to ``end`` over ``[t0, t0 + duration]``:
+    position and velocity are continuous, velocity is zero at both ends.
+    """
 
     t0: float
     duration: float
@@ -96,7 +99,9 @@ class KickTiming:
 
 
 class Kick:
-    """The dynamic kick: double support → CP shift → settle → contact switch → lift → wind-up →
+    """The dynamic kick.
+
+    The dynamic kick: double support → CP shift → settle → contact switch → lift → wind-up →
     swing → recover → hold (see :class:`naowbc.scenario.KickSpec`).
 
     Tasks: the swing foot's ``foot_pose_<side>`` task is active from the switch on; before,
@@ -169,11 +174,13 @@ class Kick:
         return CapturePointTarget(self.cp_shift.at(time_s)[0], self.ground)
 
     def references(self, time_s: float, state: RobotState | None = None) -> References:
-        """``state``: the controller's latest state. At the switch the swing trajectory is
-        re-based on the swing sole's pose in it, so the swing foot starts from where the
-        controller has it (on a position-controlled robot the virtual model's foot sits a
-        few mm off its initial pose after seconds of double support; pulling it back would
-        press the real foot into the ground)."""
+        """``state``: the controller's latest state.
+
+        At the switch the swing trajectory is re-based on the swing sole's pose in it, so the swing
+        foot starts from where the controller has it (on a position-controlled robot the virtual
+        model's foot sits a few mm off its initial pose after seconds of double support; pulling it
+        back would press the real foot into the ground).
+        """
         phase = self.phase(time_s)
         if state is not None and not self._rebased and time_s >= self.timing.switch - 1e-12:
             foot = state.feet[self.swing_side]

@@ -36,8 +36,11 @@ def compare(
     plot: bool = True,
     on_run: Callable[[int, Scenario], Callable[[float], None] | None] | None = None,
 ) -> Comparison:
-    """Run each scenario; write ``comparison.csv`` and ``comparison.png`` into
-    ``<out>/<first name>/compare-<time>-<id>/`` next to the individual run folders."""
+    """Run each scenario and write the comparison table and plot.
+
+    Run each scenario; write ``comparison.csv`` and ``comparison.png`` into
+    ``<out>/<first name>/compare-<time>-<id>/`` next to the individual run folders.
+    """
     runs = []
     for i, sc in enumerate(scenarios):
         progress = on_run(i, sc) if on_run else None

@@ -68,10 +68,13 @@ class LocalEngine:
 
 
 class RayEngine:
-    """Ray: ``ray.init()`` of a local instance with ``workers`` CPUs (default: this
+    """Ray: a local instance or a running cluster.
+
+    Ray: ``ray.init()`` of a local instance with ``workers`` CPUs (default: this
     machine's cores) on the loopback interface, or a running cluster at ``address``
     (``ray://host:10001`` or ``host:6379``), with ``workers`` runs in flight (default: the
-    cluster's CPUs)."""
+    cluster's CPUs).
+    """
 
     def __init__(self, workers: int | None = None, address: str | None = None):
         try:

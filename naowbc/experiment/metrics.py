@@ -121,8 +121,11 @@ def ball_metrics(time_s: np.ndarray, xy: np.ndarray) -> dict[str, object]:
 
 
 def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, object]:
-    """Swing-foot tracking (until a fall), the ball's launch speed and travel (whole run:
-    a ball keeps rolling after a fall), the largest torque step across the contact switch."""
+    """Kick metrics: swing-foot tracking, ball launch speed and travel, torque step.
+
+    Swing-foot tracking (until a fall), the ball's launch speed and travel (whole run:
+    a ball keeps rolling after a fall), the largest torque step across the contact switch.
+    """
     out: dict[str, float] = {}
     phase = until[tsc.PHASE.name] if tsc.PHASE.name in until else None
     side = tsc.foot_pose_side(until.columns)
@@ -146,8 +149,11 @@ def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, object]:
 
 
 def tilt_estimate_error_rad(ts: pd.DataFrame) -> np.ndarray | None:
-    """Per tick, the torso tilt estimate's error: roll and pitch against the truth (yaw is
-    unobservable from a flat foot and not used); None without estimator columns."""
+    """Per tick, the torso tilt estimate's error (rad).
+
+    Per tick, the torso tilt estimate's error: roll and pitch against the truth (yaw is
+    unobservable from a flat foot and not used); None without estimator columns.
+    """
     est, true = tsc.ESTIMATE, tsc.TRUTH
     if est["roll"] not in ts:
         return None
@@ -156,8 +162,11 @@ def tilt_estimate_error_rad(ts: pd.DataFrame) -> np.ndarray | None:
 
 
 def joint_tracking_error_rad(ts: pd.DataFrame) -> tuple[list[str], np.ndarray] | None:
-    """The joints with virtual-model and measured columns, and per tick and joint the
-    virtual model's angle minus the encoder's (the paper's Fig. 7(d)); None if none."""
+    """Per tick and joint, the virtual model's angle minus the encoder's (rad).
+
+    The joints with virtual-model and measured columns, and per tick and joint the
+    virtual model's angle minus the encoder's (the paper's Fig. 7(d)); None if none.
+    """
     vm, meas = tsc.VIRTUAL_POSITION, tsc.MEASURED_POSITION
     joints = [j for j in vm.joints(ts.columns) if meas[j] in ts.columns]
     if not joints:
@@ -167,8 +176,11 @@ def joint_tracking_error_rad(ts: pd.DataFrame) -> tuple[list[str], np.ndarray] |
 
 
 def _estimation_metrics(until: pd.DataFrame) -> dict[str, float]:
-    """Position-controlled runs: RMS over ticks of :func:`tilt_estimate_error_rad` and RMS
-    over joints and ticks of :func:`joint_tracking_error_rad`."""
+    """Position-controlled runs: the estimate and joint tracking RMS.
+
+    Position-controlled runs: RMS over ticks of :func:`tilt_estimate_error_rad` and RMS
+    over joints and ticks of :func:`joint_tracking_error_rad`.
+    """
     out: dict[str, float] = {}
     tilt = tilt_estimate_error_rad(until)
     if tilt is not None:

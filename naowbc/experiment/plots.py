@@ -76,16 +76,22 @@ def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> N
 
 
 def _until_fall(t: np.ndarray, y: np.ndarray, fall_time_s: float | None) -> np.ndarray:
-    """``y`` with the samples after a fall masked (the metrics stop there too; a fallen
-    robot's estimate errors wrap around and would flatten the plot)."""
+    """``y`` with the samples after a fall masked.
+
+    ``y`` with the samples after a fall masked (the metrics stop there too; a fallen
+    robot's estimate errors wrap around and would flatten the plot).
+    """
     if fall_time_s is None or not np.isfinite(fall_time_s):
         return y
     return np.where(t <= fall_time_s, y, np.nan)
 
 
 def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
-    """Position-controlled runs: the tilt estimate's error, what orientation_rms_deg
-    averages, until a fall."""
+    """Plot the tilt estimate's error until a fall.
+
+    Position-controlled runs: the tilt estimate's error, what orientation_rms_deg
+    averages, until a fall.
+    """
     error = tilt_estimate_error_rad(ts)
     if error is not None:
         ax.plot(t, _until_fall(t, np.degrees(error), fall_time_s), color="tab:blue", lw=1.2,
@@ -94,8 +100,11 @@ def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None
 
 
 def _draw_tracking(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
-    """Position-controlled runs: the rms distance of the joints from the virtual model
-    (joint_tracking_rms_rad, the paper's Fig. 7(d)), until a fall."""
+    """Plot the rms distance of the joints from the virtual model until a fall.
+
+    Position-controlled runs: the rms distance of the joints from the virtual model
+    (joint_tracking_rms_rad, the paper's Fig. 7(d)), until a fall.
+    """
     tracking = joint_tracking_error_rad(ts)
     if tracking is not None:
         rms = np.sqrt(np.mean(tracking[1] ** 2, axis=1))
@@ -167,8 +176,11 @@ def _save(fig: Figure, path: str | Path) -> Path:
 
 
 def comparison_figure(runs: Sequence[Run], path: str | Path) -> Path:
-    """Fig. 4 style PNG, one column per ``(label, ts, fall_time_s or None)``; written
-    atomically to ``path``, which is returned."""
+    """Write a Fig. 4 style PNG, one column per run.
+
+    Fig. 4 style PNG, one column per ``(label, ts, fall_time_s or None)``; written
+    atomically to ``path``, which is returned.
+    """
     return _save(_figure(runs), path)
 
 

@@ -90,9 +90,12 @@ def _quat_xyzw(rpy: tuple[float, float, float]) -> tuple[float, float, float, fl
 
 
 def urdf_link_shapes(urdf_path: str | Path) -> dict[str, list[LinkShape]]:
-    """The primitive ``<visual>`` shapes of each link (``<collision>`` ones for links without
+    """The primitive shapes of each link with their orientation as a quaternion.
+
+    The primitive ``<visual>`` shapes of each link (``<collision>`` ones for links without
     visuals), as :meth:`naowbc.urdf.Urdf.link_shapes` reads them, with their orientation as
-    a quaternion. Meshes are skipped; links without shapes are left out."""
+    a quaternion. Meshes are skipped; links without shapes are left out.
+    """
     return {
         link: [
             LinkShape(
@@ -113,8 +116,11 @@ def _rgba8(rgba: tuple[float, ...]) -> list[int]:
 
 
 def _sample_indices(t: np.ndarray, hz: float) -> np.ndarray:
-    """Indices of the first row at or after each multiple of ``1/hz`` (all rows when the
-    series is coarser than ``hz``)."""
+    """Indices of the first row at or after each multiple of ``1/hz``.
+
+    Indices of the first row at or after each multiple of ``1/hz`` (all rows when the
+    series is coarser than ``hz``).
+    """
     n = len(t)
     if n == 0:
         return np.zeros(0, dtype=np.int64)
@@ -138,8 +144,11 @@ def _stack(ts: pd.DataFrame, names: Iterable[str], default: float = np.nan) -> n
 
 
 def _ffill(a: np.ndarray, fill: np.ndarray | float) -> np.ndarray:
-    """Forward-fill non-finite entries of an (n, k) array (a diverged run holds its last
-    finite pose), then put ``fill`` in the leading ones."""
+    """Forward-fill the non-finite entries of an (n, k) array.
+
+    Forward-fill non-finite entries of an (n, k) array (a diverged run holds its last
+    finite pose), then put ``fill`` in the leading ones.
+    """
     out = pd.DataFrame(np.where(np.isfinite(a), a, np.nan)).ffill().to_numpy(dtype=float)
     return np.where(np.isnan(out), fill, out)
 
@@ -201,8 +210,11 @@ def _forward_kinematics(
     bodies: list[str],
     locked_positions: Mapping[str, float],
 ) -> tuple[dict[str, np.ndarray], np.ndarray]:
-    """World poses ``[x, y, z, qx, qy, qz, qw]`` (len(rows), 7) of the BODY frames named in
-    ``bodies`` at the given rows of ``ts``, with the full model. Also returns the CoM."""
+    """World poses of the BODY frames ``bodies`` at the given rows, and the CoM.
+
+    World poses ``[x, y, z, qx, qy, qz, qw]`` (len(rows), 7) of the BODY frames named in
+    ``bodies`` at the given rows of ``ts``, with the full model. Also returns the CoM.
+    """
     nao = load_model(urdf_path)
     model = nao.model
     data = model.createData()
@@ -331,10 +343,13 @@ def _blueprint(
     joints: Iterable[str] = (),
     estimate: bool = False,
 ) -> rrb.Blueprint:
-    """The default layout: the robot in 3-D, framed from about 1.5 m and following the
+    """The default layout of the recording's viewer.
+
+    The default layout: the robot in 3-D, framed from about 1.5 m and following the
     torso, with the run's info and phases below it; beside it, one tab per group of plots
     (balance, tasks, contacts and push, estimator, joints), one small plot per quantity,
-    each named with its colour key and no legend (rerun draws legends over the data)."""
+    each named with its colour key and no legend (rerun draws legends over the data).
+    """
     hidden = rrb.PlotLegend(visible=False)
 
     def plot(origin: str, name: str) -> rrb.TimeSeriesView:
@@ -444,9 +459,12 @@ def _blueprint(
 
 @dataclass(frozen=True, eq=False)
 class _Contents:
-    """What a time series has to plot: per task its components and their kinds (actual,
+    """What a time series has to plot.
+
+    What a time series has to plot: per task its components and their kinds (actual,
     desired), the groups of plots, the estimator's angles and the joints tracked against
-    the virtual model."""
+    the virtual model.
+    """
 
     tasks: dict[str, dict[int, set[str]]]
     groups: list[str]
@@ -586,9 +604,12 @@ def write_recording(
 # ------------------------------------------------------------------- the 3-D view
 @dataclass(frozen=True, eq=False)
 class _Robot:
-    """The robot's links at the rows the 3-D view shows: ``rows`` (at ``robot_hz``),
+    """The robot's links at the rows the 3-D view shows.
+
+    The robot's links at the rows the 3-D view shows: ``rows`` (at ``robot_hz``),
     ``push_rows`` (those and every change of push), ``fk_rows`` (both); ``poses`` of the
-    links and pushed bodies (len(fk_rows), 7) and the model's CoM (len(fk_rows), 3)."""
+    links and pushed bodies (len(fk_rows), 7) and the model's CoM (len(fk_rows), 3).
+    """
 
     rows: np.ndarray
     push_rows: np.ndarray
@@ -618,8 +639,11 @@ def _robot_kinematics(
 
 
 def _log_robot(w: _Writer, robot: _Robot, static: bool) -> None:
-    """``world/robot/<link>``: each link's world pose at the robot rows (static without
-    rows: the neutral robot standing on the ground)."""
+    """Log ``world/robot/<link>``: each link's world pose.
+
+    ``world/robot/<link>``: each link's world pose at the robot rows (static without
+    rows: the neutral robot standing on the ground).
+    """
     at = np.searchsorted(robot.fk_rows, robot.rows)
     for link, pose in robot.poses.items():
         entity = f"world/robot/{rr.escape_entity_path_part(link)}"
@@ -649,8 +673,11 @@ def _on_ground(xy: np.ndarray) -> np.ndarray:
 
 
 def _log_markers(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, com: np.ndarray) -> None:
-    """``world/com`` and its ground point, the CP, its target and the CoP on the ground,
-    and a foot-pose task's target sole position while the task runs."""
+    """Log the CoM, the CP, its target, the CoP and a foot-pose target.
+
+    ``world/com`` and its ground point, the CP, its target and the CoP on the ground,
+    and a foot-pose task's target sole position while the task runs.
+    """
     w.points("world/com", rows, com, color=_C_COM, radius=0.015)
     w.points("world/com_ground", rows, _on_ground(com), color=_C_COM, radius=0.008)
     for name, family, color in (("cp", tsc.CP, _C_CP), ("cp_target", tsc.CP_TARGET, _C_CP_TARGET),
@@ -666,8 +693,11 @@ def _log_markers(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, com: np.ndarray
 
 
 def _log_ball(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, radius: float | None) -> None:
-    """``world/ball`` wherever its position is known; ``radius`` defaults to the lowest
-    height of its centre (it rests on the ground), else 5 cm."""
+    """Log ``world/ball`` wherever its position is known.
+
+    ``world/ball`` wherever its position is known; ``radius`` defaults to the lowest
+    height of its centre (it rests on the ground), else 5 cm.
+    """
     if not tsc.has(ts, *tsc.BALL.columns):
         return
     ball = _stack(ts, tsc.BALL.columns)
@@ -714,8 +744,11 @@ def _push_force(ts: pd.DataFrame) -> np.ndarray:
 
 
 def _push_rows(ts: pd.DataFrame, robot_rows: np.ndarray) -> np.ndarray:
-    """Rows at which to log the push arrow: the robot rows plus every row where the push
-    starts, stops or changes (so that a push shorter than a robot frame still shows)."""
+    """Rows at which to log the push arrow.
+
+    Rows at which to log the push arrow: the robot rows plus every row where the push
+    starts, stops or changes (so that a push shorter than a robot frame still shows).
+    """
     force = _push_force(ts)
     changes = [_changes(force[:, k]) for k in range(force.shape[1])]
     if tsc.has(ts, tsc.PUSH_BODY.name):
@@ -724,9 +757,12 @@ def _push_rows(ts: pd.DataFrame, robot_rows: np.ndarray) -> np.ndarray:
 
 
 def _log_pushes(w: _Writer, ts: pd.DataFrame, robot: _Robot, scale: float) -> None:
-    """``world/push``: an arrow whose tip is at the pushed body (the mean of the bodies'
+    """Log ``world/push``: an arrow at the pushed body along the push force.
+
+    ``world/push``: an arrow whose tip is at the pushed body (the mean of the bodies'
     origins when several are pushed at once; the CoM for an unknown body), pointing along
-    the total push force, at every push row; no arrow while nothing pushes."""
+    the total push force, at every push row; no arrow while nothing pushes.
+    """
     force = _push_force(ts)
     names = (
         ts[tsc.PUSH_BODY.name].fillna("").astype(str).to_numpy()
@@ -785,8 +821,11 @@ def _plot_tasks(
 
 
 def _plot_balance(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
-    """``plots/cp/x|y/actual|target``, ``plots/angular_momentum/x|y|z|norm`` and
-    ``plots/torso_tilt_deg``."""
+    """Log the balance plots.
+
+    ``plots/cp/x|y/actual|target``, ``plots/angular_momentum/x|y|z|norm`` and
+    ``plots/torso_tilt_deg``.
+    """
     for a in ("x", "y"):
         for kind, family, color, name in (
             ("actual", tsc.CP, _C_CP, f"CP {a}"),
@@ -808,8 +847,11 @@ def _plot_balance(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
 
 
 def _plot_contact_and_push(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
-    """``plots/contact/left|right`` and ``plots/push/x|y|z``, as steps; every change shows,
-    not only the ``rows`` sampled."""
+    """Log the contact and push plots.
+
+    ``plots/contact/left|right`` and ``plots/push/x|y|z``, as steps; every change shows,
+    not only the ``rows`` sampled.
+    """
     step = rr.components.InterpolationMode.StepAfter
     for side, color in zip(tsc.SIDES, (_C_CP, _C_COP), strict=True):
         if tsc.has(ts, tsc.CONTACT[side]):
@@ -843,8 +885,11 @@ def _plot_estimator(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
 
 
 def _plot_sensors(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
-    """``plots/sensors/gyro|accel|fsr_left|fsr_right/<i>``: what a robot without ground
-    truth reported."""
+    """Log the sensor plots.
+
+    ``plots/sensors/gyro|accel|fsr_left|fsr_right/<i>``: what a robot without ground
+    truth reported.
+    """
     colors = (_C_CP, _C_CP_TARGET, _C_COP, _C_PUSH)
     families = {"gyro": tsc.GYRO, "accel": tsc.ACCEL, **{f"fsr_{s}": tsc.FSR[s] for s in tsc.SIDES}}
     for name, family in families.items():
@@ -855,8 +900,11 @@ def _plot_sensors(w: _Writer, ts: pd.DataFrame, rows: np.ndarray) -> None:
 
 
 def _plot_joints(w: _Writer, ts: pd.DataFrame, rows: np.ndarray, joints: Iterable[str]) -> None:
-    """``plots/joints/<joint>/virtual|measured|command``: the virtual model's joints against
-    the encoders (the paper's Fig. 7(d)), and the positions sent where they are logged."""
+    """Log the joint plots.
+
+    ``plots/joints/<joint>/virtual|measured|command``: the virtual model's joints against
+    the encoders (the paper's Fig. 7(d)), and the positions sent where they are logged.
+    """
     for joint in joints:
         for kind, family, color in (("virtual", tsc.VIRTUAL_POSITION, _C_DESIRED),
                                     ("measured", tsc.MEASURED_POSITION, _C_ACTUAL),

@@ -1,4 +1,6 @@
-"""Scenario regression: run a suite, compare metrics with a committed baseline, with a
+"""Scenario regression: run a suite and compare its metrics with a committed baseline.
+
+Scenario regression: run a suite, compare metrics with a committed baseline, with a
 verdict that is the same on any CPU.
 
 Why a plain "stored value ± tolerance" is not enough: a run that is pushed or falls is
@@ -201,8 +203,11 @@ def _split(seen: list) -> tuple[list[float], list[object]]:
 
 
 def _in_spread(new: object, seen: list, margin: float) -> bool:
-    """``new`` is one of the labels seen across kernels, or a number inside their range
-    widened by ``margin`` × its width on each side."""
+    """Whether ``new`` is within the kernel spread.
+
+    ``new`` is one of the labels seen across kernels, or a number inside their range
+    widened by ``margin`` × its width on each side.
+    """
     numbers, labels = _split(seen)
     if not _is_number(new):
         return new in labels
@@ -232,8 +237,11 @@ def _allowed_text(tol: dict[str, float], seen: list | None, margin: float) -> st
 def compare(
     key: str, result: dict[str, object], old: dict, tolerances: dict, spread: dict
 ) -> list[Moved]:
-    """The metrics of ``result`` that moved beyond both the tolerance around the stored
-    value and the kernel spread."""
+    """The metrics of ``result`` that moved.
+
+    The metrics of ``result`` that moved beyond both the tolerance around the stored
+    value and the kernel spread.
+    """
     seen_by_metric = (spread.get("runs") or {}).get(key) or {}
     margin = float(spread.get("margin", DEFAULT_SPREAD_MARGIN))
     moved = []
@@ -305,8 +313,11 @@ def _write(path: Path, data: dict) -> None:
 
 
 def write_baseline(path: Path, data: dict, results: dict[str, dict[str, object]]) -> list[str]:
-    """Store ``results``; drop the spread of every entry whose new result it would not
-    admit (it was measured on other code) and return those entries' keys."""
+    """Store ``results`` and return the keys whose spread was dropped.
+
+    Store ``results``; drop the spread of every entry whose new result it would not
+    admit (it was measured on other code) and return those entries' keys.
+    """
     merged = {**(data.get("results") or {}), **results}
     spread = data.get("spread") or {}
     margin = float(spread.get("margin", DEFAULT_SPREAD_MARGIN))
@@ -332,9 +343,12 @@ def save_run(path: Path, results: dict[str, dict[str, object]]) -> None:
 
 
 def write_spread(path: Path, data: dict, run_files: Sequence[Path]) -> dict:
-    """The ``spread`` section from runs saved under different kernels: per entry and metric,
+    """The ``spread`` section from runs saved under different kernels.
+
+    The ``spread`` section from runs saved under different kernels: per entry and metric,
     the sorted distinct values seen for status and flags, [min, max] for numbers (with
-    null added when some kernel had none)."""
+    null added when some kernel had none).
+    """
     runs = []
     for f in run_files:
         try:

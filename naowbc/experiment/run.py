@@ -27,9 +27,11 @@ def run_scenario(
     recording: bool = True,
     progress: Callable[[float], None] | None = None,
 ) -> RunResult:
-    """Run ``scenario`` and write its run folder (docs/design.md §3). A run that ends on a
-    robot fault is written as any other, up to the fault, with status ``robot_fault`` in
-    ``metrics.csv`` and ``manifest.json`` (the caller exits 4)."""
+    """Run ``scenario`` and write its run folder (docs/design.md §3).
+
+    A run that ends on a robot fault is written as any other, up to the fault, with status
+    ``robot_fault`` in ``metrics.csv`` and ``manifest.json`` (the caller exits 4).
+    """
     folder = new_run_dir(out_root, scenario.name, scenario.variant)
     manifest = Manifest(folder, scenario.name, scenario.variant, scenario.seed)
     atomic_write_text(folder / "scenario.yaml", scenario.to_yaml())

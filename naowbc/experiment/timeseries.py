@@ -46,8 +46,11 @@ class _Prefixed:
 
 @dataclass(frozen=True)
 class Family(_Prefixed):
-    """The columns ``<prefix><component>`` (a single column ``<prefix>`` by default) and
-    the unit of their values."""
+    """The columns of a quantity and the unit of their values.
+
+    The columns ``<prefix><component>`` (a single column ``<prefix>`` by default) and
+    the unit of their values.
+    """
 
     components: tuple[str, ...] = ("",)
 

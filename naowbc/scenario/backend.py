@@ -1,4 +1,6 @@
-"""The ``backend`` mapping of a scenario: which world or robot the controller runs on,
+"""The ``backend`` mapping of a scenario.
+
+The ``backend`` mapping of a scenario: which world or robot the controller runs on,
 the emulated plant's errors, and the real robots' link and safety settings.
 
 The profile checks (:func:`profile_for`, :func:`check_cycle`) are shared with
@@ -47,9 +49,11 @@ def _check_sign(value: Any) -> Any:
 
 
 class PlantErrorSpec(Spec):
-    """Emulated backend: how far the plant differs from the controller's nominal model. Each
-    link's mass and CoM and each joint's encoder offset are drawn uniformly within these
-    bounds from the run's seed; the controller keeps the nominal model."""
+    """Emulated backend: how far the plant differs from the controller's nominal model.
+
+    Each link's mass and CoM and each joint's encoder offset are drawn uniformly within these bounds
+    from the run's seed; the controller keeps the nominal model.
+    """
 
     mass_fraction: number(ge=0, lt=1) = Field(
         0.0, description="each link's mass is scaled by 1 + u, |u| <= this; 0 <= x < 1"
@@ -135,8 +139,11 @@ class BackendSpec(Spec):
 
 
 def profile_for(profile: str, overrides: Mapping[str, Any], at: tuple[str, ...]) -> NaoProfile:
-    """The profile with ``overrides`` applied; a bad override is a validation error at
-    ``at`` + the override's key path."""
+    """The profile with ``overrides`` applied.
+
+    The profile with ``overrides`` applied; a bad override is a validation error at
+    ``at`` + the override's key path.
+    """
     try:
         return profile_with_overrides(profile, overrides)
     except ProfileError as exc:
@@ -144,9 +151,12 @@ def profile_for(profile: str, overrides: Mapping[str, Any], at: tuple[str, ...])
 
 
 def check_cycle(backend: BackendSpec, dt: float) -> None:
-    """A robot (emulated or real) takes one command per low-level cycle: controller.dt
+    """Check that a robot's controller.dt is its profile's cycle.
+
+    A robot (emulated or real) takes one command per low-level cycle: controller.dt
     must be the cycle of the backend's profile (with its profile_overrides), and a real
-    robot's profile must be one its link talks to."""
+    robot's profile must be one its link talks to.
+    """
     if backend.type not in CYCLE_BACKENDS:
         return
     if backend.type in ROBOT_PROFILES and backend.profile not in ROBOT_PROFILES[backend.type]:

@@ -215,8 +215,11 @@ def did_you_mean(value: str, options: tuple[str, ...]) -> str:
 
 
 def _in_model(kind: str) -> Any:
-    """An after-validator: the value is a ``kind`` (``joint`` or ``link``) of the model the
-    validation context names (not checked without a context)."""
+    """An after-validator: the value names a joint or link of the model.
+
+    An after-validator: the value is a ``kind`` (``joint`` or ``link``) of the model the
+    validation context names (not checked without a context).
+    """
 
     def check(value: str, info: ValidationInfo) -> str:
         names, label = context_names(info)

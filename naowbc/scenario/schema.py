@@ -1,4 +1,6 @@
-"""The scenario schema: the controller, initial state, pushes, ball, kick, and the
+"""The scenario schema (docs/design.md §2).
+
+The scenario schema: the controller, initial state, pushes, ball, kick, and the
 :class:`Scenario` that holds them with the backend (docs/design.md §2).
 
 Field types and their messages are in :mod:`naowbc.scenario.fields`, the task specs in
@@ -351,10 +353,13 @@ class Scenario(Spec):
         return self
 
     def _check_locked_angles(self, info: ValidationInfo) -> None:
-        """Every ``initial.posture`` angle must be within its joint's limits (the robot
+        """Check the initial and locked angles against the joint limits.
+
+        Every ``initial.posture`` angle must be within its joint's limits (the robot
         cannot start outside them); a locked joint is held at :attr:`locked_angles`, which
         must be too (the reduced model cannot be built otherwise). Needs the model's
-        names."""
+        names.
+        """
         names, label = context_names(info)
         if names is None:
             return
@@ -390,15 +395,21 @@ class Scenario(Spec):
 
     @property
     def locked_angles(self) -> dict[str, float]:
-        """The angle each locked joint is held at, in rad: its initial angle (the nominal
+        """The angle each locked joint is held at, in rad.
+
+        The angle each locked joint is held at, in rad: its initial angle (the nominal
         standing posture unless ``initial.posture`` says otherwise, 0 for joints the
-        nominal posture does not name), so locking never changes the stance."""
+        nominal posture does not name), so locking never changes the stance.
+        """
         posture = {**NOMINAL_POSTURE_RAD, **self.initial.posture}
         return {j: float(posture.get(j, 0.0)) for j in self.controller.locked_joints}
 
     def task_spec(self, spec_class: type[_T]) -> _T | None:
-        """The first task of ``spec_class`` in the task list (e.g.
-        ``scenario.task_spec(CapturePointSpec)``), or None."""
+        """The first task of ``spec_class`` in the task list, or None.
+
+        The first task of ``spec_class`` in the task list (e.g.
+        ``scenario.task_spec(CapturePointSpec)``), or None.
+        """
         return next((t for t in self.controller.tasks if isinstance(t, spec_class)), None)
 
     @property

@@ -33,8 +33,11 @@ if TYPE_CHECKING:
 
 
 class TaskSpecBase(Spec):
-    """A task spec. Subclasses declare ``type: Literal["name"] = "name"`` (the tag of the
-    discriminated union) and their keys, and build their task."""
+    """A task spec.
+
+    Subclasses declare ``type: Literal["name"] = "name"`` (the tag of the discriminated union) and
+    their keys, and build their task.
+    """
 
     #: For a type that may appear more than once: the key that tells its tasks apart
     #: (one task per value); None: at most once per task list.
@@ -45,9 +48,12 @@ class TaskSpecBase(Spec):
         raise NotImplementedError(f"{type(self).__name__}.build")
 
     def check_in_stack(self, tasks: tuple[TaskSpecBase, ...], index: int) -> None:
-        """Raise a validation error (:func:`naowbc.scenario.fields.err`, ``at`` relative
+        """Raise a validation error if this task cannot run in the task list.
+
+        Raise a validation error (:func:`naowbc.scenario.fields.err`, ``at`` relative
         to the task list: ``(index, key)``) if this task, ``tasks[index]``, cannot run in
-        the task list ``tasks``."""
+        the task list ``tasks``.
+        """
 
 
 class ComHeightSpec(TaskSpecBase):
@@ -85,9 +91,11 @@ _FLYWHEEL_DEFAULTS = {"max_moment": 2.0, "max_momentum": 0.3, "cop_margin": 0.00
 
 
 class CamSpec(TaskSpecBase):
-    """Centroidal angular momentum task (paper eq. 7-13). ``damping`` (the paper's) damps it
-    towards zero; ``flywheel`` uses it to keep the CoP in the support when the CP law's
-    CMP leaves it, then returns it to zero (naowbc.control.flywheel)."""
+    """Centroidal angular momentum task (paper eq. 7-13).
+
+    ``damping`` (the paper's) damps it towards zero; ``flywheel`` uses it to keep the CoP in the
+    support when the CP law's CMP leaves it, then returns it to zero (naowbc.control.flywheel).
+    """
 
     type: Literal["cam"] = "cam"
     kd: Gain = Field(description="damping (flywheel: return rate of the momentum), 1/s; >= 0")
@@ -230,8 +238,11 @@ def unregister_task(cls: type[TaskSpecBase]) -> None:
 
 
 def on_change(callback: Callable[[], None]) -> None:
-    """Call ``callback`` whenever the registry changes (the models that hold the task
-    union rebuild their schemas)."""
+    """Call ``callback`` whenever the registry changes.
+
+    Call ``callback`` whenever the registry changes (the models that hold the task
+    union rebuild their schemas).
+    """
     _callbacks.append(callback)
 
 
@@ -241,8 +252,11 @@ def _rebuild() -> None:
 
 
 class _RegisteredTask:
-    """Marker of :data:`TaskSpec`: the registry's classes as a union tagged by ``type``,
-    evaluated whenever a model's schema is built."""
+    """Marker of :data:`TaskSpec`: the registry's classes as a tagged union.
+
+    Marker of :data:`TaskSpec`: the registry's classes as a union tagged by ``type``,
+    evaluated whenever a model's schema is built.
+    """
 
     @classmethod
     def __get_pydantic_core_schema__(cls, source: Any, handler: GetCoreSchemaHandler) -> CoreSchema:
@@ -255,8 +269,11 @@ TaskSpec = Annotated[Any, _RegisteredTask]
 
 
 def check_task_list(tasks: tuple[TaskSpecBase, ...]) -> tuple[TaskSpecBase, ...]:
-    """Each type at most once (a type with ``repeat_per``: once per value of that key),
-    then each task's own :meth:`~TaskSpecBase.check_in_stack`."""
+    """Check the task list: each type at most once, then each task's own check.
+
+    Each type at most once (a type with ``repeat_per``: once per value of that key),
+    then each task's own :meth:`~TaskSpecBase.check_in_stack`.
+    """
     seen: dict[tuple[str, Any], int] = {}
     for i, task in enumerate(tasks):
         per = task.repeat_per

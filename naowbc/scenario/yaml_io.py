@@ -1,5 +1,8 @@
-"""Scenario YAML: reading a file (YAML 1.2 floats, no duplicate keys, errors with line and
-column) and writing a resolved scenario (block style, vectors in flow style)."""
+"""Scenario YAML: reading a file and writing a resolved scenario.
+
+Scenario YAML: reading a file (YAML 1.2 floats, no duplicate keys, errors with line and
+column) and writing a resolved scenario (block style, vectors in flow style).
+"""
 
 from __future__ import annotations
 
