@@ -14,6 +14,7 @@ from naowbc.experiment.metrics import METRIC_COLUMNS, METRIC_UNITS, format_value
 
 
 def stdout() -> Console:
+    """The console for results: soft-wrapped, 160 columns wide when stdout is not a terminal."""
     # wide enough for side-by-side tables when stdout is a file or a CI log
     return Console(soft_wrap=True, width=None if sys.stdout.isatty() else 160)
 
@@ -95,6 +96,7 @@ def metrics_table(rows: Sequence[dict], labels: Sequence[str], title: str) -> Ta
 
 
 def moved_table(moved) -> Table:
+    """The table of the regression's metrics that moved beyond their tolerance."""
     table = Table(title="Metrics that moved beyond their tolerance", title_justify="left")
     for col in ("run", "metric", "baseline", "now", "allowed"):
         table.add_column(col)
@@ -104,6 +106,7 @@ def moved_table(moved) -> Table:
 
 
 def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
+    """The benchmark's tables (WBOSC tick, position-controlled loop, ...) of ``figures``, µs."""
     from naowbc.bench import COMPONENTS, LOOP_COMPONENTS, RTF_RUNS, SIMULATION_COMPONENTS
 
     tick = Table(title=f"WBOSC tick, reduced NAO (na = 22), {repeats} ticks per case, µs",

@@ -59,17 +59,21 @@ class NaoModel:
 
     @property
     def nq(self) -> int:
+        """The number of configuration coordinates (7 for the free flyer + joints)."""
         return self.model.nq
 
     @property
     def nv(self) -> int:
+        """The number of velocity coordinates (6 for the free flyer + joints)."""
         return self.model.nv
 
     @property
     def na(self) -> int:
+        """The number of actuated joints."""
         return self.model.nv - 6
 
     def frame_id(self, name: str) -> int:
+        """The Pinocchio id of frame ``name``."""
         if not self.model.existFrame(name):
             raise ModelError(f"no frame {name!r} in {self.urdf_path.name}")
         return self.model.getFrameId(name)
@@ -85,14 +89,17 @@ class NaoModel:
             ) from None
 
     def create_data(self) -> pin.Data:
+        """A fresh Pinocchio workspace for the model."""
         return self.model.createData()
 
     @property
     def position_limits(self) -> tuple[np.ndarray, np.ndarray]:
+        """Position limits ``(lower, upper)`` of the actuated joints, rad."""
         return self.model.lowerPositionLimit[7:].copy(), self.model.upperPositionLimit[7:].copy()
 
     @property
     def velocity_limits(self) -> np.ndarray:
+        """Velocity limits of the actuated joints, rad/s."""
         return self.model.velocityLimit[6:].copy()
 
     @property
@@ -101,6 +108,7 @@ class NaoModel:
         return self.model.effortLimit[6:].copy()
 
     def neutral(self) -> np.ndarray:
+        """The neutral configuration (base at the origin, all joints at 0)."""
         return pin.neutral(self.model)
 
 

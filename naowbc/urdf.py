@@ -233,9 +233,11 @@ class ModelNames:
     )
 
     def listed_links(self) -> tuple[str, ...]:
+        """The link names in file order (sorted if no order is known)."""
         return self.link_order or tuple(sorted(self.links))
 
     def listed_joints(self) -> tuple[str, ...]:
+        """The joint names in file order (sorted if no order is known)."""
         return self.joint_order or tuple(sorted(self.joints))
 
 

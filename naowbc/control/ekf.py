@@ -299,14 +299,17 @@ class YawRateFilter:
 
     @property
     def rate(self) -> float:
+        """The yaw-rate estimate ``r``, rad/s."""
         return self._rate
 
     @property
     def variance(self) -> float:
+        """The variance ``P`` of the yaw-rate estimate, (rad/s)²."""
         return self._var
 
     @property
     def last_gain(self) -> float:
+        """The Kalman gain of the last update."""
         return self._gain
 
     def predict(self, dt_s: float) -> None:

@@ -71,6 +71,8 @@ class LoopConfig:
 
 @dataclass(frozen=True, eq=False)
 class LoopTick:
+    """One cycle of the loop: the command sent and what the loop computed for it."""
+
     command: JointCommand  # joint positions for the servos (and the copy's rates)
     virtual_positions: np.ndarray  # the copy's joint positions (= command without a lead)
     stiffness: np.ndarray

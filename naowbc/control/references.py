@@ -22,6 +22,8 @@ from naowbc.control.stance import support_centre_world
 
 @dataclass(frozen=True)
 class ComHeightTarget:
+    """CoM height target (world z, m) with its velocity and acceleration."""
+
     height_m: float
     velocity_mps: float = 0.0
     acceleration_mps2: float = 0.0
@@ -29,6 +31,8 @@ class ComHeightTarget:
 
 @dataclass(frozen=True, eq=False)
 class CapturePointTarget:
+    """Capture-point target (world xy, m) and the support-surface height."""
+
     position_xy: np.ndarray  # world, m
     ground_height_m: float = 0.0  # support-surface height: h = z_CoM − ground (eq. 23)
 
@@ -47,6 +51,8 @@ class CamTarget:
 
 @dataclass(frozen=True, eq=False)
 class FootPoseTarget:
+    """Sole-frame pose target in world axes, with its twist and acceleration ``[ṗ; ω]``."""
+
     position_world: np.ndarray
     rotation_world: np.ndarray = field(default_factory=lambda: np.eye(3))
     velocity_world: np.ndarray = field(default_factory=lambda: np.zeros(6))  # [ṗ; ω]
@@ -55,6 +61,8 @@ class FootPoseTarget:
 
 @dataclass(frozen=True, eq=False)
 class PostureTarget:
+    """Joint-space posture target (rad), with optional joint velocities (rad/s)."""
+
     positions: np.ndarray  # (na,) rad
     velocities: np.ndarray | None = None
 

@@ -40,6 +40,7 @@ class FrameState:
 
     @functools.cached_property
     def twist_local(self) -> np.ndarray:
+        """(6,) twist ``[v; ω]`` of the frame in its own axes."""
         return self.jacobian_local @ self._v
 
     @functools.cached_property
@@ -91,6 +92,7 @@ class RobotState:
 
     @property
     def nv(self) -> int:
+        """The number of velocity coordinates (6 + actuated joints)."""
         return self.v.shape[0]
 
     @functools.cached_property

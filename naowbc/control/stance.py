@@ -56,10 +56,12 @@ def support_centre_world(
 
 
 def support_feet(support: str) -> tuple[str, ...]:
+    """The feet in contact for a support: ``("left", "right")`` for "double", else that foot."""
     return ("left", "right") if support == "double" else (support,)
 
 
 def nominal_joint_positions(nao: NaoModel, overrides: Mapping[str, float] | None = None):
+    """The nominal posture's joint angles (rad, one per actuated joint) with ``overrides``."""
     joints = np.zeros(nao.na)
     for name, angle in {**NOMINAL_POSTURE_RAD, **(overrides or {})}.items():
         if name in nao.joint_names:

@@ -47,6 +47,7 @@ class TaskTerms:
 
     @property
     def dim(self) -> int:
+        """The number of task rows."""
         return self.jacobian.shape[0]
 
 
@@ -60,9 +61,11 @@ class ComHeightTask:
     name: str = "com_height"
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> ComHeightTarget | None:
+        """This task's target among ``targets``."""
         return targets.com_height
 
     def evaluate(self, s: RobotState, target: ComHeightTarget) -> TaskTerms:
+        """The terms of the CoM height task at ``s``: PD on the height."""
         jac = s.centroidal_map[2:3] / s.mass_kg
         drift = s.centroidal_map_dot_v[2:3] / s.mass_kg
         z, dz = s.com_world[2], s.com_velocity_world[2]
@@ -93,13 +96,16 @@ class CapturePointTask:
     name: str = "capture_point"
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> CapturePointTarget | None:
+        """This task's target among ``targets``."""
         return targets.capture_point
 
     def capture_point(self, s: RobotState, ground_height_m: float) -> np.ndarray:
+        """The capture point (world xy, m) of state ``s`` above a ground at ``ground_height_m``."""
         omega0 = math.sqrt(self.gravity_mps2 / (float(s.com_world[2]) - ground_height_m))
         return s.com_world[:2] + s.com_velocity_world[:2] / omega0
 
     def evaluate(self, s: RobotState, target: CapturePointTarget) -> TaskTerms:
+        """The terms of the capture point task at ``s`` (eq. 24-28)."""
         height = float(s.com_world[2]) - target.ground_height_m
         if not height > 0.0:
             raise DivergenceError(f"CoM {height:.3f} m from the support surface: no pendulum")
@@ -133,9 +139,11 @@ class CamTask:
     name: str = "cam"
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> None:
+        """No target: the task damps the momentum to zero."""
         return None  # damps the momentum to zero: nothing to track
 
     def evaluate(self, s: RobotState, target: None = None) -> TaskTerms:
+        """The terms of the CAM damping task at ``s``."""
         _, jac, omega_g, drift = _cam_rows(s)
         return TaskTerms(self.name, jac, drift, -self.kd * omega_g, omega_g, np.zeros(3), -omega_g)
 
@@ -184,6 +192,7 @@ class FlywheelCamTask:
         return np.array([horizontal[0], horizontal[1], -self.kd * momentum[2]])
 
     def evaluate(self, s: RobotState, target: CamTarget) -> TaskTerms:
+        """The terms of the flywheel CAM task at ``s``: the rows asked for the requested moment."""
         inertia_dot_omega, jac, omega_g, drift = _cam_rows(s)
         moment = self.requested_moment(s, target)
         u = np.linalg.solve(s.centroidal_inertia[3:, 3:], moment - inertia_dot_omega)
@@ -235,12 +244,15 @@ class FootPoseTask:
 
     @property
     def name(self) -> str:
+        """The task's name, by foot side."""
         return foot_pose_task_name(self.foot)
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> FootPoseTarget | None:
+        """This foot's pose target among ``targets``."""
         return targets.foot_pose.get(self.foot)
 
     def evaluate(self, s: RobotState, target: FootPoseTarget) -> TaskTerms:
+        """The terms of the foot pose task at ``s``: PD on the SE(3) error."""
         frame = s.feet[self.foot]
         err = np.concatenate(
             (
@@ -272,9 +284,11 @@ class PostureTask:
     name: str = "posture"
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> PostureTarget | None:
+        """This task's target among ``targets``."""
         return targets.posture
 
     def evaluate(self, s: RobotState, target: PostureTarget) -> TaskTerms:
+        """The terms of the posture task at ``s``: joint-space PD."""
         jac, zero = _joint_selection(s.nv)
         joints = s.q[7:]
         err = target.positions - joints

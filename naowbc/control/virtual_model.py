@@ -35,6 +35,8 @@ from naowbc.model import FOOT_FRAMES, NaoModel
 
 @dataclass(frozen=True)
 class VirtualModelConfig:
+    """How the virtual model is integrated: substeps per cycle and which dynamics terms it keeps."""
+
     substeps: int = 70
     frozen_dynamics: bool = True
     include_bias: bool = False  # the paper drops gravity and Coriolis (they cancel)

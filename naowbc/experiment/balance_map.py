@@ -64,6 +64,7 @@ class Bisection:
         return 0.5 * (self.survived_n + self.fell_n)
 
     def record(self, force_n: float, fell: bool) -> None:
+        """Record a run at ``force_n`` (N) and whether the robot fell."""
         self.runs += 1
         if fell:
             self.fell_n = force_n if self.fell_n is None else min(self.fell_n, force_n)
@@ -93,6 +94,7 @@ def pushed_scenario(scenario: Scenario, direction_deg: float, force_n: float) ->
 
 
 def run_key(scenario: Scenario) -> str:
+    """The key of a run in the store: the SHA-256 of the resolved scenario's YAML."""
     return hashlib.sha256(scenario.to_yaml().encode()).hexdigest()
 
 
@@ -126,6 +128,7 @@ class RunStore:
                 self.records[record["key"]] = record
 
     def add(self, record: dict) -> None:
+        """Append ``record`` to the store's file (flushed to disk)."""
         self.records[record["key"]] = record
         with open(self.path, "a") as f:
             f.write(json.dumps(record) + "\n")
@@ -158,6 +161,8 @@ class MapProgress:
 
 @dataclass(frozen=True, eq=False)
 class BalanceMap:
+    """A balance map: the table of max forces, the progress counts and the polygon areas (N²)."""
+
     table: pd.DataFrame  # MAP_COLUMNS
     progress: MapProgress
     interrupted: bool
@@ -177,6 +182,7 @@ def region_area_n2(forces_n: Sequence[float]) -> float:
 
 
 def resolve_for_map(loaded: ScenarioFile, spec: MapSpec) -> dict[str, Scenario]:
+    """The scenario of each variant of ``spec``, checked to have a push to scale."""
     scenarios = {v: loaded.resolve(v, seed=spec.seed, duration=spec.duration)
                  for v in spec.variants}  # fmt: skip
     for variant, sc in scenarios.items():

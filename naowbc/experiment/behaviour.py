@@ -42,6 +42,7 @@ class Segment:
 
     @property
     def t1(self) -> float:
+        """The end time of the segment, s."""
         return self.t0 + self.duration
 
     def at(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -71,6 +72,7 @@ class Balance:
         self._refs = References(feet, targets, "balance")
 
     def references(self, time_s: float, state: RobotState | None = None) -> References:
+        """The references, the same at every time."""
         return self._refs
 
 
@@ -148,6 +150,7 @@ class Kick:
 
     @property
     def phases(self) -> tuple[tuple[str, float], ...]:
+        """The kick's phases and their start times (s), in order."""
         t = self.timing
         return (("balance", 0.0), ("shift", t.shift), ("settle", t.settle),
                 ("switch", t.switch), ("lift", t.lift),
@@ -155,6 +158,7 @@ class Kick:
                 ("hold", t.hold))  # fmt: skip
 
     def phase(self, time_s: float) -> str:
+        """The phase the kick is in at ``time_s``."""
         name = "balance"
         for phase, start in self.phases:
             if time_s >= start - 1e-12:
@@ -162,6 +166,7 @@ class Kick:
         return name
 
     def swing_foot_target(self, time_s: float) -> FootPoseTarget:
+        """The swing sole's pose target at ``time_s``, world axes."""
         segment = self.foot_segments[0][1]
         for _, seg in self.foot_segments:
             if time_s >= seg.t0 - 1e-12:

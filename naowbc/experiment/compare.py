@@ -18,6 +18,8 @@ from naowbc.scenario import Scenario
 
 @dataclass(frozen=True, eq=False)
 class Comparison:
+    """A comparison's folder, its runs, its metrics table and its plot."""
+
     folder: Path
     runs: tuple[RunResult, ...]
     table: pd.DataFrame  # one row per run, METRIC_COLUMNS
@@ -25,6 +27,7 @@ class Comparison:
 
 
 def run_label(scenario: Scenario) -> str:
+    """A run's label: the scenario name, with ``:variant`` unless it is the base."""
     return scenario.name if scenario.variant == "base" else f"{scenario.name}:{scenario.variant}"
 
 

@@ -26,16 +26,20 @@ class EngineError(NaowbcError):
 
 
 class Engine(Protocol):
+    """Where the runs of a balance map execute: a pool of workers."""
+
     workers: int
     info: dict  # for manifests: engine, workers, address
 
-    def submit(self, fn: Callable[[Any], Any], arg: Any) -> object: ...
+    def submit(self, fn: Callable[[Any], Any], arg: Any) -> object:
+        """Start ``fn(arg)`` on a worker; a handle to the job."""
 
     def next_done(self) -> tuple[object, Any]:
         """Block until a submitted job finishes; (its handle, its result)."""
         ...
 
-    def close(self) -> None: ...
+    def close(self) -> None:
+        """Stop the workers and cancel the jobs still pending."""
 
 
 def default_workers() -> int:
@@ -53,17 +57,20 @@ class LocalEngine:
         self._pending: set[Future] = set()
 
     def submit(self, fn, arg) -> Future:
+        """Start ``fn(arg)`` in the pool; its future."""
         future = self._pool.submit(fn, arg)
         self._pending.add(future)
         return future
 
     def next_done(self) -> tuple[Future, Any]:
+        """Block until a submitted job finishes; (its future, its result)."""
         done, _ = wait(self._pending, return_when=FIRST_COMPLETED)
         future = next(iter(done))  # any one of them; the rest stay pending
         self._pending.remove(future)
         return future, future.result()
 
     def close(self) -> None:
+        """Shut the pool down, cancelling the jobs not started."""
         self._pool.shutdown(wait=True, cancel_futures=True)
 
 
@@ -100,6 +107,7 @@ class RayEngine:
         self._pending: list = []
 
     def submit(self, fn, arg):
+        """Start ``fn(arg)`` as a Ray task of one CPU; its object reference."""
         remote = self._remote.get(fn)
         if remote is None:
             remote = self._remote[fn] = self._ray.remote(num_cpus=1)(fn)
@@ -108,11 +116,13 @@ class RayEngine:
         return ref
 
     def next_done(self):
+        """Block until a submitted task finishes; (its reference, its result)."""
         (ref,), rest = self._ray.wait(self._pending, num_returns=1)
         self._pending = rest
         return ref, self._ray.get(ref)
 
     def close(self) -> None:
+        """Cancel the pending tasks and shut Ray down."""
         for ref in self._pending:
             self._ray.cancel(ref, force=True)
         self._pending = []

@@ -82,10 +82,12 @@ def compute_metrics(outcome) -> dict[str, object]:
 
 
 def metrics_frame(metrics: dict[str, object]) -> pd.DataFrame:
+    """The metrics as a one-row table, in METRIC_COLUMNS order."""
     return pd.DataFrame([{k: metrics[k] for k in METRIC_COLUMNS}])
 
 
 def format_value(value: object) -> str:
+    """A metric for display: floats to 4 significant digits, NaN as a dash."""
     if isinstance(value, float):
         if math.isnan(value):
             return "—"

@@ -67,16 +67,21 @@ DEFAULT_SPREAD_MARGIN = 1.0
 
 @dataclass(frozen=True)
 class SuiteEntry:
+    """One run of the regression suite: a scenario file, its variant and duration."""
+
     scenario: str  # path as written in the baseline file
     variant: str | None = None
     duration: float | None = None
 
     def key(self, resolved: Scenario) -> str:
+        """The entry's key in the baseline: ``<name>:<variant>``."""
         return f"{resolved.name}:{resolved.variant}"
 
 
 @dataclass(frozen=True)
 class Moved:
+    """A metric that moved beyond what the baseline allows."""
+
     entry: str
     metric: str
     baseline: object
@@ -86,12 +91,15 @@ class Moved:
 
 @dataclass(frozen=True, eq=False)
 class RegressionReport:
+    """The suite's results, the metrics that moved and the entries without a baseline."""
+
     results: dict[str, dict[str, object]]
     moved: tuple[Moved, ...]
     missing: tuple[str, ...]  # suite entries without a stored result
 
     @property
     def ok(self) -> bool:
+        """Whether nothing moved and nothing is missing."""
         return not self.moved and not self.missing
 
 
@@ -115,6 +123,7 @@ def _clean(value: object) -> object:
 
 
 def load_baseline(path: Path) -> dict:
+    """The baseline file's contents (a scenario error if missing or not YAML)."""
     if not path.is_file():
         raise ScenarioError(str(path), "", None, "an existing baseline file")
     try:

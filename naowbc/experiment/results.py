@@ -24,6 +24,7 @@ PACKAGES = ("pin", "dartpy", "numpy", "scipy", "pandas", "pyarrow", "rerun-sdk",
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> Path:
+    """Write ``data`` to ``path`` through a temporary file and a rename; ``path``."""
     tmp = path.with_name(f".{path.name}.tmp")
     with open(tmp, "wb") as f:
         f.write(data)
@@ -34,10 +35,12 @@ def atomic_write_bytes(path: Path, data: bytes) -> Path:
 
 
 def atomic_write_text(path: Path, text: str) -> Path:
+    """Write ``text`` to ``path`` atomically (UTF-8); ``path``."""
     return atomic_write_bytes(path, text.encode())
 
 
 def new_run_dir(out_root: Path, name: str, variant: str, now: dt.datetime | None = None) -> Path:
+    """Create a new run folder ``<out_root>/<name>/<time>-<variant>-<id>``."""
     now = now or dt.datetime.now()
     folder = Path(out_root) / name / f"{now:%Y%m%d-%H%M%S}-{variant}-{secrets.token_hex(3)}"
     folder.mkdir(parents=True, exist_ok=False)
@@ -86,9 +89,11 @@ class Manifest:
         self.write()
 
     def write(self) -> None:
+        """Write manifest.json (atomically)."""
         atomic_write_text(self.folder / "manifest.json", json.dumps(self.data, indent=2) + "\n")
 
     def finish(self, status: str, **extra: object) -> None:
+        """Set the final ``status``, the end time and ``extra``; write the manifest."""
         self.data.update(status=status, end_time=dt.datetime.now().astimezone().isoformat())
         self.data.update(extra)
         self.write()

@@ -15,6 +15,8 @@ from naowbc.scenario import Scenario
 
 @dataclass(frozen=True, eq=False)
 class RunResult:
+    """A run's folder, its metrics and its outcome."""
+
     folder: Path
     metrics: dict[str, object]
     outcome: RunOutcome

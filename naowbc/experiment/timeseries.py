@@ -56,6 +56,7 @@ class Family(_Prefixed):
 
     @property
     def columns(self) -> tuple[str, ...]:
+        """The family's column names."""
         return tuple(self.prefix + c for c in self.components)
 
     @property
@@ -70,6 +71,7 @@ class JointFamily(_Prefixed):
     """One column ``<prefix><joint>`` per joint, and the unit of their values."""
 
     def columns(self, joints: Iterable[str]) -> tuple[str, ...]:
+        """The family's column for each of ``joints``."""
         return tuple(self.prefix + j for j in joints)
 
     def present(self, columns: Iterable[object]) -> list[str]:
@@ -126,6 +128,8 @@ _TASK_COLUMN = re.compile(r"^task_(?P<task>.+)_(?P<kind>actual|desired|belief)_(
 
 @dataclass(frozen=True)
 class TaskColumn:
+    """A task column's task, kind (one of TASK_KINDS) and component index."""
+
     task: str
     kind: str  # one of TASK_KINDS
     index: int
@@ -137,6 +141,7 @@ def task_columns(task: str, kinds: Iterable[str], dim: int) -> tuple[str, ...]:
 
 
 def task_column(task: str, kind: str, index: int) -> str:
+    """The column name of component ``index`` of ``kind`` of ``task``."""
     return f"task_{task}_{kind}_{index}"
 
 
@@ -218,13 +223,16 @@ class TimeSeriesLog:
         block[1][self.rows] = values
 
     def put_flags(self, name: str, values, columns: tuple[str, ...]) -> None:
+        """Store this row's ``values`` of flag columns (the frame turns them into bools)."""
         self.flags.update(columns)
         self.put(name, values, columns)
 
     def put_text(self, name: str, value: str) -> None:
+        """Append this row's text ``value`` to column ``name``."""
         self.text.setdefault(name, []).append(value)
 
     def frame(self) -> pd.DataFrame:
+        """The logged rows as a DataFrame."""
         data: dict[str, np.ndarray | list[str]] = {}
         for columns, values in self.blocks.values():
             for k, col in enumerate(columns):

@@ -69,6 +69,7 @@ def resolve_model_path(model: str, base_dir: str | Path | None = None) -> Path:
 
 
 def model_label(model: str) -> str:
+    """How a model is named in messages: a URDF's file name, else the model's name."""
     return Path(model).name if model.endswith(".urdf") else model
 
 
@@ -104,6 +105,7 @@ def err(allowed: str, **ctx: Any) -> PydanticCustomError:
 
 
 def fmt(x: float) -> str:
+    """A number as messages print it (``%g``)."""
     return f"{x:g}"
 
 
@@ -158,6 +160,7 @@ def number(
 
 
 def check_int(value: Any) -> Any:
+    """A before-validator: the value is an integer >= 0 (not a bool)."""
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
         raise err("an integer >= 0")
     return value
@@ -170,6 +173,7 @@ def _check_bool(value: Any) -> Any:
 
 
 def choice(*options: str) -> Any:
+    """A string field that must be one of ``options``."""
     allowed = "one of: " + ", ".join(options)
 
     def check(value: Any) -> Any:
@@ -187,6 +191,7 @@ def _check_name(value: Any) -> Any:
 
 
 def vector(n: int, what: str, *, or_null: str | None = None) -> Any:
+    """A field of ``n`` finite numbers (``what``: what they are), or null if ``or_null`` says."""
     allowed = f"a list of {n} finite numbers ({what})"
     if or_null:
         allowed += f", or null ({or_null})"
@@ -205,11 +210,13 @@ def vector(n: int, what: str, *, or_null: str | None = None) -> Any:
 
 
 def context_names(info: ValidationInfo) -> tuple[ModelNames | None, str]:
+    """The model's names and label from the validation context (None without names)."""
     ctx = info.context if isinstance(info.context, Mapping) else {}
     return ctx.get("names"), ctx.get("model_label", DEFAULT_MODEL)
 
 
 def did_you_mean(value: str, options: tuple[str, ...]) -> str:
+    """A " (did you mean ...?)" hint for ``value``, or ""."""
     close = difflib.get_close_matches(value, options, n=1, cutoff=0.6)
     return f" (did you mean {close[0]!r}?)" if close else ""
 

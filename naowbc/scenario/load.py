@@ -78,6 +78,7 @@ class ScenarioFile:
 
     @property
     def variant_names(self) -> tuple[str, ...]:
+        """The names of the file's variants."""
         return tuple(self.variants)
 
     @property

@@ -67,6 +67,7 @@ class ComHeightSpec(TaskSpecBase):
     )
 
     def build(self, scenario: Scenario) -> Task:
+        """The CoM height task."""
         return ComHeightTask(self.kp, self.kd)
 
 
@@ -80,6 +81,7 @@ class CapturePointSpec(TaskSpecBase):
     )
 
     def build(self, scenario: Scenario) -> Task:
+        """The capture point task."""
         return CapturePointTask(self.k)
 
 
@@ -136,6 +138,7 @@ class CamSpec(TaskSpecBase):
         return self
 
     def check_in_stack(self, tasks: tuple[TaskSpecBase, ...], index: int) -> None:
+        """Refuse the flywheel mode without a capture_point task."""
         if self.mode == "flywheel" and not any(isinstance(t, CapturePointSpec) for t in tasks):
             raise err(
                 "a task list with a capture_point task: the flywheel completes the CMP "
@@ -145,6 +148,7 @@ class CamSpec(TaskSpecBase):
             )
 
     def build(self, scenario: Scenario) -> Task:
+        """The CAM task: damping, or the flywheel on the capture point task's gain."""
         if self.mode == "damping":
             return CamTask(self.kd)
         capture_point = scenario.task_spec(CapturePointSpec)
@@ -174,6 +178,7 @@ class FootPoseSpec(TaskSpecBase):
     )
 
     def build(self, scenario: Scenario) -> Task:
+        """The foot pose task."""
         return FootPoseTask(self.foot, self.kp, self.kd, self.yaw, self.roll)
 
 
@@ -185,6 +190,7 @@ class PostureSpec(TaskSpecBase):
     kd: Gain = Field(description="damping, 1/s; a finite number >= 0")
 
     def build(self, scenario: Scenario) -> Task:
+        """The posture task."""
         return PostureTask(self.kp, self.kd)
 
 

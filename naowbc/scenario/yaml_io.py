@@ -69,6 +69,7 @@ _Dumper.add_representer(list, _represent_list)
 
 
 def read_yaml(path: Path, file: str) -> dict[str, Any]:
+    """Read a scenario YAML file (``file``: its name for messages) into a mapping."""
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
