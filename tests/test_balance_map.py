@@ -1,6 +1,9 @@
-"""Balance-region maps (naowbc.experiment.balance_map): the bisection on synthetic
+"""Balance-region maps (naowbc.experiment.balance_map).
+
+Balance-region maps (naowbc.experiment.balance_map): the bisection on synthetic
 thresholds, the push each run gets, resumption from runs.jsonl, the command line, and the
-local and Ray engines agreeing on a small real map."""
+local and Ray engines agreeing on a small real map.
+"""
 
 from __future__ import annotations
 
@@ -43,8 +46,11 @@ def search(threshold_n: float, start_n=25.0, tolerance_n=0.5, max_n=150.0):
 
 @pytest.mark.parametrize("threshold_n", [0.3, 7.0, 24.99, 25.0, 31.0, 60.0, 149.9])
 def test_bisection_brackets_a_synthetic_threshold(threshold_n):
-    """Survived ≤ threshold < fell, bracket within the tolerance, and no more runs than
-    the growth steps to the first fall plus log2(bracket / tolerance) halvings."""
+    """The bisection brackets the threshold within the tolerance, in few runs.
+
+    Survived ≤ threshold < fell, bracket within the tolerance, and no more runs than
+    the growth steps to the first fall plus log2(bracket / tolerance) halvings.
+    """
     b, tried = search(threshold_n)
     assert b.survived_n <= threshold_n < b.fell_n
     assert b.fell_n - b.survived_n <= 0.5
@@ -62,7 +68,7 @@ def test_bisection_stops_at_the_cap_and_reports_no_fall():
 
 
 def test_region_area_of_a_circle_polygon():
-    """n equal radii r: the regular n-gon's area n r² sin(2π/n) / 2."""
+    """N equal radii r: the regular n-gon's area n r² sin(2π/n) / 2."""
     assert region_area_n2([10.0] * 16) == pytest.approx(8 * 100 * math.sin(math.pi / 8))
 
 
@@ -107,8 +113,11 @@ class StopAfter(LocalEngine):
 
 
 def test_interrupted_map_resumes_from_its_runs(tiny, tmp_path):
-    """Interrupted after 2 runs: they are stored, the manifest says so. The rerun reuses
-    them and finishes; a third run of the same map runs nothing and gives the same table."""
+    """Interrupted after 2 runs: they are stored, the manifest says so.
+
+    The rerun reuses them and finishes; a third run of the same map runs nothing and gives the same
+    table.
+    """
     folder = tmp_path / "map"
     engine = StopAfter(1, 2)
     try:
@@ -140,9 +149,12 @@ def test_interrupted_map_resumes_from_its_runs(tiny, tmp_path):
 @pytest.mark.skipif(importlib.util.find_spec("ray") is None,
                     reason="ray is not installed (pip install -e '.[ray]')")  # fmt: skip
 def test_ray_and_local_engines_give_the_same_map(tiny, tmp_path):
-    """The same tiny map on a local Ray (2 CPUs, loopback) and on a 2-process pool: the
+    """The same tiny map on a local Ray and on a 2-process pool.
+
+    The same tiny map on a local Ray (2 CPUs, loopback) and on a 2-process pool: the
     same tables and the same per-run records (the runs are deterministic; only the
-    order they finish in differs)."""
+    order they finish in differs).
+    """
     tables, records = {}, {}
     for name in ("local", "ray"):
         engine = LocalEngine(2) if name == "local" else RayEngine(2)

@@ -1,5 +1,8 @@
-"""``naowbc bench`` runs and reports every component it promises (no timing is asserted:
-speed is measured by the benchmark, not by tests)."""
+"""``naowbc bench`` runs and reports every component it promises.
+
+``naowbc bench`` runs and reports every component it promises (no timing is asserted:
+speed is measured by the benchmark, not by tests).
+"""
 
 from __future__ import annotations
 

@@ -1,5 +1,8 @@
-"""The paper's position-controlled loop on the emulated NAO V5: EKF → virtual model →
-WBOSC → servos, with only what a real NAO reports reaching the controller."""
+"""The paper's position-controlled loop on the emulated NAO V5.
+
+The paper's position-controlled loop on the emulated NAO V5: EKF → virtual model →
+WBOSC → servos, with only what a real NAO reports reaching the controller.
+"""
 
 from __future__ import annotations
 
@@ -25,9 +28,12 @@ def balance_runs():
 
 
 def test_emulated_balance_meets_the_issue_targets(balance_runs, record_property):
-    """Margins, measured across five OpenBLAS kernels (Haswell, SkylakeX, Prescott,
+    """Standing: orientation estimate and joint tracking within their margins.
+
+    Margins, measured across five OpenBLAS kernels (Haswell, SkylakeX, Prescott,
     Sandybridge, Nehalem; the standing robot is not chaotic, they agree to 1e-6):
-    orientation 0.0251° against 1°, tracking 4.1e-4 rad against 0.02."""
+    orientation 0.0251° against 1°, tracking 4.1e-4 rad against 0.02.
+    """
     outcome, m = balance_runs["ekf"]
     record_property("balance_orientation_rms_deg", m["orientation_rms_deg"])
     record_property("balance_joint_tracking_rms_rad", m["joint_tracking_rms_rad"])
@@ -37,8 +43,11 @@ def test_emulated_balance_meets_the_issue_targets(balance_runs, record_property)
 
 
 def test_the_ekf_estimates_tilt_better_than_the_onboard_angles(balance_runs, record_property):
-    """Measured across five OpenBLAS kernels: the onboard angles' error is 2.78 × the
-    EKF's on every one."""
+    """The EKF's orientation beats the onboard angles.
+
+    Measured across five OpenBLAS kernels: the onboard angles' error is 2.78 × the
+    EKF's on every one.
+    """
     ekf = balance_runs["ekf"][1]["orientation_rms_deg"]
     onboard = balance_runs["onboard_angles"][1]["orientation_rms_deg"]
     record_property("balance_onboard_over_ekf", onboard / ekf)
@@ -46,10 +55,13 @@ def test_the_ekf_estimates_tilt_better_than_the_onboard_angles(balance_runs, rec
 
 
 def test_the_balancing_copy_never_needs_clipping(balance_runs):
-    """The commanded positions are the virtual model's, clipped into the joint limits and
+    """The controller keeps the virtual copy inside the joint limits.
+
+    The commanded positions are the virtual model's, clipped into the joint limits and
     speed caps (``joint_command``), so bounding them proves nothing. What can fail: the
     controller keeps the copy inside on its own (it holds joints at their limits), so
-    standing on one foot the clip never acts (``vm_clipped``: joints clipped per tick)."""
+    standing on one foot the clip never acts (``vm_clipped``: joints clipped per tick).
+    """
     outcome, _ = balance_runs["ekf"]
     ts = outcome.timeseries
     nao = build_model(outcome.scenario)
@@ -90,8 +102,7 @@ def kick_run(kick_runs):
 def test_the_ekf_tracks_the_kicking_robot_better_than_the_onboard_angles(
     kick_runs, record_property
 ):
-    """Measured across five OpenBLAS kernels: the onboard angles' error is 2.86-2.87 × the
-    EKF's."""
+    """Measured across five OpenBLAS kernels: the onboard angles' error is 2.86-2.87 × the EKF's."""
     ekf = kick_runs["ekf"][1]["orientation_rms_deg"]
     onboard = kick_runs["onboard_angles"][1]["orientation_rms_deg"]
     record_property("kick_onboard_over_ekf", onboard / ekf)
@@ -99,11 +110,14 @@ def test_the_ekf_tracks_the_kicking_robot_better_than_the_onboard_angles(
 
 
 def test_emulated_kick_stands_meets_the_issue_targets_and_kicks_the_ball(kick_run, record_property):
-    """Margins, measured across five OpenBLAS kernels (on today's plant, servos inside the
+    """The position-controlled kick within its margins.
+
+    Margins, measured across five OpenBLAS kernels (on today's plant, servos inside the
     motor envelope with friction, the kick no longer depends on the kernel; on the rigid
     servos before it, the foot's slip made it chaotic): orientation 0.102° against 1°,
     tracking 0.0095 rad against 0.02, ball 1.57 m forward against 0.5, launch 1.16 m/s
-    against 0.3."""
+    against 0.3.
+    """
     outcome, m = kick_run
     ts = outcome.timeseries
     for name in ("orientation_rms_deg", "joint_tracking_rms_rad", "ball_speed_mps"):
@@ -120,14 +134,17 @@ def test_emulated_kick_stands_meets_the_issue_targets_and_kicks_the_ball(kick_ru
 def test_the_kick_holds_the_stance_hip_roll_at_its_limit_and_rarely_clips(
     kick_run, record_property
 ):
-    """The controller holds a joint that the tasks would drive through its limit as a
+    """A joint driven through its limit is held there as a constraint.
+
+    The controller holds a joint that the tasks would drive through its limit as a
     constraint (naowbc.control.contact), so the copy stays inside the limits by itself:
     the stance hip roll reaches its −0.379 rad limit and the command rests exactly on it.
     The clip in ``joint_command`` still acts now and then: the swing joints outrun their
     speed caps, and within one cycle the 70 substeps can carry a held joint a few mrad
     past its limit. Measured (seed 0): 20 of 600 cycles clip (3.3 %, the same on five
     OpenBLAS kernels); without the hold
-    (``hold_joint_limits: false``) 330 (55 %). The bound, 10 %, sits between the two."""
+    (``hold_joint_limits: false``) 330 (55 %). The bound, 10 %, sits between the two.
+    """
     outcome, _ = kick_run
     nao = build_model(outcome.scenario)
     lower, _ = nao.position_limits
@@ -144,14 +161,17 @@ def test_the_kick_holds_the_stance_hip_roll_at_its_limit_and_rarely_clips(
 def test_the_v5_yaw_estimate_follows_the_robot_turning_on_its_slipping_foot(
     kick_run, record_property
 ):
-    """The swing turns the whole robot 1.4° about its stance foot (the sole slips):
+    """The EKF's yaw follows the robot's turn about its stance foot.
+
+    The swing turns the whole robot 1.4° about its stance foot (the sole slips):
     the EKF's yaw (gyro-integrated; yaw is not observable from a flat foot) follows the
     true change. Its largest error over the 6 s is held below 0.7 of the largest turn. An
     estimate that ignored the turn would be off by the whole turn (ratio 1); a gyro bias
     left at 1.5e-3 rad/s (the prior is 5e-3) drifts 0.5° in 6 s (ratio ~0.35). Measured
     across five OpenBLAS kernels: error 0.58°, ratio 0.41 on every one (a margin of 1.7).
     On the rigid servos before today's plant the slip was chaotic, and the same kernels
-    gave 0.39-0.67° (ratio 0.28-0.48)."""
+    gave 0.39-0.67° (ratio 0.28-0.48).
+    """
     outcome, _ = kick_run
     ts = outcome.timeseries
     est = np.unwrap(ts["est_yaw"].to_numpy())
@@ -166,10 +186,13 @@ def test_the_v5_yaw_estimate_follows_the_robot_turning_on_its_slipping_foot(
 
 
 def test_the_swing_foot_metric_is_the_true_foot(kick_run):
-    """On the emulated robot the foot task's logged actual position is the true sole's
+    """The foot task's logged actual position is the true sole's.
+
+    On the emulated robot the foot task's logged actual position is the true sole's
     (the truth columns, to round-off), the controller's virtual-model belief is logged
     beside it and differs by more than a millimetre during the swing, and
-    ``swing_foot_rms_m`` is the true foot's error."""
+    ``swing_foot_rms_m`` is the true foot's error.
+    """
     outcome, m = kick_run
     ts = outcome.timeseries
     active = ts["task_foot_pose_right_actual_0"].notna()  # the task runs from the lift
@@ -188,11 +211,14 @@ def test_the_swing_foot_metric_is_the_true_foot(kick_run):
 
 
 def test_the_kick_meets_the_targets_on_a_plant_with_model_error():
-    """The issue-10 target on the plant error of variant plant_error (links ±5 % in mass,
+    """The issue-10 target on the plant error of variant plant_error.
+
+    The issue-10 target on the plant error of variant plant_error (links ±5 % in mass,
     ±5 mm in CoM), seed 3, the worst of seeds 0-5 on this machine over the whole 15 s
     run: through the swing (6 s) it stands with orientation_rms_deg <= 1 and
     joint_tracking_rms_rad <= 0.02. Measured 0.572-0.578° and 0.0097 rad under the
-    Haswell, SkylakeX, Prescott and Sandybridge kernels: margins 1.7x and 2x."""
+    Haswell, SkylakeX, Prescott and Sandybridge kernels: margins 1.7x and 2x.
+    """
     sc = load_scenario_file(KICK).resolve("plant_error", duration=6.0)
     outcome = simulate(sc.model_copy(update={"seed": 3}))
     m = compute_metrics(outcome)

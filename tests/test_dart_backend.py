@@ -28,8 +28,11 @@ G = np.array([0.0, 0.0, -GRAVITY_MPS2])
 
 
 def standing_angles(one_foot: bool = False) -> dict[str, float]:
-    """Knees bent, soles flat and parallel to the torso; one_foot lifts the right foot and
-    rolls both legs so the CoM is over the left sole."""
+    """Knees bent, soles flat and parallel to the torso.
+
+    Knees bent, soles flat and parallel to the torso; one_foot lifts the right foot and
+    rolls both legs so the CoM is over the left sole.
+    """
     angles = {}
     for s in "LR":
         angles.update({f"{s}HipPitch": -0.4, f"{s}KneePitch": 0.8, f"{s}AnklePitch": -0.4})
@@ -41,9 +44,12 @@ def standing_angles(one_foot: bool = False) -> dict[str, float]:
 
 
 def configuration(nao, angles, sole_height=0.0):
-    """Upright torso, ``angles`` on the joints (others at 0 clipped into their limits: the
+    """A configuration with ``angles`` on the joints and the left sole at ``sole_height``.
+
+    Upright torso, ``angles`` on the joints (others at 0 clipped into their limits: the
     elbow rolls exclude 0), base height putting the left sole at ``sole_height`` (computed
-    with Pinocchio frame placements)."""
+    with Pinocchio frame placements).
+    """
     q = nao.neutral()
     lower, upper = nao.position_limits
     q[7:] = np.clip(q[7:], lower, upper)
@@ -57,8 +63,11 @@ def configuration(nao, angles, sole_height=0.0):
 
 
 def statue(angles):
-    """A model with every joint locked at ``angles`` (others at 0 clipped into their
-    limits): the robot is one rigid body."""
+    """A model with every joint locked at ``angles``: one rigid body.
+
+    A model with every joint locked at ``angles`` (others at 0 clipped into their
+    limits): the robot is one rigid body.
+    """
     full = load_model(URDF)
     lower, upper = full.position_limits
     locked = {
@@ -117,7 +126,9 @@ def test_free_fall_matches_the_integrator(nao):
 
 
 def momentum_identity_run(nao, q, v, steps, torques, push_body=None, push=None, point=None):
-    """Step one physics step at a time and check DART's velocity update against the
+    """DART's velocity update obeys the centroidal momentum balance.
+
+    Step one physics step at a time and check DART's velocity update against the
     centroidal momentum balance, computed with Pinocchio from the mapped state.
 
     For one step, at fixed positions q_k: ``h(q_k, V+) - h(q_k, V) = dt (ḣ - drift)``,
@@ -163,8 +174,11 @@ def momentum_identity_run(nao, q, v, steps, torques, push_body=None, push=None, 
 
 
 def test_push_changes_momentum_by_impulse(nao):
-    """(d) A world-frame push F on the torso CoM for T changes the linear momentum by F·T
-    (plus m g T) and the angular momentum about the CoM by Σ (r_torso - c) × F dt."""
+    """(d) A push on the torso CoM changes the momentum by its impulse.
+
+    (d) A world-frame push F on the torso CoM for T changes the linear momentum by F·T
+    (plus m g T) and the angular momentum about the CoM by Σ (r_torso - c) × F dt.
+    """
     q, v = in_air(nao, seed=1)
     push = np.array([20.0, 15.0, -5.0])
     steps = 100  # T = 0.1 s
@@ -182,9 +196,12 @@ def test_push_changes_momentum_by_impulse(nao):
 @pytest.mark.parametrize("point", [[0.0, 0.0, 0.0], [-0.00413, 0.0, 0.14342]],
                          ids=["torso_origin", "10cm_above_com"])  # fmt: skip
 def test_push_at_a_point_adds_its_moment(nao, point):
-    """A push at a point p of the torso (its frame) changes the angular momentum by
+    """A push at a point of the torso changes the angular momentum by its moment.
+
+    A push at a point p of the torso (its frame) changes the angular momentum by
     Σ (p - c) × F dt: same identity and round-off bound as at the CoM, and the moment
-    differs from the push at the CoM's (so the point is not ignored)."""
+    differs from the push at the CoM's (so the point is not ignored).
+    """
     q, v = in_air(nao, seed=1)
     push = np.array([20.0, 15.0, -5.0])
     steps = 100
@@ -199,8 +216,11 @@ def test_push_at_a_point_adds_its_moment(nao, point):
 
 
 def test_one_long_step_equals_many_physics_steps(nao):
-    """step(tau, T, push) holds tau and the push over every one of its T/dt physics steps:
-    the same as T/dt steps of dt (DART is deterministic: 1e-12 is round-off-free slack)."""
+    """step(tau, T, push) holds tau and the push over all its physics steps.
+
+    step(tau, T, push) holds tau and the push over every one of its T/dt physics steps:
+    the same as T/dt steps of dt (DART is deterministic: 1e-12 is round-off-free slack).
+    """
     q, v = in_air(nao, seed=8)
     tau = np.random.default_rng(9).uniform(-0.2, 0.2, nao.na) * nao.effort_limits
     push = [ExternalForce("torso", np.array([10.0, -5.0, 3.0]))]
@@ -223,8 +243,11 @@ def test_one_long_step_equals_many_physics_steps(nao):
 
 
 def test_free_fall_conserves_momentum_with_random_torques(nao):
-    """Joint torques are internal: linear momentum changes only by m g t, angular momentum
-    about the CoM not at all (through the per-step identity above)."""
+    """Joint torques are internal: they do not change the momentum.
+
+    Joint torques are internal: linear momentum changes only by m g t, angular momentum
+    about the CoM not at all (through the per-step identity above).
+    """
     q, v = in_air(nao, seed=2)
     rng = np.random.default_rng(3)
     steps = 100
@@ -239,9 +262,12 @@ def test_free_fall_conserves_momentum_with_random_torques(nao):
 
 
 def test_torque_is_applied_unclipped(nao):
-    """One step from rest: joint rates = dt · ABA(q, 0, tau) with tau at 3x the effort
+    """One step from rest: joint rates = dt · ABA(q, 0, tau).
+
+    One step from rest: joint rates = dt · ABA(q, 0, tau) with tau at 3x the effort
     limits (DART must not clip; respecting limits is the controller's job). 1e-9 relative:
-    both engines solve the same dynamics exactly; only round-off differs."""
+    both engines solve the same dynamics exactly; only round-off differs.
+    """
     backend = DartBackend(nao, physics_dt=DT)
     q, _ = in_air(nao, seed=4)
     backend.reset(q, np.zeros(nao.nv))
@@ -253,10 +279,13 @@ def test_torque_is_applied_unclipped(nao):
 
 
 def test_joint_position_limits_are_enforced(nao):
-    """Constant torques driving every joint towards a limit for 0.3 s in free fall: DART's
+    """DART's limit constraint stops each joint at its limit.
+
+    Constant torques driving every joint towards a limit for 0.3 s in free fall: DART's
     limit constraint stops each joint there. Tolerance 0.01 rad: the constraint corrects
     penetration softly (error reduction over a few steps) after an impact at up to ~20 rad/s
-    (20 rad/s · 1 ms = 0.02 rad can be entered in one step)."""
+    (20 rad/s · 1 ms = 0.02 rad can be entered in one step).
+    """
     backend = DartBackend(nao, physics_dt=DT)
     q, _ = in_air(nao, seed=5)
     backend.reset(q, np.zeros(nao.nv))
@@ -293,8 +322,11 @@ def test_locked_joints_hold(nao):
 
 
 def test_landing_flat_contacts_both_feet_and_statics():
-    """(c) A rigid NAO dropped flat from 1 cm: both feet touch at the same physics step;
-    at rest the feet carry the weight and the CoP is under the CoM (statics of one body)."""
+    """(c) A rigid NAO dropped flat from 1 cm lands on both feet and stands.
+
+    (c) A rigid NAO dropped flat from 1 cm: both feet touch at the same physics step;
+    at rest the feet carry the weight and the CoP is under the CoM (statics of one body).
+    """
     nao = statue(standing_angles())
     backend = DartBackend(nao, physics_dt=DT)
     backend.reset(configuration(nao, {}, sole_height=0.01), np.zeros(6))
@@ -349,9 +381,12 @@ def test_standing_on_one_foot_statics():
 
 
 def check_statics(nao, obs):
-    """A body at rest on the ground: ΣF_z = m g, CoP = CoM ground projection, no torque
+    """A body at rest on the ground: ΣF_z = m g, CoP under the CoM, no vertical torque.
+
+    A body at rest on the ground: ΣF_z = m g, CoP = CoM ground projection, no torque
     about the vertical. 1e-4 relative / 0.1 mm: DART's contact error reduction leaves
-    ~1e-5 m/s of residual velocity; the static balance is otherwise exact."""
+    ~1e-5 m/s of residual velocity; the static balance is otherwise exact.
+    """
     data = nao.create_data()
     com = pin.centerOfMass(nao.model, data, obs.q)
     weight = nao.total_mass_kg * GRAVITY_MPS2
@@ -365,8 +400,11 @@ def check_statics(nao, obs):
 
 @pytest.mark.parametrize("detector", sorted(COLLISION_DETECTORS))
 def test_contact_forces_with_every_detector(detector):
-    """The contact classification and force sign hold whichever object DART lists first
-    (the detectors differ in that): a rigid NAO at rest on two feet is in static balance."""
+    """The contact classification and force sign do not depend on DART's order.
+
+    The contact classification and force sign hold whichever object DART lists first
+    (the detectors differ in that): a rigid NAO at rest on two feet is in static balance.
+    """
     nao = statue(standing_angles())
     backend = DartBackend(nao, physics_dt=DT, collision_detector=detector)
     backend.reset(configuration(nao, {}), np.zeros(6))
@@ -377,8 +415,11 @@ def test_contact_forces_with_every_detector(detector):
 
 
 def test_unactuated_robot_falls(nao):
-    """(b) Zero torque standing: the knees fold, and a body other than a foot hits the
-    ground within 2 s."""
+    """(b) Zero torque standing: the robot collapses.
+
+    (b) Zero torque standing: the knees fold, and a body other than a foot hits the
+    ground within 2 s.
+    """
     backend = DartBackend(nao, physics_dt=DT)
     backend.reset(configuration(nao, standing_angles()), np.zeros(nao.nv))
     fell_at = None
@@ -418,10 +459,13 @@ def test_bad_arguments(nao):
 
 @pytest.mark.parametrize("friction", [0.7, 0.2])
 def test_ball_slides_then_rolls_at_five_sevenths(nao, friction):
-    """A solid ball launched sliding at v0 without spin: friction μ m g decelerates it until
+    """A ball launched sliding without spin ends rolling at 5/7 v0.
+
+    A solid ball launched sliding at v0 without spin: friction μ m g decelerates it until
     it rolls, then v = 5/7 v0 whatever μ (I = 2/5 m r²), reached after 2 v0 / (7 μ g).
     Tolerance 1 %: the slide-to-roll switch happens within one step (μ g dt = 7 mm/s at
-    μ = 0.7), and a hollow shell (3/5 v0) would be off by 16 %."""
+    μ = 0.7), and a hollow shell (3/5 v0) would be off by 16 %.
+    """
     mass, radius = 0.07, 0.05
     backend = DartBackend(nao, ground_friction=friction, ball=(mass, radius, (2.0, 0.0)))
     obs = backend.reset(configuration(nao, standing_angles(), sole_height=1.0), np.zeros(nao.nv))
@@ -442,13 +486,16 @@ def test_ball_slides_then_rolls_at_five_sevenths(nao, friction):
 
 @pytest.mark.parametrize("c_lin, c_ang", [(0.17, 0.7), (0.5, 0.0), (0.0, 0.5)])
 def test_a_rolling_ball_slows_at_the_webots_damping_rate(nao, c_lin, c_ang):
-    """Webots' Damping c is the fraction of speed lost per second, v(t + 1 s) = (1 − c) v,
+    """Webots' ball damping as a rolling sphere's speed decay.
+
+    Webots' Damping c is the fraction of speed lost per second, v(t + 1 s) = (1 − c) v,
     so its continuous rate is k = −ln(1 − c). A solid sphere rolling without slip under
     F = −k_lin m v and τ = −k_ang I ω (I = 2/5 m r²) obeys 7/5 v̇ = −(k_lin + 2/5 k_ang) v:
     after 1 s, v / v0 = exp(−(k_lin + 2/5 k_ang) / (7/5)) (0.621 for the SPL ball's 0.17,
     0.7). Tolerance 1e-3 relative: DART's implicit damping over 1000 steps of 1 ms is off
     by ~λ² dt t / 2 = 1e-4 (3e-4 seen); using c itself as the rate (the old conversion)
-    would be off by 17 %, 46 % and 4 % in the three cases."""
+    would be off by 17 %, 46 % and 4 % in the three cases.
+    """
     assert math.exp(-damping_rate(c_lin)) == pytest.approx(1.0 - c_lin, rel=1e-12)
     mass, radius, v0 = 0.07, 0.05, 2.0
     backend = DartBackend(nao, ball=(mass, radius, (2.0, 0.0)), ball_damping=(c_lin, c_ang))
@@ -464,7 +511,7 @@ def test_a_rolling_ball_slows_at_the_webots_damping_rate(nao, c_lin, c_ang):
 
 
 def test_ball_damping_must_be_a_fraction_below_one(nao):
-    """c = 1 would stop the ball in no time (k = ∞), c > 1 reverse it."""
+    """C = 1 would stop the ball in no time (k = ∞), c > 1 reverse it."""
     for bad in [(1.0, 0.7), (0.17, -0.1), (0.17, 1.5)]:
         with pytest.raises(NaowbcError, match="0 <= c < 1"):
             DartBackend(nao, ball=(0.07, 0.05, (2.0, 0.0)), ball_damping=bad)

@@ -177,8 +177,11 @@ def test_measurement_jacobian_matches_numerical_linearization(rng):
 
 
 def test_paper_eq37_is_the_jacobian_of_its_idealized_s1(rng):
-    """Eq. 37's row [I, −R[q̂ ⊗ ẑ⁻¹], 0] is right for s1 = q ⊗ z⁻¹ observed directly —
-    not for the kinematic measurement, whose Jacobian is [I, −I, 0] (see ekf docstring)."""
+    """Eq. 37's row is right for s1 = q ⊗ z⁻¹, not for the kinematic measurement.
+
+    Eq. 37's row [I, −R[q̂ ⊗ ẑ⁻¹], 0] is right for s1 = q ⊗ z⁻¹ observed directly —
+    not for the kinematic measurement, whose Jacobian is [I, −I, 0] (see ekf docstring).
+    """
     for _ in range(5):
         q, z, b = random_state(rng)
         s_hat = quat.multiply(q, quat.conjugate(z))
@@ -414,8 +417,11 @@ def test_fsr_switch_inflates_foot_noise(rng):
 
 
 def test_not_flat_foot_keeps_tracking_through_the_imu(rng):
-    """With the foot rolling 5° (FSR says not flat) the IMU estimate stays good: the
-    filter trusts gyro + kinematics and lets ẑ follow the tilted foot."""
+    """With the foot rolling 5° the IMU estimate stays good.
+
+    With the foot rolling 5° (FSR says not flat) the IMU estimate stays good: the
+    filter trusts gyro + kinematics and lets ẑ follow the tilted foot.
+    """
     params = ekf.EkfParams()
     f, truth, _ = run_convergence(params, rng, seconds=3.0)
     roll_foot = quat.multiply(quat.from_axis_angle([1.0, 0.0, 0.0], math.radians(5)), truth.z)

@@ -1,5 +1,8 @@
-"""The experiment tool end to end on the DART backend: runs, results layout, divergence,
-interruption, determinism, comparisons and the shipped scenarios."""
+"""The experiment tool end to end on the DART backend.
+
+The experiment tool end to end on the DART backend: runs, results layout, divergence,
+interruption, determinism, comparisons and the shipped scenarios.
+"""
 
 from __future__ import annotations
 
@@ -105,9 +108,12 @@ def test_same_scenario_and_seed_give_identical_metrics(tmp_path):
 
 
 def test_fall_is_a_result_not_an_error(tmp_path, record_property):
-    """An 80 N push falls the robot at 0.318 s on the motor plant under each of five
+    """An 80 N push falls the robot within (0.1, 2.0) s.
+
+    An 80 N push falls the robot at 0.318 s on the motor plant under each of five
     OpenBLAS kernels (0.332-0.345 s on ideal actuators, where the fall was chaotic), well
-    inside the asserted (0.1, 2.0) s."""
+    inside the asserted (0.1, 2.0) s.
+    """
     push = {"body": "torso", "force": [80.0, 0.0, 0.0], "start": 0.1, "duration": 0.1}
     path = write_scenario(tmp_path, duration=2.0, pushes=[push])
     res = CliRunner().invoke(main, ["run", str(path), "--out", str(tmp_path), "--no-recording",

@@ -1,6 +1,9 @@
-"""The flywheel CAM task (naowbc.control.flywheel): on the linear inverted pendulum with a
+"""The flywheel CAM task (naowbc.control.flywheel).
+
+The flywheel CAM task (naowbc.control.flywheel): on the linear inverted pendulum with a
 flywheel (Pratt et al., Humanoids 2006) in closed form, and on the NAO through the
-independent KKT forward dynamics of tests/test_dynamics.py."""
+independent KKT forward dynamics of tests/test_dynamics.py.
+"""
 
 from __future__ import annotations
 
@@ -48,7 +51,9 @@ EXACT_RTOL = 1e-9
 
 
 def simulate_lip(xi0: float, flywheel: bool, t_end: float, max_moment=2.0, max_momentum=1e9):
-    """The LIP with a flywheel along y (a lateral push: CP ξ0 beyond the sole edge at
+    """The LIP with a flywheel along y (a lateral push).
+
+    The LIP with a flywheel along y (a lateral push: CP ξ0 beyond the sole edge at
     +HALF_WIDTH_M, CoM at rest on the sole centre line).
 
     Per step: the CP law's CMP r (eq. 25, target 0) and the moment k̇ (0 for the CP law
@@ -86,8 +91,11 @@ def simulate_lip(xi0: float, flywheel: bool, t_end: float, max_moment=2.0, max_m
 
 
 def test_cp_law_alone_falls_in_closed_form_when_the_cp_leaves_the_sole():
-    """With ξ0 > a the CP law asks for r > ξ0 > a; the ground can give a at most, so
-    ξ − a = (ξ0 − a) e^{ω t}: the pendulum falls, however small the excess."""
+    """With ξ0 > a and no flywheel, the pendulum falls.
+
+    With ξ0 > a the CP law asks for r > ξ0 > a; the ground can give a at most, so
+    ξ − a = (ξ0 − a) e^{ω t}: the pendulum falls, however small the excess.
+    """
     xi0 = HALF_WIDTH_M + 0.005
     trace = simulate_lip(xi0, flywheel=False, t_end=1.5)
     t = np.arange(len(trace)) * DT
@@ -97,9 +105,12 @@ def test_cp_law_alone_falls_in_closed_form_when_the_cp_leaves_the_sole():
 
 
 def test_flywheel_recovers_the_same_push_and_returns_the_momentum():
-    """The same push with the flywheel: the CMP is the CP law's, so ξ̇ = −K ω ξ (eq. 24-25)
+    """The same push with the flywheel: the CP converges.
+
+    The same push with the flywheel: the CMP is the CP law's, so ξ̇ = −K ω ξ (eq. 24-25)
     and the CP converges; the CoP never leaves the sole; once the CP is back the momentum
-    returns to zero."""
+    returns to zero.
+    """
     xi0 = HALF_WIDTH_M + 0.005
     trace = simulate_lip(xi0, flywheel=True, t_end=4.0)
     xi, asked_cop, k, kdot = trace.T
@@ -121,10 +132,13 @@ def test_flywheel_recovers_the_same_push_and_returns_the_momentum():
 
 @pytest.mark.parametrize("max_moment", [0.5, 1.0])
 def test_capture_limit_is_pratts_flywheel_bound(max_moment):
-    """Pratt et al. (2006, Sec. IV): a flywheel of torque τ that may act indefinitely
+    """Pratt et al. (2006, Sec. IV): the flywheel's capture limit.
+
+    Pratt et al. (2006, Sec. IV): a flywheel of torque τ that may act indefinitely
     (T → ∞) moves the CMP at most τ/(m g) beyond the edge, so it captures a CP up to
     a + τ/(m g) and no further. 5 % inside that bound the pendulum recovers, 5 % outside
-    it falls (the margin is far above the exact integration's round-off)."""
+    it falls (the margin is far above the exact integration's round-off).
+    """
     bound = HALF_WIDTH_M + max_moment / WEIGHT_N
     inside = simulate_lip(HALF_WIDTH_M + 0.95 * (bound - HALF_WIDTH_M), True, 4.0, max_moment)
     outside = simulate_lip(HALF_WIDTH_M + 1.05 * (bound - HALF_WIDTH_M), True, 2.0, max_moment)
@@ -133,16 +147,22 @@ def test_capture_limit_is_pratts_flywheel_bound(max_moment):
 
 
 def test_no_moment_inside_the_support_at_rest():
-    """Inside the support with no momentum the task asks for nothing (the flywheel mode
-    then behaves as the CP law alone)."""
+    """Inside the support with no momentum the task asks for nothing.
+
+    Inside the support with no momentum the task asks for nothing (the flywheel mode
+    then behaves as the CP law alone).
+    """
     for r in ([0.0, 0.0], [0.04, -0.04], [-0.044, 0.0]):
         moment = flywheel_moment(np.array(r), np.zeros(2), np.zeros(2), SQUARE, WEIGHT_N, 2.0, 0.3)
         np.testing.assert_array_equal(moment, 0.0)
 
 
 def test_momentum_cap_only_cuts_the_storing_part():
-    """At the momentum cap a moment that would store more is cut to its component
-    across the momentum; one that returns it is left whole."""
+    """At the momentum cap a moment that would store more is cut.
+
+    At the momentum cap a moment that would store more is cut to its component
+    across the momentum; one that returns it is left whole.
+    """
     far = np.array([0.0, 0.2])  # CMP far outside: a large storing moment (k̇_x < 0)
     stored = np.array([-0.3, 0.0])
     moment = flywheel_moment(far, stored, np.zeros(2), SQUARE, WEIGHT_N, 10.0, 0.3)
@@ -152,8 +172,11 @@ def test_momentum_cap_only_cuts_the_storing_part():
 
 
 def test_support_polygon_and_projection():
-    """A sole at the origin, flat: the hull is its rectangle (shrunk by the margin); the
-    projection of an outside point is the closest boundary point."""
+    """The support polygon of one flat sole and the projection onto it.
+
+    A sole at the origin, flat: the hull is its rectangle (shrunk by the margin); the
+    projection of an outside point is the closest boundary point.
+    """
     rot = np.eye(3)
     poly = support_polygon_world({"left": np.zeros(3)}, {"left": rot}, ("left",), 0.003)
     hx, hy = SOLE_HALF_LENGTH_M - 0.003, SOLE_HALF_WIDTH_M - 0.003
@@ -179,10 +202,13 @@ MOMENT_TOL_NM = 1e-7
 @pytest.mark.parametrize("support, feet, pull_m", [("left", ("left",), 0.08),
                                                   ("double", ("left", "right"), 0.3)])  # fmt: skip
 def test_wbosc_produces_exactly_the_requested_moment(nao, rng, support, feet, pull_m):
-    """On random states with the CP target pulled sideways (8 cm on one foot, 30 cm on two,
+    """The WBOSC torque produces the flywheel task's requested moment.
+
+    On random states with the CP target pulled sideways (8 cm on one foot, 30 cm on two,
     so the CP law's CMP leaves the support and the task asks for a real moment), the KKT
     forward dynamics of the WBOSC torque gives k̇_G = A_G v̇ + Ȧ_G v equal to the requested
-    moment, while the higher CP and CoM-height tasks stay met."""
+    moment, while the higher CP and CoM-height tasks stay met.
+    """
     task = FlywheelCamTask(0.5, 20.0, max_moment_nm=50.0, max_momentum=1e3, cop_margin_m=0.003)
     for _ in range(3):
         q, v = random_state(nao, rng, support)

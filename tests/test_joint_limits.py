@@ -1,7 +1,10 @@
-"""Joints held at a position limit as constraints (Sentis 2007): the contact model, the
+"""Joints held at a position limit as constraints (Sentis 2007).
+
+Joints held at a position limit as constraints (Sentis 2007): the contact model, the
 WBOSC torque and the controller's choice of which joints to hold, each checked through the
 independent KKT forward dynamics of tests/test_dynamics.py with the held joints as extra
-constraint rows."""
+constraint rows.
+"""
 
 from __future__ import annotations
 
@@ -86,9 +89,12 @@ def _at_lower_limit(nao, rng, joint):
 
 
 def test_controller_holds_a_joint_driven_through_its_limit(nao, rng):
-    """LShoulderPitch at its lower limit with a posture target 0.5 rad beyond it: without
+    """A held joint at its limit does not accelerate through it.
+
+    LShoulderPitch at its lower limit with a posture target 0.5 rad beyond it: without
     holding, the solution accelerates it through the limit; with holding it is a constraint,
-    it does not accelerate, and the higher tasks are still met exactly."""
+    it does not accelerate, and the higher tasks are still met exactly.
+    """
     q, v, i = _at_lower_limit(nao, rng, "LShoulderPitch")
     s = compute_robot_state(nao, nao.create_data(), q, v)
     posture = q[7:].copy()
@@ -132,9 +138,12 @@ def test_a_joint_inside_the_margin_counts_as_at_the_limit_and_one_outside_does_n
 
 @pytest.mark.parametrize("frozen", [True, False])
 def test_virtual_model_holds_the_joint_instead_of_clipping_it(nao, frozen):
-    """One-foot standing, LShoulderPitch at its lower limit, posture target beyond it, for
+    """A held joint stays exactly at its limit over 0.1 s of virtual-model ticks.
+
+    One-foot standing, LShoulderPitch at its lower limit, posture target beyond it, for
     0.1 s of virtual-model ticks: held, the joint stays exactly at its limit without being
-    clipped; left to the clipping, it is clipped every tick."""
+    clipped; left to the clipping, it is clipped every tick.
+    """
     q = standing_configuration(nao, "left")
     i = nao.joint_index("LShoulderPitch")
     q[7 + i] = nao.position_limits[0][i]

@@ -69,9 +69,12 @@ def short_kick():
 
 
 def test_short_kick_stays_up_and_sends_the_ball_forward(short_kick, record_property):
-    """Margins, measured across five OpenBLAS kernels (the torque-controlled kick on the
+    """The torque-controlled kick within its margins.
+
+    Margins, measured across five OpenBLAS kernels (the torque-controlled kick on the
     V5 motors is not chaotic: they agree to round-off): 0.82 m forward in the 4 s against
-    0.5, lateral/forward 0.104 against 0.3, launch 1.167 m/s against 1.0."""
+    0.5, lateral/forward 0.104 against 0.3, launch 1.167 m/s against 1.0.
+    """
     outcome, m = short_kick
     assert outcome.status == "ok", outcome.fall_reason
     ts = outcome.timeseries
@@ -96,9 +99,12 @@ def test_short_kick_stays_up_and_sends_the_ball_forward(short_kick, record_prope
 def test_contact_switch_keeps_the_stance_foot_fixed_and_the_torque_continuous(
     short_kick, record_property
 ):
-    """Margins, measured across five OpenBLAS kernels (they agree to round-off): the stance
+    """The contact switch: the stance sole stays put and the torque stays continuous.
+
+    Margins, measured across five OpenBLAS kernels (they agree to round-off): the stance
     sole moves 0.0009 mm against 1 mm; the blended switch's jump is 0.084 N·m against 0.5,
-    and the instantaneous switch's is 31 × larger against 2 ×."""
+    and the instantaneous switch's is 31 × larger against 2 ×.
+    """
     outcome, m = short_kick
     ts = outcome.timeseries
     around = ts[ts["phase"].isin(["settle", "switch", "lift"])]

@@ -1,5 +1,8 @@
-"""Honest measurements: ball metrics at rest and robust to spikes, falls seen at the physics
-step where they happen, task metrics from the robot's true state on every backend."""
+"""Honest measurements: ball metrics, falls and task metrics.
+
+Honest measurements: ball metrics at rest and robust to spikes, falls seen at the physics
+step where they happen, task metrics from the robot's true state on every backend.
+"""
 
 from __future__ import annotations
 
@@ -18,8 +21,11 @@ from naowbc.scenario import load_scenario
 
 
 def rolling_ball(v0: float, rate: float, t_launch: float, duration: float, dt: float):
-    """(time, xy) of a ball at rest until ``t_launch``, then rolling along x at
-    v0 exp(−rate (t − t_launch)): x = v0 (1 − exp(−rate τ)) / rate, in closed form."""
+    """(time, xy) of a ball at rest, then rolling along x, in closed form.
+
+    (time, xy) of a ball at rest until ``t_launch``, then rolling along x at
+    v0 exp(−rate (t − t_launch)): x = v0 (1 − exp(−rate τ)) / rate, in closed form.
+    """
     t = np.arange(0.0, duration, dt)
     tau = np.maximum(t - t_launch, 0.0)
     x = v0 * (1.0 - np.exp(-rate * tau)) / rate
@@ -27,12 +33,15 @@ def rolling_ball(v0: float, rate: float, t_launch: float, duration: float, dt: f
 
 
 def test_ball_travel_is_taken_at_rest_and_the_launch_speed_ignores_a_spike():
-    """A closed-form roll (v0 = 3 m/s, rate 0.477 /s, the Webots SPL ball's) with a
+    """The ball's launch speed and travel are robust to a one-tick jolt.
+
+    A closed-form roll (v0 = 3 m/s, rate 0.477 /s, the Webots SPL ball's) with a
     one-tick 2 cm jolt in it (two 20 m/s speed samples). The launch speed is v0 within
     1 % (the filter's window spans 5 ms of the exponential: 1e-3), not the jolt's 20 m/s.
     The ball comes to rest (below 2 cm/s) at ln(v0 / 0.02) / 0.477 = 10.5 s after the
     launch; its travel there is (v0 − 0.02) / 0.477 to within the filter's two ticks of
-    roll (4e-5 m)."""
+    roll (4e-5 m).
+    """
     v0, rate, dt = 3.0, 0.477, 0.001
     t, xy = rolling_ball(v0, rate, t_launch=1.0, duration=14.0, dt=dt)
     xy[3000, 0] += 0.02  # one tick's spike, 2 s into the roll
@@ -43,8 +52,11 @@ def test_ball_travel_is_taken_at_rest_and_the_launch_speed_ignores_a_spike():
 
 
 def test_a_ball_still_rolling_at_the_end_has_no_travel():
-    """4 s into the same roll the ball still moves at 0.45 m/s: no distance (NaN), and the
-    flag says why."""
+    """A ball still moving at the end has no distance.
+
+    4 s into the same roll the ball still moves at 0.45 m/s: no distance (NaN), and the
+    flag says why.
+    """
     t, xy = rolling_ball(3.0, 0.477, t_launch=1.0, duration=5.0, dt=0.001)
     m = ball_metrics(t, xy)
     assert m["ball_at_rest"] is False and math.isnan(m["ball_distance_m"])
@@ -52,8 +64,11 @@ def test_a_ball_still_rolling_at_the_end_has_no_travel():
 
 
 def steps(n: int, k: int | None = None, **value) -> PhysicsSteps:
-    """n upright samples 1 ms apart with the CoM at 0.3 m and no contact; sample ``k`` gets
-    ``tilt_deg``, ``com_m`` or ``contact`` from ``value``."""
+    """N upright samples 1 ms apart; sample ``k`` altered by ``value``.
+
+    N upright samples 1 ms apart with the CoM at 0.3 m and no contact; sample ``k`` gets
+    ``tilt_deg``, ``com_m`` or ``contact`` from ``value``.
+    """
     up, com = np.ones(n), np.full(n, 0.3)
     contacts: list[tuple[str, ...]] = [()] * n
     if "tilt_deg" in value:
@@ -80,16 +95,22 @@ class _Obs:
     ],
 )
 def test_a_fall_is_seen_at_its_physics_step(value, reason):
-    """A criterion met at the 4th of 10 physics steps only (a brief touch, say) is a fall at
-    that step's time, 4 ms, although the cycle's last step shows nothing."""
+    """A fall is seen at the physics step where it happens.
+
+    A criterion met at the 4th of 10 physics steps only (a brief touch, say) is a fall at
+    that step's time, 4 ms, although the cycle's last step shows nothing.
+    """
     assert _first_fall(_Obs(steps(10)), com_start_z=0.3) is None
     fall = _first_fall(_Obs(steps(10, k=3, **value)), com_start_z=0.3)
     assert fall == (pytest.approx(0.004), reason)
 
 
 def test_the_emulated_backend_reports_every_physics_step(nao):
-    """One V5 cycle is 10 physics steps: the fall quantities come for each of them, at the
-    same times as the cycle trace, and the last one is the observed state's."""
+    """The fall quantities come for each physics step of a V5 cycle.
+
+    One V5 cycle is 10 physics steps: the fall quantities come for each of them, at the
+    same times as the cycle trace, and the last one is the observed state's.
+    """
     q = standing_configuration(nao, "double")
     backend = EmulatedBackend(nao, "v5")
     backend.reset(q, np.zeros(nao.nv))
@@ -111,10 +132,13 @@ def emulated_balance():
 
 
 def test_task_metrics_come_from_the_true_state_on_the_emulated_robot(emulated_balance):
-    """The CoM-height task's logged actual value is the true CoM height (the same number
+    """The CoM-height task's logged actual value is the true CoM height.
+
+    The CoM-height task's logged actual value is the true CoM height (the same number
     as the truth column, to round-off), while the controller's belief (its virtual
     model) is logged beside it and differs from the truth (it runs its own integration of
-    the WBOSC torques)."""
+    the WBOSC torques).
+    """
     outcome, m = emulated_balance
     ts = outcome.timeseries
     np.testing.assert_allclose(ts["task_com_height_actual_0"], ts["com_z"], rtol=0, atol=1e-12)

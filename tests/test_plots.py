@@ -81,8 +81,11 @@ def test_missing_columns_and_empty_runs(tmp_path):
 
 
 def test_position_controlled_runs_get_estimation_and_tracking_rows_cut_at_the_fall():
-    """With encoder and estimate columns the figure has two more rows (tilt estimate error,
-    joint tracking), and their curves stop at the fall as the metrics do."""
+    """With encoder and estimate columns the figure has two more rows.
+
+    With encoder and estimate columns the figure has two more rows (tilt estimate error,
+    joint tracking), and their curves stop at the fall as the metrics do.
+    """
     from naowbc.experiment.plots import _figure
 
     torque = synthetic_run(2.0)

@@ -1,6 +1,9 @@
-"""The position-controlled balance loop on the other emulated NAO versions: V4 (no yaw
+"""The position-controlled balance loop on the emulated NAO V4 and NAO6.
+
+The position-controlled balance loop on the other emulated NAO versions: V4 (no yaw
 gyro: the EKF takes a kinematic yaw rate) and NAO6 (12 ms LoLA cycle, controller.dt 0.012).
-Same scenario as tests/test_closed_loop.py (V5), variants v4 and v6."""
+Same scenario as tests/test_closed_loop.py (V5), variants v4 and v6.
+"""
 
 from __future__ import annotations
 

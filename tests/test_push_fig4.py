@@ -1,4 +1,6 @@
-"""The paper's Fig. 4 push (scenarios/push_15N_20N.yaml), every variant run to its end, on
+"""The paper's Fig. 4 push (scenarios/push_15N_20N.yaml), every variant run to its end.
+
+The paper's Fig. 4 push (scenarios/push_15N_20N.yaml), every variant run to its end, on
 the paper's fully torque-controllable robot (``actuators: ideal``, variants ``*_ideal``) and
 on NAO's DC motors (``actuators: motor``, the default).
 
@@ -14,7 +16,8 @@ Haswell, SkylakeX, Prescott, Sandybridge and Nehalem (the figures each test reco
   fall criterion is 45°; 40° is asserted).
 - motor: all three fall under every kernel: cp at 1.257 s, cp+cam at 1.487-1.516 s,
   cp+flywheel at 1.593 s (the motors cannot move the joints fast enough for the CP law's
-  CoP or the flywheel's moment)."""
+  CoP or the flywheel's moment).
+"""
 
 from __future__ import annotations
 

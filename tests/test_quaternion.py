@@ -91,7 +91,7 @@ def test_from_rotation_matrix_all_branches():
 
 
 def test_conjugation_rotates_vectors(rng):
-    """q ⊗ Q[v] ⊗ q* = Q[R[q] v] (paper Sec. V), and rotate() computes it."""
+    """Q ⊗ Q[v] ⊗ q* = Q[R[q] v] (paper Sec. V), and rotate() computes it."""
     for _ in range(50):
         q, v = random_quaternion(rng), rng.normal(size=3)
         qv = quat.multiply(quat.multiply(q, np.concatenate(([0.0], v))), quat.conjugate(q))
@@ -153,8 +153,11 @@ def test_fig2_extrinsic_update():
 
 
 def test_intrinsic_integration_of_constant_body_rate():
-    """q ⊗ exp(ω dt), repeated, equals the closed form q0 ⊗ exp(ω t) (body-fixed axis),
-    while the extrinsic update exp(ω dt) ⊗ q integrates the same rate about world axes."""
+    """Q ⊗ exp(ω dt), repeated, equals the closed form q0 ⊗ exp(ω t).
+
+    Q ⊗ exp(ω dt), repeated, equals the closed form q0 ⊗ exp(ω t) (body-fixed axis),
+    while the extrinsic update exp(ω dt) ⊗ q integrates the same rate about world axes.
+    """
     q0 = quat.from_roll_pitch_yaw(0.3, -0.2, 1.0)
     omega = np.array([0.4, -0.7, 1.1])
     dt, n = 0.01, 500

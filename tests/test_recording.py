@@ -23,8 +23,11 @@ PUSH_FORCE = (20.0, 15.0, 0.0)  # N
 
 
 def synthetic_ts(duration_s: float = 2.0, dt: float = 1e-3, *, ball: bool = True) -> pd.DataFrame:
-    """A run-like time series from the reduced model: joints swing sinusoidally around 0,
-    the torso stands still, a push acts on the torso during ``PUSH``."""
+    """A run-like time series from the reduced model.
+
+    A run-like time series from the reduced model: joints swing sinusoidally around 0,
+    the torso stands still, a push acts on the torso during ``PUSH``.
+    """
     nao = load_model(URDF, REDUCED_LOCK)
     n = int(round(duration_s / dt))
     t = np.arange(n) * dt

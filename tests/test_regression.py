@@ -1,5 +1,8 @@
-"""Scenario regression in CI: the committed suite must match its baseline on any CPU; a
-moved metric, and a deliberately changed controller, must be caught and reported."""
+"""Scenario regression in CI.
+
+Scenario regression in CI: the committed suite must match its baseline on any CPU; a
+moved metric, and a deliberately changed controller, must be caught and reported.
+"""
 
 from __future__ import annotations
 
@@ -31,8 +34,11 @@ def test_the_committed_spread_was_measured_on_at_least_four_kernels_for_every_en
 
 
 def test_a_chaotic_metric_passes_inside_the_kernel_spread_and_fails_outside():
-    """Stored 2.23 s, measured 2.09-2.27 s across kernels (width 0.18, margin 1 → allowed
-    [1.91, 2.45]); status seen as fell or ok."""
+    """A stored fall time with its kernel spread.
+
+    Stored 2.23 s, measured 2.09-2.27 s across kernels (width 0.18, margin 1 → allowed
+    [1.91, 2.45]); status seen as fell or ok.
+    """
     old = {"status": "fell", "fall_time_s": 2.23}
     spread = {"margin": 1.0, "runs": {"e": {"status": ["fell", "ok"],
                                             "fall_time_s": [None, 2.09, 2.27]}}}  # fmt: skip
@@ -72,11 +78,13 @@ def test_spread_from_saved_runs_under_two_kernels(tmp_path):
 
 
 def test_a_20_percent_cp_gain_change_is_caught_by_metrics_round_off_cannot_move(tmp_path):
-    """A copy of the suite's Fig. 3 entry with the CP gain K 0.5 → 0.6. push_cp_20N stands,
-    and its runs under five OpenBLAS kernels agree to round-off (the stored spread), so what
-    the change moves is caught on any machine: the RMS CP error by 10 % and the CoM height
-    error by 9 % (measured on the motor plant), 3.7 and 1.9 times their tolerance
-    (2 % + 1e-4)."""
+    """A copy of the suite's Fig. 3 entry with the CP gain K 0.5 → 0.6.
+
+    push_cp_20N stands, and its runs under five OpenBLAS kernels agree to round-off (the stored
+    spread), so what the change moves is caught on any machine: the RMS CP error by 10 % and the CoM
+    height error by 9 % (measured on the motor plant), 3.7 and 1.9 times their tolerance (2 % +
+    1e-4).
+    """
     scenario = yaml.safe_load((scenarios_dir() / "push_cp_20N.yaml").read_text())
     cp = next(t for t in scenario["controller"]["tasks"] if t["type"] == "capture_point")
     cp["k"] *= 1.2

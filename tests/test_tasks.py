@@ -20,9 +20,11 @@ from tests.test_dynamics import random_state
 
 
 def test_cp_law_on_a_linear_inverted_pendulum_converges_at_rate_k_omega(nao):
-    """On the LIP ẍ = ω²(x − r) (eq. 23) the CoP that realises the task's u is
-    r = x − u/ω². Eq. 28 then gives r = x_cp + K (x_cp − x_cp^d) (eq. 25) and
-    ẋ_cp = −K ω (x_cp − x_cp^d): exponential convergence at rate K ω."""
+    """On the LIP ẍ = ω²(x − r) (eq. 23) the CoP that realises the task's u is r = x − u/ω².
+
+    Eq. 28 then gives r = x_cp + K (x_cp − x_cp^d) (eq. 25) and ẋ_cp = −K ω (x_cp − x_cp^d):
+    exponential convergence at rate K ω.
+    """
     q = standing_configuration(nao, "left")
     s0 = compute_robot_state(nao, nao.create_data(), q, np.zeros(nao.nv))
     height = 0.26
@@ -65,9 +67,11 @@ def test_cp_law_on_a_linear_inverted_pendulum_converges_at_rate_k_omega(nao):
     [(False, True, [0, 1, 2, 3, 4]), (True, False, [0, 1, 2, 4, 5]), (False, False, [0, 1, 2, 4])],
 )
 def test_foot_pose_without_yaw_or_roll_keeps_exactly_the_other_rows(nao, rng, yaw, roll, rows):
-    """The reduced foot-pose tasks are the full task's rows (position; rotation about world
-    x = roll, y = pitch, z = yaw) with the dropped ones removed, nothing else changed."""
+    """The reduced foot-pose tasks are the full task's rows with some removed.
 
+    The reduced foot-pose tasks are the full task's rows (position; rotation about world
+    x = roll, y = pitch, z = yaw) with the dropped ones removed, nothing else changed.
+    """
     q, v = random_state(nao, rng, "left")
     s = compute_robot_state(nao, nao.create_data(), q, v)
     target = FootPoseTarget(s.feet["right"].position_world + 0.02, np.eye(3))

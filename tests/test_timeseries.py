@@ -1,5 +1,8 @@
-"""The time-series columns: every column a run writes is named by
-naowbc.experiment.timeseries, and task columns parse back to what wrote them."""
+"""The time-series columns.
+
+The time-series columns: every column a run writes is named by
+naowbc.experiment.timeseries, and task columns parse back to what wrote them.
+"""
 
 from __future__ import annotations
 

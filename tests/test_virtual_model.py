@@ -1,5 +1,8 @@
-"""The virtual robot model: substep convergence, the frozen-dynamics error, contact feet
-kept in place, and nothing out of limits or non-finite ever emitted."""
+"""The virtual robot model.
+
+The virtual robot model: substep convergence, the frozen-dynamics error, contact feet
+kept in place, and nothing out of limits or non-finite ever emitted.
+"""
 
 from __future__ import annotations
 
@@ -130,10 +133,13 @@ def test_commands_are_finite_and_inside_the_limits(setup):
 
 
 def test_frozen_closed_form_is_the_substep_loop(setup):
-    """The frozen integrator's closed form against the 70 semi-implicit Euler substeps it
+    """The frozen integrator's closed form against the substeps it stands for.
+
+    The frozen integrator's closed form against the 70 semi-implicit Euler substeps it
     stands for, from a state with a brisk base twist (0.3 rad/s, 0.3 m/s scale): joints and
     velocities agree to round-off; the base differs at second order in its motion over
-    the tick (bound 1e-5, seen 2.5e-6), and the next sync overwrites it anyway."""
+    the tick (bound 1e-5, seen 2.5e-6), and the next sync overwrites it anyway.
+    """
     from naowbc.control.contact import contact_dynamics
     from naowbc.control.robot_state import compute_robot_state
 

@@ -1,4 +1,6 @@
-"""WBOSC torques checked through an independent contact-constrained forward dynamics (the
+"""WBOSC torques checked through an independent contact-constrained forward dynamics.
+
+WBOSC torques checked through an independent contact-constrained forward dynamics (the
 KKT system, which never forms Λ_c, N_c or Φ), and against the literal formulas of docs/design.md §5.
 """
 
@@ -80,8 +82,11 @@ def test_compatible_stack_is_met_exactly_and_feet_stay_put(nao, rng, support, fe
 
 @pytest.mark.parametrize("support, feet", SUPPORTS)
 def test_consistent_targets_recover_the_generating_torque(nao, rng, support, feet):
-    """Ask every task (posture last) for the accelerations some torque τ₀ produces: all are
-    compatible, so all are met, and in single support (Φ invertible) τ = τ₀."""
+    """Compatible task accelerations are all met, and in single support τ = τ₀.
+
+    Ask every task (posture last) for the accelerations some torque τ₀ produces: all are
+    compatible, so all are met, and in single support (Φ invertible) τ = τ₀.
+    """
     q, v = random_state(nao, rng, support)
     s = compute_robot_state(nao, nao.create_data(), q, v)
     c = contact_dynamics(s, feet)
@@ -173,9 +178,12 @@ def test_bias_off_drops_gravity_and_coriolis(nao, rng):
 
 
 def kkt_task_maps(s, c, terms):
-    """Each task's acceleration as an affine function of the torque, ẍ_k = G_k τ + a_k, and
+    """Each task's acceleration and the joint accelerations as affine in the torque.
+
+    Each task's acceleration as an affine function of the torque, ẍ_k = G_k τ + a_k, and
     the joint accelerations q̈ = D τ + q̈₀, all through the independent KKT solve (columns
-    by unit torques; the map is affine, so this is exact to round-off)."""
+    by unit torques; the map is affine, so this is exact to round-off).
+    """
     na = s.nv - 6
 
     def vdot(tau):
@@ -196,12 +204,15 @@ def null_basis(g, rtol=1e-9):
 def test_an_unreachable_posture_is_met_in_the_phi_pinv_metric_below_the_balance_tasks(
     nao, rng, support, feet
 ):
-    """The posture level departs on purpose from Sentis' Λ* pseudo-inverse (wbosc.py): the
+    """The posture level minimises its error in the Φ⁺ metric.
+
+    The posture level departs on purpose from Sentis' Λ* pseudo-inverse (wbosc.py): the
     joint-acceleration error e = q̈_des − q̈ is minimised in the Φ⁺ metric over the torques
     that keep every higher task, so Zᵀ Φ Φ⁺ e = 0 for Z spanning the higher tasks' null
     space, while the Euclidean optimality condition Zᵀ Φ e = 0 does not hold. Φ, Z and q̈
     all come from the KKT solve. Tolerance: 1e-7 of |Φ e| (round-off of the KKT columns,
-    ~1e-12 relative, amplified by Φ's condition number ~1e4 and by the SVD's null space)."""
+    ~1e-12 relative, amplified by Φ's condition number ~1e4 and by the SVD's null space).
+    """
     q, v = random_state(nao, rng, support)
     s = compute_robot_state(nao, nao.create_data(), q, v)
     c = contact_dynamics(s, feet)
@@ -221,11 +232,14 @@ def test_an_unreachable_posture_is_met_in_the_phi_pinv_metric_below_the_balance_
 
 
 def test_a_conflicting_task_takes_the_level_by_level_path_and_gets_its_least_squares_best(nao, rng):
-    """A lower task whose rows repeat the CoM rows of the higher ones makes the stacked
+    """A rank-deficient stack is solved level by level.
+
+    A lower task whose rows repeat the CoM rows of the higher ones makes the stacked
     system rank-deficient, so wbosc_torque solves level by level. Through the KKT solve:
     the higher tasks are met exactly, and the conflicting task's error e is the least-
     squares best over the torques the higher tasks leave free, (G Z)ᵀ e = 0. Tolerance:
-    1e-7 of |Gᵀ e|, as above."""
+    1e-7 of |Gᵀ e|, as above.
+    """
     from naowbc.control import wbosc
 
     feet = ("left",)
