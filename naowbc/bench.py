@@ -114,11 +114,11 @@ def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dic
     robot = VirtualRobot(nao, config.virtual, q)
     tick = controller.tick(q, np.zeros(nao.nv), ("left",), targets)
 
-    def ekf_step():
+    def ekf_step() -> None:
         ekf.predict(gyro, 0.01)
         ekf.update(np.array([1.0, 0, 0, 0]), fsr["left"], 0.01)
 
-    def vm_step():
+    def vm_step() -> None:
         robot.q, robot.v = q.copy(), np.zeros(nao.nv)
         robot.integrate(tick.torque, ("left",), 0.01, contact=tick.contact if frozen else None)
 

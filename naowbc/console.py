@@ -4,13 +4,21 @@ from __future__ import annotations
 
 import contextlib
 import sys
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
 
 from naowbc.experiment.metrics import METRIC_COLUMNS, METRIC_UNITS, format_value
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from naowbc.experiment.balance_map import MapProgress
+    from naowbc.experiment.check import CheckReport
+    from naowbc.experiment.regress import Moved
 
 
 def stdout() -> Console:
@@ -54,14 +62,14 @@ def map_progress(searches: int) -> Iterator[Callable | None]:
     with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
         task = bar.add_task("map", total=searches, runs="")
 
-        def update(p) -> None:
+        def update(p: MapProgress) -> None:
             runs = f"runs: {p.runs_new} new, {p.runs_reused} reused, {p.running} running"
             bar.update(task, completed=p.searches_done, runs=runs)
 
         yield update
 
 
-def map_table(table, areas_n2: dict[str, float], title: str) -> Table:
+def map_table(table: pd.DataFrame, areas_n2: dict[str, float], title: str) -> Table:
     """Directions as rows, per variant the largest force stood (and the smallest fallen)."""
     out = Table(title=title, title_justify="left")
     out.add_column("direction")
@@ -95,7 +103,7 @@ def metrics_table(rows: Sequence[dict], labels: Sequence[str], title: str) -> Ta
     return table
 
 
-def moved_table(moved) -> Table:
+def moved_table(moved: Iterable[Moved]) -> Table:
     """The table of the regression's metrics that moved beyond their tolerance."""
     table = Table(title="Metrics that moved beyond their tolerance", title_justify="left")
     for col in ("run", "metric", "baseline", "now", "allowed"):
@@ -140,7 +148,7 @@ def bench_tables(figures: dict[str, float], repeats: int) -> list[Table]:
     return [tick, loop, sim, rtf]
 
 
-def check_table(report) -> Table:
+def check_table(report: CheckReport) -> Table:
     """Print the report of ``run --check``.
 
     ``run --check``: the robot's state as read (a
@@ -157,7 +165,7 @@ def check_table(report) -> Table:
     for col in ("sensor", "value", "moved / unit", "stiffness", "temp °C", "temp status"):
         table.add_column(col, justify="left" if col == "sensor" else "right")
 
-    def num(v, fmt="{:.3f}") -> str:
+    def num(v: float | None, fmt: str = "{:.3f}") -> str:
         return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
 
     for i, name in enumerate(report.joint_names):

@@ -18,7 +18,7 @@ class ScenarioError(NaowbcError):
 
     exit_code = 2
 
-    def __init__(self, file: str, key_path: str, value: object, allowed: str):
+    def __init__(self, file: str, key_path: str, value: object, allowed: str) -> None:
         self.file = file
         self.key_path = key_path
         self.value = value
@@ -49,6 +49,6 @@ class RobotFault(NaowbcError):
 
     exit_code = 4
 
-    def __init__(self, kind: str, message: str):
+    def __init__(self, kind: str, message: str) -> None:
         self.kind = kind
         super().__init__(f"robot fault ({kind}): {message}")

@@ -64,7 +64,7 @@ class Urdf:
     Build it with :func:`read_urdf` (a file, cached) or :func:`parse_urdf` (text).
     """
 
-    def __init__(self, root: ET.Element, source: str):
+    def __init__(self, root: ET.Element, source: str) -> None:
         if root.tag != "robot":
             raise ModelError(
                 f"{source}: not a URDF file (top element <{root.tag}>, expected <robot>)"

@@ -57,7 +57,7 @@ class WboscController:
         include_bias: bool = True,
         hold_limits: bool = True,
         speed_limits: np.ndarray | None = None,
-    ):
+    ) -> None:
         names = [t.name for t in tasks]
         if len(set(names)) != len(names):
             raise ValueError(f"task names must be unique, got {names}")

@@ -103,7 +103,7 @@ class YawRateParams:
     yaw_acceleration_density: float = 0.3
     measurement_density: float = 0.005
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for name in ("yaw_acceleration_density", "measurement_density"):
             if not getattr(self, name) > 0.0:
                 raise ValueError(f"YawRateParams.{name} = {getattr(self, name)!r}: must be > 0")
@@ -149,7 +149,7 @@ class EkfParams:
     has_yaw_gyro: bool = True
     yaw_rate: YawRateParams = field(default_factory=YawRateParams)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for name in (
             "gyro_noise_density",
             "gyro_bias_walk_density",
@@ -178,7 +178,9 @@ class EkfParams:
 # --- pure functions of the filter (used by the class and checked by the tests) -------
 
 
-def inject(q, z, b, dx):
+def inject(
+    q: np.ndarray, z: np.ndarray, b: np.ndarray, dx: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``x̂ ⊞ δx``: ``(exp(δφ_q) ⊗ q, exp(δφ_z) ⊗ z, b + δb)`` (eq. 38-39)."""
     return (
         quat.normalize(quat.multiply(quat.exp(dx[0:3]), q)),
@@ -187,7 +189,14 @@ def inject(q, z, b, dx):
     )
 
 
-def state_error(q, z, b, q_ref, z_ref, b_ref) -> np.ndarray:
+def state_error(
+    q: np.ndarray,
+    z: np.ndarray,
+    b: np.ndarray,
+    q_ref: np.ndarray,
+    z_ref: np.ndarray,
+    b_ref: np.ndarray,
+) -> np.ndarray:
     """``x ⊟ x_ref`` = ``[log(q ⊗ q_ref⁻¹), log(z ⊗ z_ref⁻¹), b − b_ref]`` (world frame)."""
     return np.concatenate(
         (
@@ -198,12 +207,16 @@ def state_error(q, z, b, q_ref, z_ref, b_ref) -> np.ndarray:
     )
 
 
-def predict_imu_orientation(q, b, gyro_rad_s, dt_s) -> np.ndarray:
+def predict_imu_orientation(
+    q: np.ndarray, b: np.ndarray, gyro_rad_s: np.ndarray, dt_s: float
+) -> np.ndarray:
     """``q ⊗ exp((ω_meas − b) Δt)`` (eq. 31, intrinsic; ``ω_meas = ω + b + w_ω``)."""
     return quat.normalize(quat.multiply(q, quat.exp((gyro_rad_s - b) * dt_s)))
 
 
-def transition_matrix(q, b, gyro_rad_s, dt_s, *, exact: bool = True) -> np.ndarray:
+def transition_matrix(
+    q: np.ndarray, b: np.ndarray, gyro_rad_s: np.ndarray, dt_s: float, *, exact: bool = True
+) -> np.ndarray:
     """``F`` of the error state (eq. 36 with our bias sign; eq. 51 ``F_k = e^{F_c Δt}``).
 
     ``exact=True``: ``F13 = −R[q̂] J_l((ω_meas − b̂) Δt) Δt``, the exact first-order map of
@@ -219,7 +232,7 @@ def transition_matrix(q, b, gyro_rad_s, dt_s, *, exact: bool = True) -> np.ndarr
     return f
 
 
-def kinematic_innovation(q, z, foot_imu_rotation) -> np.ndarray:
+def kinematic_innovation(q: np.ndarray, z: np.ndarray, foot_imu_rotation: np.ndarray) -> np.ndarray:
     """``y1 = log(ẑ ⊗ m ⊗ q̂⁻¹)``, world frame, for the measured ``m = z⁻¹ ⊗ q`` (eq. 34)."""
     return quat.log(quat.multiply(quat.multiply(z, foot_imu_rotation), quat.conjugate(q)))
 
@@ -246,12 +259,12 @@ def _normal_plane_basis(g: np.ndarray) -> np.ndarray:
     )
 
 
-def flat_foot_prediction(z, ground_normal=_E_Z) -> np.ndarray:
+def flat_foot_prediction(z: np.ndarray, ground_normal: np.ndarray = _E_Z) -> np.ndarray:
     """``h2 = B (g × R[z] e_z)`` (eq. 35 without the unobservable yaw); measured value 0."""
     return _normal_plane_basis(ground_normal) @ quat.cross(ground_normal, _sole_normal(z))
 
 
-def measurement_jacobian(z, ground_normal=_E_Z) -> np.ndarray:
+def measurement_jacobian(z: np.ndarray, ground_normal: np.ndarray = _E_Z) -> np.ndarray:
     """``H`` (5×9): ``[[I, −I, 0], [0, B((g·n̂) I − n̂ gᵀ), 0]]`` (eq. 37 for s1 as measured)."""
     n = _sole_normal(z)
     h = np.zeros((5, 9))
@@ -289,7 +302,7 @@ class YawRateFilter:
 
     def __init__(
         self, params: YawRateParams | None = None, rate0: float = 0.0, variance0: float = 1.0
-    ):
+    ) -> None:
         self.params = params or YawRateParams()
         if not variance0 > 0.0:
             raise ValueError(f"variance0 = {variance0!r}: must be > 0")
@@ -343,7 +356,7 @@ class OrientationEkf:
         z0: np.ndarray | None = None,
         b0: np.ndarray | None = None,
         P0: np.ndarray | None = None,
-    ):
+    ) -> None:
         self.params = params or EkfParams()
         self._q = quat.normalize(quat.IDENTITY if q0 is None else np.asarray(q0, dtype=float))
         self._z = quat.normalize(quat.IDENTITY if z0 is None else np.asarray(z0, dtype=float))

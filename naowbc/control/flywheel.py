@@ -41,7 +41,7 @@ other joints cannot produce the CAM task, below the CP task, does not get.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -75,7 +75,7 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
     """Andrew's monotone chain: hull vertices counter-clockwise, no collinear ones."""
     pts = sorted(map(tuple, points))
 
-    def half_hull(seq):
+    def half_hull(seq: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
         out: list[tuple[float, float]] = []
         for p in seq:
             while len(out) >= 2 and _cross(out[-2], out[-1], p) <= 0.0:
@@ -86,7 +86,7 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
     return np.array(half_hull(pts) + half_hull(reversed(pts)))
 
 
-def _cross(o, a, b) -> float:
+def _cross(o: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 

@@ -57,7 +57,7 @@ class LoopConfig:
     ekf: EkfParams = field(default_factory=EkfParams)
     command_lead_s: float | np.ndarray = 0.0
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.estimator not in ESTIMATORS:
             raise ValueError(f"estimator {self.estimator!r}: one of {ESTIMATORS}")
         if self.feedback not in FEEDBACKS:
@@ -94,7 +94,7 @@ class PositionControlLoop:
         config: LoopConfig,
         q0: np.ndarray,
         dt_s: float,
-    ):
+    ) -> None:
         self.nao = nao
         self.controller = controller
         self.config = config
@@ -137,7 +137,15 @@ class PositionControlLoop:
         base_twist = -np.linalg.solve(jac[:, :6], jac[:, 6:] @ rates)
         return float((data.oMi[1].rotation @ base_twist[3:])[2])
 
-    def _estimate(self, joints, rates, gyro, fsr, angle_xy, stance) -> np.ndarray:
+    def _estimate(
+        self,
+        joints: np.ndarray,
+        rates: np.ndarray,
+        gyro: np.ndarray,
+        fsr: np.ndarray,
+        angle_xy: np.ndarray,
+        stance: str,
+    ) -> np.ndarray:
         if self.config.estimator == "onboard_angles":
             yaw = quat.roll_pitch_yaw(quat.from_xyzw(self.virtual.q[3:7]))[2]
             return _rotation_from_roll_pitch(float(angle_xy[0]), float(angle_xy[1]), yaw)

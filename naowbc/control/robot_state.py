@@ -27,7 +27,14 @@ class FrameState:
     the foot-pose task needs) on first use.
     """
 
-    def __init__(self, rotation_world, position_world, jacobian_local, drift_local, v):
+    def __init__(
+        self,
+        rotation_world: np.ndarray,
+        position_world: np.ndarray,
+        jacobian_local: np.ndarray,
+        drift_local: np.ndarray,
+        v: np.ndarray,
+    ) -> None:
         self.rotation_world: np.ndarray = rotation_world  # (3, 3)
         self.position_world: np.ndarray = position_world  # (3,)
         self.jacobian_local: np.ndarray = jacobian_local  # (6, nv), twist [v; ω] in the frame

@@ -60,7 +60,9 @@ def support_feet(support: str) -> tuple[str, ...]:
     return ("left", "right") if support == "double" else (support,)
 
 
-def nominal_joint_positions(nao: NaoModel, overrides: Mapping[str, float] | None = None):
+def nominal_joint_positions(
+    nao: NaoModel, overrides: Mapping[str, float] | None = None
+) -> np.ndarray:
     """The nominal posture's joint angles (rad, one per actuated joint) with ``overrides``."""
     joints = np.zeros(nao.na)
     for name, angle in {**NOMINAL_POSTURE_RAD, **(overrides or {})}.items():

@@ -54,7 +54,7 @@ class JointCommand:
 class VirtualRobot:
     """The copy of the robot the WBOSC controls (Fig. 6)."""
 
-    def __init__(self, nao: NaoModel, config: VirtualModelConfig, q0: np.ndarray):
+    def __init__(self, nao: NaoModel, config: VirtualModelConfig, q0: np.ndarray) -> None:
         if config.substeps < 1:
             raise ValueError("the virtual model needs at least one substep")
         self.nao = nao

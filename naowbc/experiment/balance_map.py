@@ -116,7 +116,7 @@ def run_push(scenario: Scenario) -> dict:
 class RunStore:
     """``runs.jsonl``: one record per finished run, appended and synced as it arrives."""
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path) -> None:
         self.path = path
         self.records: dict[str, dict] = {}
         if path.exists():
@@ -220,7 +220,7 @@ def build_map(
     in_flight: dict[object, tuple[tuple[str, float], float, str]] = {}
     notify = on_update or (lambda p: None)
 
-    def advance(search_key) -> None:
+    def advance(search_key: tuple[str, float]) -> None:
         """Feed stored results to one search until it needs a new run, then submit it."""
         variant, direction = search_key
         search = searches[search_key]
@@ -255,7 +255,14 @@ def build_map(
     return BalanceMap(table, progress, interrupted, areas)
 
 
-def _finish_one(engine, in_flight, searches, store, progress, advance) -> None:
+def _finish_one(
+    engine: Engine,
+    in_flight: dict[object, tuple[tuple[str, float], float, str]],
+    searches: dict[tuple[str, float], Bisection],
+    store: RunStore,
+    progress: MapProgress,
+    advance: Callable[[tuple[str, float]], None],
+) -> None:
     handle, result = engine.next_done()
     search_key, force, key = in_flight.pop(handle)
     if result["status"] == "interrupted":  # Ctrl-C reached the worker first

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,6 +25,9 @@ from naowbc.control.references import (
 from naowbc.control.robot_state import RobotState
 from naowbc.control.stance import support_centre_world, support_feet
 from naowbc.control.tasks import foot_pose_task_name
+
+if TYPE_CHECKING:
+    from naowbc.scenario import KickSpec
 
 OTHER = {"left": "right", "right": "left"}
 
@@ -66,7 +71,7 @@ class Balance:
         support: str,
         com_height_m: float | None = None,
         cp_target_xy: np.ndarray | None = None,
-    ):
+    ) -> None:
         feet = support_feet(support)
         targets = Targets.standing(initial, feet, com_height_m, cp_target_xy)
         self._refs = References(feet, targets, "balance")
@@ -90,7 +95,7 @@ class KickTiming:
     hold: float
 
     @classmethod
-    def from_spec(cls, spec) -> KickTiming:
+    def from_spec(cls, spec: KickSpec) -> KickTiming:
         """Each phase starts when the one before it ends, from ``spec.shift_start``."""
         starts = [spec.shift_start]
         for duration in (spec.shift_duration, spec.settle_duration, spec.switch_duration,
@@ -112,7 +117,13 @@ class Kick:
     continuous across the change of contact set.
     """
 
-    def __init__(self, initial: RobotState, spec, task_names, com_height_m=None):
+    def __init__(
+        self,
+        initial: RobotState,
+        spec: KickSpec,
+        task_names: Iterable[str],
+        com_height_m: float | None = None,
+    ) -> None:
         self.spec = spec
         self.stance = spec.stance
         self.swing_side = OTHER[self.stance]

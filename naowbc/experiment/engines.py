@@ -50,13 +50,13 @@ def default_workers() -> int:
 class LocalEngine:
     """A pool of ``workers`` processes on this machine."""
 
-    def __init__(self, workers: int):
+    def __init__(self, workers: int) -> None:
         self.workers = workers
         self.info = {"engine": "local", "workers": workers}
         self._pool = ProcessPoolExecutor(max_workers=workers)
         self._pending: set[Future] = set()
 
-    def submit(self, fn, arg) -> Future:
+    def submit(self, fn: Callable[[Any], Any], arg: Any) -> Future:
         """Start ``fn(arg)`` in the pool; its future."""
         future = self._pool.submit(fn, arg)
         self._pending.add(future)
@@ -83,7 +83,7 @@ class RayEngine:
     cluster's CPUs).
     """
 
-    def __init__(self, workers: int | None = None, address: str | None = None):
+    def __init__(self, workers: int | None = None, address: str | None = None) -> None:
         try:
             import ray
         except ImportError:
@@ -106,7 +106,7 @@ class RayEngine:
         self._remote: dict[Callable, Any] = {}
         self._pending: list = []
 
-    def submit(self, fn, arg):
+    def submit(self, fn: Callable[[Any], Any], arg: Any) -> object:
         """Start ``fn(arg)`` as a Ray task of one CPU; its object reference."""
         remote = self._remote.get(fn)
         if remote is None:
@@ -115,7 +115,7 @@ class RayEngine:
         self._pending.append(ref)
         return ref
 
-    def next_done(self):
+    def next_done(self) -> tuple[object, Any]:
         """Block until a submitted task finishes; (its reference, its result)."""
         (ref,), rest = self._ray.wait(self._pending, num_returns=1)
         self._pending = rest

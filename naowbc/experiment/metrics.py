@@ -7,11 +7,15 @@ controller); ``tick_ms`` and ``realtime_factor`` describe the whole run.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 
 from naowbc.experiment import timeseries as tsc
+
+if TYPE_CHECKING:
+    from naowbc.experiment.runner import RunOutcome
 
 METRIC_COLUMNS = (
     "scenario", "variant", "backend", "seed", "status", "fell", "fall_time_s",
@@ -42,7 +46,7 @@ def _norm_rows(ts: pd.DataFrame, columns: tuple[str, ...]) -> np.ndarray:
     return np.sqrt(np.sum(ts[list(columns)].to_numpy() ** 2, axis=1))
 
 
-def compute_metrics(outcome) -> dict[str, object]:
+def compute_metrics(outcome: RunOutcome) -> dict[str, object]:
     """Metrics of a :class:`~naowbc.experiment.runner.RunOutcome`."""
     sc = outcome.scenario
     ts = outcome.timeseries

@@ -46,7 +46,7 @@ def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
     return [(t[a], t[b - 1] + dt) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
-def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None) -> None:
     for a, color in (("x", _X_COLOR), ("y", _Y_COLOR)):
         actual, target = tsc.numeric(ts, tsc.CP[a]), tsc.numeric(ts, tsc.CP_TARGET[a])
         if actual is not None:
@@ -56,7 +56,7 @@ def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> Non
     ax.set_ylabel(tsc.CP.label("capture point"))
 
 
-def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None) -> None:
     comps = {a: tsc.numeric(ts, tsc.CAM[a]) for a in tsc.CAM.components}
     present = {a: c for a, c in comps.items() if c is not None}
     for a, c in present.items():
@@ -67,7 +67,7 @@ def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> No
     ax.set_ylabel(tsc.CAM.label("CAM"))
 
 
-def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None) -> None:
     tilt = tsc.numeric(ts, tsc.TORSO_TILT.name)
     if tilt is not None:
         ax.plot(t, tilt, color="tab:purple", lw=1.4, label="torso tilt")
@@ -86,7 +86,9 @@ def _until_fall(t: np.ndarray, y: np.ndarray, fall_time_s: float | None) -> np.n
     return np.where(t <= fall_time_s, y, np.nan)
 
 
-def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+def _draw_estimation(
+    ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None
+) -> None:
     """Plot the tilt estimate's error until a fall.
 
     Position-controlled runs: the tilt estimate's error, what orientation_rms_deg
@@ -99,7 +101,9 @@ def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None
     ax.set_ylabel(f"tilt estimate error ({tsc.DEGREES})")  # the radians, shown in degrees
 
 
-def _draw_tracking(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+def _draw_tracking(
+    ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None
+) -> None:
     """Plot the rms distance of the joints from the virtual model until a fall.
 
     Position-controlled runs: the rms distance of the joints from the virtual model

@@ -160,15 +160,15 @@ def _time_index(times: np.ndarray) -> list[rr.TimeColumn]:
 class _Writer:
     """Sends the columns of one recording; holds the stream and the sampled times."""
 
-    def __init__(self, rec: rr.RecordingStream, t: np.ndarray):
+    def __init__(self, rec: rr.RecordingStream, t: np.ndarray) -> None:
         self.rec = rec
         self.t = t
 
-    def send(self, entity: str, idx: np.ndarray, columns) -> None:
+    def send(self, entity: str, idx: np.ndarray, columns: Iterable[object]) -> None:
         """``columns`` (one row per index) at the times of rows ``idx``."""
         self.rec.send_columns(entity, indexes=_time_index(self.t[idx]), columns=columns)
 
-    def scalars(self, entity: str, idx: np.ndarray, values: np.ndarray, **style) -> None:
+    def scalars(self, entity: str, idx: np.ndarray, values: np.ndarray, **style: object) -> None:
         if len(idx) == 0:
             return
         if style:
@@ -181,7 +181,7 @@ class _Writer:
         idx: np.ndarray,
         xyz: np.ndarray,
         *,
-        color,
+        color: tuple[int, int, int],
         radius: float,
         labels: list[str] | None = None,
     ) -> None:
@@ -497,7 +497,11 @@ def _contents(ts: pd.DataFrame) -> _Contents:
 
 
 def _info(
-    scenario_name: str, variant: str, t: np.ndarray, ground_friction_note, metrics_source: str
+    scenario_name: str,
+    variant: str,
+    t: np.ndarray,
+    ground_friction_note: str | None,
+    metrics_source: str,
 ) -> str:
     info = f"# {scenario_name} / {variant}\n\n{len(t)} control ticks"
     if len(t):

@@ -71,7 +71,7 @@ def _versions() -> dict[str, str | None]:
 class Manifest:
     """``manifest.json``: versions, commit, seed, command line, times and status."""
 
-    def __init__(self, folder: Path, scenario_name: str, variant: str, seed: int):
+    def __init__(self, folder: Path, scenario_name: str, variant: str, seed: int) -> None:
         self.folder = folder
         self.data: dict[str, object] = {
             "naowbc_version": __version__,

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 from naowbc.control.tasks import foot_pose_task_name
 
@@ -205,14 +206,14 @@ class TimeSeriesLog:
     slice assignment (per-column writes cost more than the physics step).
     """
 
-    def __init__(self, n: int):
+    def __init__(self, n: int) -> None:
         self.n = n
         self.rows = 0
         self.blocks: dict[str, tuple[tuple[str, ...], np.ndarray]] = {}
         self.text: dict[str, list[str]] = {}
         self.flags: set[str] = set()
 
-    def put(self, name: str, values, columns: tuple[str, ...] | None = None) -> None:
+    def put(self, name: str, values: ArrayLike, columns: tuple[str, ...] | None = None) -> None:
         """Row values of block ``name`` (columns default to ``(name,)``, a scalar)."""
         block = self.blocks.get(name)
         if block is None:
@@ -222,7 +223,7 @@ class TimeSeriesLog:
             )
         block[1][self.rows] = values
 
-    def put_flags(self, name: str, values, columns: tuple[str, ...]) -> None:
+    def put_flags(self, name: str, values: ArrayLike, columns: tuple[str, ...]) -> None:
         """Store this row's ``values`` of flag columns (the frame turns them into bools)."""
         self.flags.update(columns)
         self.put(name, values, columns)

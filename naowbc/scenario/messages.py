@@ -36,7 +36,7 @@ MISSING: Any = _Missing()
 class ScenarioErrorList(ScenarioError):
     """Several problems in one file. Acts as the first one; the message lists them all."""
 
-    def __init__(self, errors: list[ScenarioError] | tuple[ScenarioError, ...]):
+    def __init__(self, errors: list[ScenarioError] | tuple[ScenarioError, ...]) -> None:
         first = errors[0]
         super().__init__(first.file, first.key_path, first.value, first.allowed)
         self.errors: tuple[ScenarioError, ...] = tuple(errors)
