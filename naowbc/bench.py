@@ -31,6 +31,7 @@ from naowbc.control.tasks import (
     CapturePointTask,
     ComHeightTask,
     PostureTask,
+    Task,
 )
 from naowbc.control.wbosc import wbosc_torque
 from naowbc.experiment.behaviour import Balance
@@ -57,7 +58,7 @@ def bench_tick(support: str, repeats: int = 2000, warmup: int = 200) -> dict[str
     rng = np.random.default_rng(0)
     q = standing_configuration(nao, support)
     v = 0.1 * rng.standard_normal(nao.nv)
-    tasks = [
+    tasks: list[Task] = [
         ComHeightTask(100.0, 20.0),
         CapturePointTask(2.0),
         CamTask(20.0),
@@ -96,7 +97,7 @@ def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dic
 
     nao = load_model(models_dir() / "nao_h25_v50.urdf", REDUCED_LOCK)
     q = standing_configuration(nao, "left")
-    tasks = [ComHeightTask(100.0, 20.0), CapturePointTask(0.5), CamTask(20.0),
+    tasks: list[Task] = [ComHeightTask(100.0, 20.0), CapturePointTask(0.5), CamTask(20.0),
              PostureTask(50.0, 10.0)]  # fmt: skip
     controller = WboscController(nao, tasks, include_bias=False)
     s = compute_robot_state(nao, nao.create_data(), q, np.zeros(nao.nv))

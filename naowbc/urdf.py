@@ -143,13 +143,13 @@ class Urdf:
                 xyz = _floats(_attr(origin, "xyz"), (0.0, 0.0, 0.0))
                 rpy = _floats(_attr(origin, "rpy"), (0.0, 0.0, 0.0))
                 rgba = None
-                mat = element.find("material")
-                if mat is not None:
-                    color = mat.find("color")
+                material = element.find("material")
+                if material is not None:
+                    color = material.find("color")
                     if color is not None and color.get("rgba"):
                         rgba = _floats(color.get("rgba"), ())
                     else:
-                        rgba = materials.get(mat.get("name", ""))
+                        rgba = materials.get(material.get("name", ""))
                 for prim in geometry:
                     if prim.tag == "box":
                         size: tuple[float, ...] = _floats(prim.get("size"), (0.0, 0.0, 0.0))

@@ -142,7 +142,7 @@ class PositionControlLoop:
         joints: np.ndarray,
         rates: np.ndarray,
         gyro: np.ndarray,
-        fsr: np.ndarray,
+        fsr: Mapping[str, np.ndarray],
         angle_xy: np.ndarray,
         stance: str,
     ) -> np.ndarray:

@@ -116,8 +116,8 @@ def from_rotation_matrix(rot: np.ndarray) -> np.ndarray:
     else:
         s = 2.0 * math.sqrt(max(1.0 - m[0, 0] - m[1, 1] + m[2, 2], 0.0))
         q = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s]
-    q = normalize(np.array(q))
-    return -q if q[0] < 0.0 else q
+    unit = normalize(np.array(q))
+    return -unit if unit[0] < 0.0 else unit
 
 
 def exp(v: np.ndarray) -> np.ndarray:

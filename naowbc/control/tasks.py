@@ -170,8 +170,13 @@ class FlywheelCamTask:
     gravity_mps2: float = GRAVITY_MPS2
     name: str = "cam"
 
-    def target(self, targets: Targets, feet: tuple[str, ...]) -> CamTarget:
-        """The CP law's target and the support polygon of the feet in contact."""
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> CamTarget | None:
+        """The CP law's target and the support polygon of the feet in contact.
+
+        None without a capture-point target (the task then fails, as any task given None).
+        """
+        if targets.capture_point is None:
+            return None
         return CamTarget(targets.capture_point, feet)
 
     def requested_moment(self, s: RobotState, target: CamTarget) -> np.ndarray:

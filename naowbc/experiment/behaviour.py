@@ -134,6 +134,7 @@ class Kick:
         self.timing = KickTiming.from_spec(spec)
         t = self.timing.shift
         stance_centre = support_centre_world(feet_pos, feet_rot, (self.stance,))
+        assert targets.capture_point is not None  # Targets.standing sets it
         self.cp_shift = Segment(t, spec.shift_duration, targets.capture_point.position_xy,
                                 stance_centre)  # fmt: skip
         self.ground = float(feet_pos[self.stance][2])

@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.projections.polar import PolarAxes
 
 from naowbc.experiment.plots import _save
 from naowbc.scenario import Scenario
@@ -24,7 +26,7 @@ def balance_map_figure(table: pd.DataFrame, scenario: Scenario, path: str | Path
     """Draw ``table`` (map.csv's columns) to ``path`` atomically; returns the path."""
     fig = Figure(figsize=(7.0, 7.0), layout="constrained")
     FigureCanvasAgg(fig)
-    ax = fig.add_subplot(projection="polar")
+    ax = cast(PolarAxes, fig.add_subplot(projection="polar"))
     for i, (variant, rows) in enumerate(table.groupby("variant", sort=False)):
         color = f"C{i}"
         theta = np.radians(np.append(rows.direction_deg, rows.direction_deg.iloc[0]))

@@ -132,7 +132,7 @@ def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, object]:
     Swing-foot tracking (until a fall), the ball's launch speed and travel (whole run:
     a ball keeps rolling after a fall), the largest torque step across the contact switch.
     """
-    out: dict[str, float] = {}
+    out: dict[str, object] = {}
     phase = until[tsc.PHASE.name] if tsc.PHASE.name in until else None
     side = tsc.foot_pose_side(until.columns)
     if phase is not None and side is not None:
@@ -164,7 +164,7 @@ def tilt_estimate_error_rad(ts: pd.DataFrame) -> np.ndarray | None:
     if est["roll"] not in ts:
         return None
     roll, pitch = (ts[est[a]] - ts[true[a]] for a in ("roll", "pitch"))
-    return np.hypot(roll, pitch).to_numpy()
+    return np.hypot(roll.to_numpy(), pitch.to_numpy())
 
 
 def joint_tracking_error_rad(ts: pd.DataFrame) -> tuple[list[str], np.ndarray] | None:

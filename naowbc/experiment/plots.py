@@ -36,8 +36,8 @@ def _time(ts: pd.DataFrame) -> np.ndarray:
 
 
 def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
-    forces = [tsc.numeric(ts, c) for c in tsc.PUSH.columns]
-    forces = [np.nan_to_num(f) for f in forces if f is not None]
+    columns = [tsc.numeric(ts, c) for c in tsc.PUSH.columns]
+    forces = [np.nan_to_num(f) for f in columns if f is not None]
     if not forces or len(t) == 0:
         return []
     active = np.any(np.column_stack(forces) != 0.0, axis=1)

@@ -38,6 +38,7 @@ import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -164,11 +165,18 @@ class _Writer:
         self.rec = rec
         self.t = t
 
-    def send(self, entity: str, idx: np.ndarray, columns: Iterable[object]) -> None:
+    def send(self, entity: str, idx: np.ndarray, columns: Iterable[rr.ComponentColumn]) -> None:
         """``columns`` (one row per index) at the times of rows ``idx``."""
         self.rec.send_columns(entity, indexes=_time_index(self.t[idx]), columns=columns)
 
-    def scalars(self, entity: str, idx: np.ndarray, values: np.ndarray, **style: object) -> None:
+    def scalars(
+        self,
+        entity: str,
+        idx: np.ndarray,
+        values: np.ndarray,
+        **style: Any,  # rr.SeriesLines' keywords (colors, names, widths), each its own type
+    ) -> None:
+        """Send ``values`` at rows ``idx`` as a scalar series, with its ``style`` if given."""
         if len(idx) == 0:
             return
         if style:
@@ -197,7 +205,7 @@ class _Writer:
             ),
             static=True,
         )
-        fields = {"positions": xyz[valid]}
+        fields: dict[str, Any] = {"positions": xyz[valid]}  # rr.Points3D.columns' keywords
         if labels is not None:
             fields["labels"] = [labels[i] for i in np.flatnonzero(valid)]
         self.send(entity, idx, rr.Points3D.columns(**fields).partition(valid.astype(np.int64)))
@@ -285,6 +293,7 @@ def _log_static_scene(
             centers = [s.xyz for s in group]
             quats = [rr.Quaternion(xyzw=s.quat_xyzw) for s in group]
             colors = [_rgba8(s.rgba) for s in group]
+            archetype: rr.Boxes3D | rr.Cylinders3D | rr.Ellipsoids3D
             if kind == "box":
                 archetype = rr.Boxes3D(
                     half_sizes=[[0.5 * c for c in s.size] for s in group],
@@ -557,7 +566,9 @@ def write_recording(
     info = _info(scenario_name, variant, t, ground_friction_note, metrics_source)
 
     rec = rr.RecordingStream(APPLICATION_ID, send_properties=True)
-    if not rec.is_enabled():
+    # rerun binds its module function is_enabled(recording) as this method, which its own
+    # annotations do not describe
+    if not rec.is_enabled():  # type: ignore[misc]
         raise NaowbcError(
             f"cannot write {path}: rerun logging is disabled (RERUN={os.environ.get('RERUN')!r});"
             " unset RERUN, or run without a recording (--no-recording)"
@@ -633,7 +644,7 @@ def _robot_kinematics(
     rows = _sample_indices(t, robot_hz)
     push_rows = _push_rows(ts, rows) if tsc.has(ts, tsc.PUSH["x"]) else rows
     fk_rows = np.union1d(rows, push_rows)
-    pushed = set()
+    pushed: set[str] = set()
     if tsc.has(ts, tsc.PUSH_BODY.name):
         for names in ts[tsc.PUSH_BODY.name].dropna().astype(str).unique():
             pushed.update(b for b in names.split(",") if b)
@@ -652,7 +663,8 @@ def _log_robot(w: _Writer, robot: _Robot, static: bool) -> None:
     for link, pose in robot.poses.items():
         entity = f"world/robot/{rr.escape_entity_path_part(link)}"
         if static:
-            w.rec.log(entity, rr.Transform3D(translation=pose[0, :3], quaternion=pose[0, 3:]),
+            quaternion = rr.Quaternion(xyzw=pose[0, 3:])
+            w.rec.log(entity, rr.Transform3D(translation=pose[0, :3], quaternion=quaternion),
                       static=True)  # fmt: skip
         else:
             w.send(

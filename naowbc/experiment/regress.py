@@ -44,6 +44,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TypeGuard, cast
 
 import yaml
 
@@ -199,10 +200,11 @@ def _within(old: object, new: object, tol: dict[str, float]) -> bool:
         return old is None and new is None
     if isinstance(old, bool) or isinstance(new, bool) or isinstance(old, str):
         return old == new
-    return abs(float(new) - float(old)) <= tol["abs"] + tol["rel"] * abs(float(old))
+    old_f, new_f = float(cast(float, old)), float(cast(float, new))  # numbers by now
+    return abs(new_f - old_f) <= tol["abs"] + tol["rel"] * abs(old_f)
 
 
-def _is_number(value: object) -> bool:
+def _is_number(value: object) -> TypeGuard[int | float]:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 

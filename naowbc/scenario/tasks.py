@@ -43,6 +43,9 @@ class TaskSpecBase(Spec):
     #: (one task per value); None: at most once per task list.
     repeat_per: ClassVar[str | None] = None
 
+    if TYPE_CHECKING:  # declared by each subclass as its Literal tag (a pydantic field there)
+        type: str
+
     def build(self, scenario: Scenario) -> Task:
         """The control task this spec describes (``scenario``: for keys of other tasks)."""
         raise NotImplementedError(f"{type(self).__name__}.build")
