@@ -1,7 +1,10 @@
-"""A controller run end to end against a robot served on loopback in another process
+"""A controller run end to end against a robot served on loopback in another process.
+
+A controller run end to end against a robot served on loopback in another process
 (``naowbc serve lola``): the scenario's controller, the safety layer and the LoLA backend
 on this side; the emulated NAO6 behind a real UNIX socket on the other. Robot faults end
-the run with exit code 4 and a ``robot_fault`` folder."""
+the run with exit code 4 and a ``robot_fault`` folder.
+"""
 
 from __future__ import annotations
 
@@ -32,8 +35,11 @@ TRACKING_LIMIT_RAD = 0.02
 
 
 def _scenario_on(tmp_path, socket_path: str, duration_s: float, **backend) -> str:
-    """nao6_balance on ``socket_path``; the watchdog at 0.5 s unless a test is about it (a
-    loaded test machine makes the loopback's cycles late by up to ~0.35 s, measured)."""
+    """Write nao6_balance on ``socket_path`` to a scenario file; its path.
+
+    nao6_balance on ``socket_path``; the watchdog at 0.5 s unless a test is about it (a
+    loaded test machine makes the loopback's cycles late by up to ~0.35 s, measured).
+    """
     data = yaml.safe_load(NAO6.read_text())
     data["duration"] = duration_s
     data["backend"].update(socket=socket_path, watchdog_s=0.5)

@@ -72,8 +72,11 @@ def q_stand(nao):
 
 
 class Spy(Backend):
-    """Records every command that reaches the robot; ``mutate(k, sensors)`` may change the
-    k-th step's sensors (k = 0 is the reset), ``interrupt_at`` raises a Ctrl-C there."""
+    """A robot that records every command that reaches it.
+
+    Records every command that reaches the robot; ``mutate(k, sensors)`` may change the
+    k-th step's sensors (k = 0 is the reset), ``interrupt_at`` raises a Ctrl-C there.
+    """
 
     def __init__(self, inner: Backend, mutate=None, interrupt_at: int | None = None):
         self.inner, self.mutate, self.interrupt_at = inner, mutate, interrupt_at
@@ -125,8 +128,11 @@ def tilt_deg(obs) -> float:
 
 
 def assert_all_sent_safe(spy: Spy, limits) -> None:
-    """Nothing non-finite or outside the limits reached the robot; each step within the
-    speed limit of the one before (the robot's measured start before the first)."""
+    """Check that every command that reached the robot was safe.
+
+    Nothing non-finite or outside the limits reached the robot; each step within the
+    speed limit of the one before (the robot's measured start before the first).
+    """
     previous = None
     for command in spy.sent:
         assert np.isfinite(command.positions).all() and np.isfinite(command.stiffness).all()
@@ -144,8 +150,11 @@ def assert_all_sent_safe(spy: Spy, limits) -> None:
 
 
 def random_command(rng, limits, n):
-    """Commands of every kind: inside, far outside the limits, non-finite entries,
-    stiffness outside [0, 1] and exactly 0."""
+    """Commands of every kind, inside and outside the limits.
+
+    Commands of every kind: inside, far outside the limits, non-finite entries,
+    stiffness outside [0, 1] and exactly 0.
+    """
     span = limits.upper - limits.lower
     positions = limits.lower + span * rng.uniform(-1.0, 2.0, n)
     stiffness = rng.uniform(-0.5, 1.5, n)
@@ -159,10 +168,13 @@ def random_command(rng, limits, n):
 
 
 def test_sanitize_property_nothing_unsafe_ever_leaves(limits, rng):
-    """Over 3000 random commands chained as a controller would send them: every command
+    """Over 3000 random commands chained as a controller would send them, every one leaves safe.
+
+    Over 3000 random commands chained as a controller would send them: every command
     that leaves is finite, inside the limits, moves each stiff joint by at most its speed
     limit × the cycle, has stiffness in [0, 1], RHipYawPitch = LHipYawPitch, and a joint at
-    zero stiffness is sent its measured position."""
+    zero stiffness is sent its measured position.
+    """
     n = len(limits.joint_names)
     left, right = limits.hip_yaw_pitch
     measured = 0.5 * (limits.lower + limits.upper)
@@ -427,11 +439,14 @@ def test_chest_button_hold():
 
 
 def test_start_ramp_on_the_emulated_robot_keeps_it_standing(nao, motors, limits, q_stand):
-    """The emulated robot starts standing at stiffness 1 (its reset); the ramp starts from
+    """The start ramps the stiffness from 0 and the robot stays up.
+
+    The emulated robot starts standing at stiffness 1 (its reset); the ramp starts from
     0 anyway, as on a real robot. What happens: at low stiffness the legs give way (the
     knees fold by up to 0.36 rad, the torso drops 2.2 cm in the first 0.16 s), then the
     rising stiffness lifts the robot back; it never tilts by more than 5°, touches the
-    ground only with its feet, and ends the ramp at the measured start posture."""
+    ground only with its feet, and ends the ramp at the measured start posture.
+    """
     spy = Spy(emulated(nao))
     robot = safe_robot(nao, motors, spy)
     obs = robot.reset(q_stand, np.zeros(nao.nv))
@@ -451,9 +466,12 @@ def test_start_ramp_on_the_emulated_robot_keeps_it_standing(nao, motors, limits,
 
 
 def test_a_slow_ramp_from_zero_lets_the_emulated_robot_fall(nao, motors, q_stand):
-    """Why the ramp is short: over 2 s the emulated robot stays at low stiffness too long,
+    """Why the ramp is short: over 2 s the robot falls.
+
+    Why the ramp is short: over 2 s the emulated robot stays at low stiffness too long,
     its legs give way and it falls backwards; the layer sees the fall during the start and
-    switches to fall protection (a 1 s ramp keeps it up, the test above)."""
+    switches to fall protection (a 1 s ramp keeps it up, the test above).
+    """
     spy = Spy(emulated(nao))
     robot = safe_robot(nao, motors, spy, start_ramp_s=2.0)
     robot.reset(q_stand, np.zeros(nao.nv))
@@ -490,9 +508,12 @@ def run_until_stopped(robot, spy, steps):
 
 
 def test_stop_sequence_on_the_emulated_robot(nao, motors, limits, q_stand):
-    """close(): the robot crouches over 2 s and ramps to stop_stiffness (0) over 1 s,
+    """close(): the robot crouches and ramps to stop_stiffness, staying upright.
+
+    close(): the robot crouches over 2 s and ramps to stop_stiffness (0) over 1 s,
     staying upright; every command was safe. (At stiffness 0 the emulated NAO then folds:
-    its joints are nearly free and it has no seat to rest on; see the next test.)"""
+    its joints are nearly free and it has no seat to rest on; see the next test.)
+    """
     spy = Spy(emulated(nao))
     robot = safe_robot(nao, motors, spy)
     robot.reset(q_stand, np.zeros(nao.nv))
@@ -516,8 +537,11 @@ def test_stop_sequence_on_the_emulated_robot(nao, motors, limits, q_stand):
 
 
 def test_stop_at_a_holding_stiffness_stays_crouched(nao, motors, limits, q_stand):
-    """With ``stop_stiffness`` 0.2 the emulated robot holds the crouch: still upright 2 s
-    after the sequence."""
+    """With ``stop_stiffness`` 0.2 the emulated robot holds the crouch.
+
+    With ``stop_stiffness`` 0.2 the emulated robot holds the crouch: still upright 2 s
+    after the sequence.
+    """
     spy = Spy(emulated(nao))
     robot = safe_robot(nao, motors, spy, stop_stiffness=0.2)
     robot.reset(q_stand, np.zeros(nao.nv))
@@ -530,11 +554,14 @@ def test_stop_at_a_holding_stiffness_stays_crouched(nao, motors, limits, q_stand
 
 
 def test_fall_protection_after_a_real_push(nao, motors, limits, q_stand):
-    """A 30 N push on the torso for 0.1 s topples the standing robot (it holds its posture
+    """A push that topples the robot is detected and answered with the protective posture.
+
+    A 30 N push on the torso for 0.1 s topples the standing robot (it holds its posture
     at stiffness 1 and nothing balances it). The layer detects the fall from the on-board
     angles and the gyro, and sends the protective posture at the teams' stiffness (head
     0.5, arms and legs 0.3 for 0.1 s), then 0.2 everywhere: not stiff, not limp. The
-    controller's commands are ignored from then on; close() ramps down in place."""
+    controller's commands are ignored from then on; close() ramps down in place.
+    """
     for force, direction in ((30.0, "forward"), (-30.0, "backward")):
         spy = Spy(emulated(nao))
         robot = safe_robot(nao, motors, spy)
@@ -750,9 +777,12 @@ def serve_loopback(path: str, log: str) -> None:
 
 
 class LoopbackRobot(Backend):
-    """The client of :func:`serve_loopback`, through the contract (a real robot: no ground
+    """The client of :func:`serve_loopback`, through the contract.
+
+    The client of :func:`serve_loopback`, through the contract (a real robot: no ground
     truth, a :class:`RobotReading` per cycle). ``log``: a file where each connection
-    attempt is written (time and pid)."""
+    attempt is written (time and pid).
+    """
 
     info = BackendInfo("position", PERIOD, None, True, False)
 
@@ -912,9 +942,12 @@ def supervisor_commands(log):
 
 
 def test_supervisor_stops_the_robot_after_the_controller_is_killed(robot_server, tmp_path):
-    """SIGKILL the controller while it holds the robot stiff: the supervisor (which had not
+    """SIGKILL the controller while it holds the robot stiff: the supervisor stops the robot.
+
+    SIGKILL the controller while it holds the robot stiff: the supervisor (which had not
     connected while the controller lived) connects, crouches the robot and ramps it to
-    stiffness 0, then exits. The robot, in its own process, outlived the controller."""
+    stiffness 0, then exits. The robot, in its own process, outlived the controller.
+    """
     path, log = robot_server
     connects = tmp_path / "connects.jsonl"
     controller, supervisor_pid = start_controller(path, connects, "hang")
@@ -958,8 +991,11 @@ def test_supervisor_exits_after_a_normal_end_without_connecting(robot_server, tm
 
 
 def test_supervisor_never_connects_while_the_controller_lives(robot_server, tmp_path):
-    """The pipe ends without done while the controller goes on for 1.5 s with the robot
-    stiff: the supervisor waits for the controller's exit, then stops the robot."""
+    """The pipe ends without done: the supervisor waits for the controller's exit.
+
+    The pipe ends without done while the controller goes on for 1.5 s with the robot
+    stiff: the supervisor waits for the controller's exit, then stops the robot.
+    """
     path, log = robot_server
     connects = tmp_path / "connects.jsonl"
     controller, supervisor_pid = start_controller(path, connects, "gives_up")
@@ -977,8 +1013,11 @@ def test_supervisor_never_connects_while_the_controller_lives(robot_server, tmp_
 
 
 def test_watch_decisions_with_real_processes():
-    """``watch``: ``done`` → done at once; the pipe ending without done → waits while the
-    controller lives, "died" once it does not."""
+    """``watch``: done at once, or waits while the controller lives.
+
+    ``watch``: ``done`` → done at once; the pipe ending without done → waits while the
+    controller lives, "died" once it does not.
+    """
     read, write = os.pipe()
     os.write(write, DONE)
     assert watch(read, lambda: True) == "done"
@@ -1039,10 +1078,13 @@ while True:
 
 
 def test_supervisor_against_naowbc_serve_lola(tmp_path):
-    """Integration: the emulated NAO6 served over LoLA (``naowbc serve lola``, its own
+    """Integration: a killed controller's robot served over LoLA is stopped by the supervisor.
+
+    Integration: the emulated NAO6 served over LoLA (``naowbc serve lola``, its own
     process); a controller on it through SafeRobot is killed; the supervisor reconnects
     over LoLA and stops the robot: it reports stiffness 0 afterwards. (Skipped until the
-    LoLA backend is merged.)"""
+    LoLA backend is merged.)
+    """
     from naowbc.backends.lola import LolaBackend
 
     sock = str(tmp_path / "lola.sock")

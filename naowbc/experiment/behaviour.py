@@ -27,7 +27,7 @@ from naowbc.control.stance import support_centre_world, support_feet
 from naowbc.control.tasks import foot_pose_task_name
 
 if TYPE_CHECKING:
-    from naowbc.scenario import KickSpec
+    from naowbc.scenario import KickSpec, OneFootSpec
 
 OTHER = {"left": "right", "right": "left"}
 
@@ -147,7 +147,7 @@ class Kick:
         self._double_support_tasks = self.all_tasks - {self.swing_task}
 
     @staticmethod
-    def _timing(spec) -> KickTiming:
+    def _timing(spec: KickSpec) -> KickTiming:
         return KickTiming.from_spec(spec)
 
     def _build_swing(self, p0: np.ndarray, rotation: np.ndarray) -> None:
@@ -156,7 +156,7 @@ class Kick:
         lifted = p0 + np.array([0.0, 0.0, spec.lift_height])
         back = lifted - np.array([spec.windup_back, 0.0, 0.0])
         front = back + np.array([spec.swing_distance, 0.0, 0.0])
-        self.foot_segments = (
+        self.foot_segments: tuple[tuple[str, Segment], ...] = (
             ("lift", Segment(t.lift, spec.lift_duration, p0, lifted)),
             ("windup", Segment(t.windup, spec.windup_duration, lifted, back)),
             ("swing", Segment(t.swing, spec.swing_duration, back, front)),
@@ -226,18 +226,24 @@ class Kick:
 
 
 class OneFootStand(Kick):
-    """Stand, shift onto one foot and hold (see :class:`naowbc.scenario.OneFootSpec`): the
-    kick's double support → CP shift → settle → contact switch → lift, then hold on the
-    stance foot with the free sole ``lift_height`` up, to the end of the run."""
+    """Stand, shift onto one foot and hold (see :class:`naowbc.scenario.OneFootSpec`).
 
+    Stand, shift onto one foot and hold (see :class:`naowbc.scenario.OneFootSpec`): the
+    kick's double support → CP shift → settle → contact switch → lift, then hold on the
+    stance foot with the free sole ``lift_height`` up, to the end of the run.
+    """
+
+    # a OneFootStand is built from a OneFootSpec (the kick's first phases), not a KickSpec;
+    # it overrides every step of Kick that reads the spec's kick-only keys
     @staticmethod
-    def _timing(spec) -> KickTiming:
+    def _timing(spec: OneFootSpec) -> KickTiming:  # type: ignore[override]
         starts = [spec.shift_start]
         for duration in (spec.shift_duration, spec.settle_duration, spec.switch_duration,
                          spec.lift_duration):  # fmt: skip
             starts.append(starts[-1] + duration)
-        hold = starts[-1]
-        return KickTiming(*starts[:-1], windup=hold, swing=hold, recover=hold, hold=hold)
+        shift, settle, switch, lift, hold = starts
+        return KickTiming(shift, settle, switch, lift, windup=hold, swing=hold, recover=hold,
+                          hold=hold)  # fmt: skip
 
     def _build_swing(self, p0: np.ndarray, rotation: np.ndarray) -> None:
         lifted = p0 + np.array([0.0, 0.0, self.spec.lift_height])
@@ -248,6 +254,7 @@ class OneFootStand(Kick):
 
     @property
     def phases(self) -> tuple[tuple[str, float], ...]:
+        """The stand's phases and their start times (s), in order."""
         t = self.timing
         return (("balance", 0.0), ("shift", t.shift), ("settle", t.settle),
                 ("switch", t.switch), ("lift", t.lift), ("hold", t.hold))  # fmt: skip

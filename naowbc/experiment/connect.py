@@ -1,4 +1,6 @@
-"""The scenario's backend, ready to drive: a simulation as it is; a robot (no ground truth)
+"""The scenario's backend, ready to drive (docs/design.md §6).
+
+The scenario's backend, ready to drive: a simulation as it is; a robot (no ground truth)
 behind the safety layer, watched by a supervisor process (docs/design.md §6).
 
 On a robot the controller never talks to the backend directly: :class:`SafeRobot` starts
@@ -12,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from typing import TYPE_CHECKING
 
 from naowbc.actuators import JointMotors
 from naowbc.backends.base import Backend
@@ -21,8 +24,11 @@ from naowbc.safety import SafeRobot, SafetyConfig
 from naowbc.safety.robot import SafetyEvent
 from naowbc.safety.supervisor import RobotSpec, Supervisor
 
+if TYPE_CHECKING:
+    from naowbc.scenario import Scenario
 
-def safety_config(scenario) -> SafetyConfig:
+
+def safety_config(scenario: Scenario) -> SafetyConfig:
     """The start and stop settings of ``scenario.backend``."""
     b = scenario.backend
     return SafetyConfig(
@@ -30,9 +36,12 @@ def safety_config(scenario) -> SafetyConfig:
     )
 
 
-def supervisor_spec(scenario, nao: NaoModel) -> RobotSpec | None:
-    """What a supervisor needs to reach and stop the scenario's robot, or None when no other
-    process can reach it (an in-process emulated robot)."""
+def supervisor_spec(scenario: Scenario, nao: NaoModel) -> RobotSpec | None:
+    """What a supervisor needs to reach and stop the scenario's robot, or None.
+
+    What a supervisor needs to reach and stop the scenario's robot, or None when no other
+    process can reach it (an in-process emulated robot).
+    """
     link = reconnection(scenario)
     if link is None:
         return None
@@ -52,14 +61,17 @@ def supervisor_spec(scenario, nao: NaoModel) -> RobotSpec | None:
 
 @contextmanager
 def connected(
-    scenario,
+    scenario: Scenario,
     nao: NaoModel,
     motors: JointMotors,
     on_event: Callable[[SafetyEvent], None] | None = None,
 ) -> Iterator[Backend]:
-    """Yield the scenario's backend; on leaving, a robot is stopped (stop sequence) and its
+    """Yield the scenario's backend; on leaving, stop a robot safely.
+
+    Yield the scenario's backend; on leaving, a robot is stopped (stop sequence) and its
     supervisor told whether it is safe (if not, the supervisor stops it once this process
-    has gone)."""
+    has gone).
+    """
     backend = make_backend(scenario, nao)
     if backend.info.has_ground_truth:
         with backend:

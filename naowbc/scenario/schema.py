@@ -266,9 +266,12 @@ class KickSpec(Spec):
 
 
 class OneFootSpec(Spec):
-    """Stand, shift onto one foot and hold it (the start of a kick without the kick): double
+    """Stand, shift onto one foot and hold it (the start of a kick without the kick).
+
+    Stand, shift onto one foot and hold it (the start of a kick without the kick): double
     support → shift (CP target to the stance-foot centre) → settle → switch → lift (the
-    free sole up by ``lift_height``) → hold on one foot to the end of the run."""
+    free sole up by ``lift_height``) → hold on one foot to the end of the run.
+    """
 
     stance: choice("left", "right") = Field("left", description="the foot to stand on")
     shift_start: number(ge=0, unit="s") = Field(0.5, description="start of the CP shift, s")
