@@ -13,10 +13,10 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pandas as pd
+import pytest
 import yaml
 from click.testing import CliRunner
 
@@ -115,30 +115,97 @@ def test_nao6_balance_on_a_served_nao6_stays_up(tmp_path):
           f"tick p99 {metrics['tick_ms_p99']:.2f} ms")  # fmt: skip
 
 
-def test_a_robot_fault_ends_the_run_with_exit_code_4_and_a_labelled_folder(tmp_path):
+# Each misbehaviour of the served NAO6 and the fault it must end the run with. They start
+# 1.5 s in (125 frames: after the 1 s start ramp, while the controller runs).
+ROBOT_FAULTS = {
+    "nan": "non_finite",  # a NaN knee reading (the safety layer's sensor check)
+    "out_of_range": "out_of_range",  # a knee reading 10 rad
+    "frozen": "frozen",  # the same frame, byte for byte, for 1 s
+    "temperature": "temperature",  # a knee's temperature status 2
+    "garbage": "malformed",  # bytes that are not MessagePack (the LoLA backend)
+    "truncate": "malformed",  # half a frame, then the socket closes
+    "missing_key": "missing_key",  # frames without Gyroscope
+    "silence": "watchdog",  # no frames, the socket open
+    "drop": "connection",  # the socket closes
+}
+
+
+@pytest.mark.parametrize("misbehaviour", sorted(ROBOT_FAULTS))
+def test_a_robot_fault_ends_the_run_with_exit_code_4_and_a_labelled_folder(tmp_path, misbehaviour):
     sock = str(tmp_path / "lola")
-    # a NaN knee reading 1.5 s in (the start ramp takes 1 s): a sensor fault
-    with LolaServer(sock, fault=Fault("nan", after_frames=125)):
-        scenario = _scenario_on(tmp_path, sock, duration_s=4.0)
+    with LolaServer(sock, fault=Fault(misbehaviour, after_frames=125)) as server:
+        scenario = _scenario_on(tmp_path, sock, duration_s=4.0, watchdog_s=0.3)
         result = CliRunner().invoke(main, ["run", scenario, "--out", str(tmp_path / "out")])
+        violations = server.command_violations()
+    kind = ROBOT_FAULTS[misbehaviour]
     assert result.exit_code == 4, result.output
-    assert "robot fault (non_finite)" in result.output
-    assert len([line for line in result.output.splitlines() if "robot fault" in line]) == 1
+    faults = [line for line in result.output.splitlines() if "robot fault" in line]
+    assert len(faults) == 1 and f"robot fault ({kind})" in faults[0], result.output
     folder = _run_folder(tmp_path / "out")
-    assert (
-        "robot_fault" in os.path.basename(folder)
-        or json.loads(open(os.path.join(folder, "manifest.json")).read())["status"] == "robot_fault"
-    )
+    manifest = json.loads(open(os.path.join(folder, "manifest.json")).read())
+    assert manifest["status"] == "robot_fault" and kind in manifest["fault"]
     ts = pd.read_parquet(os.path.join(folder, "timeseries.parquet"))
     assert 0 < len(ts) < 4.0 / 0.012  # everything up to the fault, not beyond
+    assert not any(violations.values()), violations  # nothing bad was ever sent
 
 
-def test_watchdog_fault_when_the_robot_goes_silent(tmp_path):
+# --- NAOqi: the emulated V5 as ALMemory and DCM in a real qi session -----------------------
+
+NAO5 = scenarios_dir() / "nao5_balance.yaml"
+
+
+def test_nao5_balance_on_a_served_v5_stays_up(tmp_path):
+    """nao5_balance through NAOqi's DCM on the served V5, stopped at stiffness 0.2.
+
+    nao5_balance through NAOqi's DCM on the served V5, stopped at stiffness 0.2 (where
+    the emulated NAO holds the crouch; at 0 it folds out of it: see the README), so that
+    the robot's own truth covers the whole session.
+    """
+    from tests.test_naoqi import served, session
+
+    data = yaml.safe_load(NAO5.read_text())
+    data.pop("variants")
+    data["duration"] = 4.0
+    with served(tmp_path) as url:
+        data["backend"].update(url=url, watchdog_s=0.5, stop_stiffness=0.2)
+        path = tmp_path / "nao5.yaml"
+        path.write_text(yaml.safe_dump(data))
+        result = CliRunner().invoke(main, ["run", str(path), "--out", str(tmp_path / "out")])
+        with session(url) as s:
+            emu = s.service("NaowbcEmulator")
+            truth, records, limits = emu.truth(), emu.commands(0), emu.jointLimits()
+    assert result.exit_code == 0, result.output
+    folder = _run_folder(tmp_path / "out")
+    manifest = json.loads(open(os.path.join(folder, "manifest.json")).read())
+    assert manifest["status"] == "ok" and manifest["metrics_source"] == "estimate"
+    metrics = pd.read_csv(os.path.join(folder, "metrics.csv")).iloc[0]
+    assert metrics["joint_tracking_rms_rad"] < TRACKING_LIMIT_RAD
+    ts = pd.read_parquet(os.path.join(folder, "timeseries.parquet"))
+    assert "hold" in set(ts["phase"]) and not ts["contact_right"].iloc[-1]  # on one foot
+    assert not truth["fell"] and truth["error"] == ""
+    assert truth["min_torso_up_z"] > np.cos(STANDING_TILT_LIMIT_RAD)
+    for _, _, _alias, _update, keys, _times, values, accepted, reason in records:
+        assert accepted, reason
+        for key, per_actuator in zip(keys, values, strict=True):
+            assert all(np.isfinite(v) for v in per_actuator)
+            joint, what = key.split("/")[2], key.split("/")[3]
+            low, high = limits[joint] if what == "Position" else (0.0, 1.0)
+            assert all(low <= v <= high for v in per_actuator), (key, per_actuator)
+    tracking, tick = metrics["joint_tracking_rms_rad"], metrics["tick_ms_p99"]
+    print(f"\nserved V5: min torso up z {truth['min_torso_up_z']:.4f}, tracking "
+          f"{tracking:.2e} rad, tick p99 {tick:.2f} ms")  # fmt: skip
+
+
+def test_check_reads_the_served_nao6_and_sends_only_zero_stiffness_holds(tmp_path):
     sock = str(tmp_path / "lola")
-    with LolaServer(sock, fault=Fault("silence", after_frames=125)):
-        scenario = _scenario_on(tmp_path, sock, duration_s=4.0, watchdog_s=0.1)
-        started = time.perf_counter()
-        result = CliRunner().invoke(main, ["run", scenario, "--out", str(tmp_path / "out")])
-    assert result.exit_code == 4, result.output
-    assert "robot fault (watchdog)" in result.output
-    assert time.perf_counter() - started < 30.0  # the run ended, it did not hang
+    with LolaServer(sock) as server:
+        scenario = _scenario_on(tmp_path, sock, duration_s=4.0)
+        result = CliRunner().invoke(main, ["run", scenario, "--check"])
+        commands = list(server.commands)
+    assert result.exit_code == 0, result.output
+    for shown in ("LKneePitch", "gyro", "FSR", "battery", "temp"):
+        assert shown.lower() in result.output.lower(), shown
+    one_second = round(1.0 / 0.012)
+    assert len(commands) >= one_second
+    assert all(np.all(c.stiffness == 0.0) for c in commands)
+    assert not (tmp_path / "results").exists()  # a check writes no run folder
