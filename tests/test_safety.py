@@ -438,16 +438,27 @@ def test_chest_button_hold():
 # --- 4. SafeRobot on the emulated NAO --------------------------------------------------------
 
 
-def test_start_ramp_on_the_emulated_robot_keeps_it_standing(nao, motors, limits, q_stand):
-    """The start ramps the stiffness from 0 and the robot stays up.
+def _limp_at_reset(k, sensors):
+    """A robot that reports stiffness 0 at the reset: the start ramps from 0.
 
-    The emulated robot starts standing at stiffness 1 (its reset); the ramp starts from
-    0 anyway, as on a real robot. What happens: at low stiffness the legs give way (the
-    knees fold by up to 0.36 rad, the torso drops 2.2 cm in the first 0.16 s), then the
+    The robot reports stiffness 0 at the reset (a limp robot, as a NAO6 under LoLA is
+    before its client stiffens it), so the start ramps from 0.
+    """
+    if k == 0:
+        return dataclasses.replace(sensors, stiffness=np.zeros_like(sensors.stiffness))
+    return sensors
+
+
+def test_start_ramp_on_the_emulated_robot_keeps_it_standing(nao, motors, limits, q_stand):
+    """A limp-reporting robot held upright: the ramp from 0 keeps it up.
+
+    The emulated robot stands at stiffness 1 but reports 0 at the reset (a limp robot
+    held upright): the ramp starts from 0. What happens: at low stiffness the legs give way
+    (the knees fold by up to 0.36 rad, the torso drops 2.2 cm in the first 0.16 s), then the
     rising stiffness lifts the robot back; it never tilts by more than 5°, touches the
     ground only with its feet, and ends the ramp at the measured start posture.
     """
-    spy = Spy(emulated(nao))
+    spy = Spy(emulated(nao), mutate=_limp_at_reset)
     robot = safe_robot(nao, motors, spy)
     obs = robot.reset(q_stand, np.zeros(nao.nv))
     measured = spy.readings[0].sensors.joint_positions
@@ -465,6 +476,21 @@ def test_start_ramp_on_the_emulated_robot_keeps_it_standing(nao, motors, limits,
     assert [e.kind for e in robot.events] == ["start_ramp"]
 
 
+def test_a_stiff_robot_is_never_softened_at_the_start(nao, motors, q_stand):
+    """A robot that reports stiffness 1 is taken over at its stiffness.
+
+    A robot that reports stiffness 1 (standing, stiff) is taken over at its stiffness:
+    the ramp never drops below it, so the robot does not sag (tilt under 1°, the noise of
+    a robot standing still).
+    """
+    spy = Spy(emulated(nao))
+    robot = safe_robot(nao, motors, spy)
+    robot.reset(q_stand, np.zeros(nao.nv))
+    stiffness = np.array([c.stiffness for c in spy.sent])
+    np.testing.assert_allclose(stiffness, 1.0, atol=EXACT)
+    assert max(tilt_deg(r) for r in spy.readings) < 1.0
+
+
 def test_a_slow_ramp_from_zero_lets_the_emulated_robot_fall(nao, motors, q_stand):
     """Why the ramp is short: over 2 s the robot falls.
 
@@ -472,7 +498,7 @@ def test_a_slow_ramp_from_zero_lets_the_emulated_robot_fall(nao, motors, q_stand
     its legs give way and it falls backwards; the layer sees the fall during the start and
     switches to fall protection (a 1 s ramp keeps it up, the test above).
     """
-    spy = Spy(emulated(nao))
+    spy = Spy(emulated(nao), mutate=_limp_at_reset)
     robot = safe_robot(nao, motors, spy, start_ramp_s=2.0)
     robot.reset(q_stand, np.zeros(nao.nv))
     assert robot.state == "fall_protection" and robot.fall_direction == "backward"
