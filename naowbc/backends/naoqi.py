@@ -26,6 +26,9 @@ module judges is the transport, raising :class:`RobotFault`:
   call not answered within it;
 - ``connection``: the session cannot connect or was disconnected, or the robot refuses
   this controller because another one drives it.
+
+Why this module is long (~560 lines): the key lists, the decoding of every sensor and the
+DCM's timed aliases and clock are one protocol; splitting them would split one link.
 """
 
 from __future__ import annotations
@@ -50,6 +53,7 @@ from naowbc.backends.base import (
     NaoSensors,
     PositionCommand,
     RobotReading,
+    command_arrays,
 )
 from naowbc.errors import NaowbcError, RobotFault
 from naowbc.model import NaoModel
@@ -526,16 +530,7 @@ class NaoqiBackend(Backend):
     def _wire_values(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
         """The command's values for the aliases; never anything non-finite (checked here,
         at the wire), stiffness in [0, 1]."""
-        if not isinstance(command, PositionCommand):
-            raise NaowbcError(f"the DCM takes a PositionCommand, got {type(command).__name__}")
-        na = self.nao.na
-        positions = np.asarray(command.positions, dtype=float)
-        stiffness = np.asarray(command.stiffness, dtype=float)
-        if positions.shape != (na,) or stiffness.shape != (na,):
-            raise NaowbcError(
-                f"a PositionCommand needs positions and stiffness of shape ({na},), got "
-                f"{positions.shape} and {stiffness.shape}"
-            )
+        positions, stiffness = command_arrays(command, self.nao.na, "the DCM")
         positions, stiffness = positions[self._command_index], stiffness[self._command_index]
         joints = driven_joints(self.nao.joint_names)
         bad = [
