@@ -56,9 +56,12 @@ def _timed(fn, repeats: int, warmup: int) -> np.ndarray:
 
 
 def _sample(tsid, n: int, acceleration: np.ndarray):
-    """A TSID trajectory sample of size ``n``: position and velocity 0, the acceleration
+    """A TSID trajectory sample of size ``n`` with the acceleration given.
+
+    A TSID trajectory sample of size ``n``: position and velocity 0, the acceleration
     given (the older bindings name the setters pos/vel/acc, the newer value/derivative/
-    second_derivative)."""
+    second_derivative).
+    """
     sample = tsid.TrajectorySample(n)
     zero = np.zeros(n)
     if hasattr(sample, "second_derivative"):

@@ -38,6 +38,7 @@ from naowbc.control.tasks import (
     CapturePointTask,
     ComHeightTask,
     PostureTask,
+    Task,
 )
 from naowbc.control.wbosc import wbosc_torque
 from naowbc.experiment.behaviour import Balance
@@ -64,7 +65,7 @@ def bench_tick(support: str, repeats: int = 2000, warmup: int = 200) -> dict[str
     rng = np.random.default_rng(0)
     q = standing_configuration(nao, support)
     v = 0.1 * rng.standard_normal(nao.nv)
-    tasks = [
+    tasks: list[Task] = [
         ComHeightTask(100.0, 20.0),
         CapturePointTask(2.0),
         CamTask(20.0),
@@ -92,15 +93,18 @@ LOOP_COMPONENTS = ("ekf", "wbosc_tick", "virtual_model", "loop_tick")
 
 
 def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dict[str, np.ndarray]:
-    """The position-controlled loop of Sec. VII on the paper's virtual model: EKF predict +
-    update, WBOSC tick (bias off) and 70 virtual-model substeps, one 10 ms V5 cycle."""
+    """Time the position-controlled loop of Sec. VII, one 10 ms V5 cycle.
+
+    The position-controlled loop of Sec. VII on the paper's virtual model: EKF predict +
+    update, WBOSC tick (bias off) and 70 virtual-model substeps, one 10 ms V5 cycle.
+    """
     from naowbc.control.ekf import OrientationEkf
     from naowbc.control.nao_loop import LoopConfig, PositionControlLoop
     from naowbc.control.virtual_model import VirtualModelConfig, VirtualRobot
 
     nao = load_model(models_dir() / "nao_h25_v50.urdf", REDUCED_LOCK)
     q = standing_configuration(nao, "left")
-    tasks = [ComHeightTask(100.0, 20.0), CapturePointTask(0.5), CamTask(20.0),
+    tasks: list[Task] = [ComHeightTask(100.0, 20.0), CapturePointTask(0.5), CamTask(20.0),
              PostureTask(50.0, 10.0)]  # fmt: skip
     controller = WboscController(nao, tasks, include_bias=False)
     s = compute_robot_state(nao, nao.create_data(), q, np.zeros(nao.nv))
@@ -118,11 +122,11 @@ def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dic
     robot = VirtualRobot(nao, config.virtual, q)
     tick = controller.tick(q, np.zeros(nao.nv), ("left",), targets)
 
-    def ekf_step():
+    def ekf_step() -> None:
         ekf.predict(gyro, 0.01)
         ekf.update(np.array([1.0, 0, 0, 0]), fsr["left"], 0.01)
 
-    def vm_step():
+    def vm_step() -> None:
         robot.q, robot.v = q.copy(), np.zeros(nao.nv)
         robot.integrate(tick.torque, ("left",), 0.01, contact=tick.contact if frozen else None)
 
@@ -199,11 +203,15 @@ RATIO_KEYS = (
 
 
 def bench_world_step(repeats: int, batch: int = 100) -> np.ndarray:
-    """µs per bare ``world.step()`` of DART, nothing of the backend's Python around it, on
+    """µs per bare ``world.step()`` of DART, in batches of ``batch`` steps.
+
+    µs per bare ``world.step()`` of DART, nothing of the backend's Python around it, on
     the world of the :data:`RATIO_RUN` scenario (its backend, model, physics_dt, motors'
     friction), the robot standing in its initial support with the controller's first
     torques (set before each step, outside the timing), in batches of ``batch`` steps from
-    the initial state."""
+    the initial state.
+    """
+    from naowbc.backends.dart import DartBackend
     from naowbc.backends.registry import make_backend
     from naowbc.experiment.runner import build_model, build_tasks
     from naowbc.paths import scenarios_dir
@@ -220,6 +228,7 @@ def bench_world_step(repeats: int, batch: int = 100) -> np.ndarray:
     targets = Balance(s, support).references(0.0).targets
     torque = controller.tick(q0, v0, support_feet(support), targets).torque
     backend = make_backend(scenario, nao)
+    assert isinstance(backend, DartBackend)  # RATIO_RUN runs on the dart backend
     try:
         forces = backend.state_map.torque_to_dart(torque)
         world, skeleton = backend.world, backend.skeleton
@@ -239,8 +248,11 @@ def bench_world_step(repeats: int, batch: int = 100) -> np.ndarray:
 
 
 def python_pass_ns(number: int = 1_000_000, repeat: int = 5) -> float:
-    """ns per loop of ``python -m timeit "pass"`` (best of ``repeat``): the interpreter's
-    speed, to compare machines."""
+    """The interpreter's speed, to compare machines: ns per loop of ``pass``.
+
+    ns per loop of ``python -m timeit "pass"`` (best of ``repeat``): the interpreter's
+    speed, to compare machines.
+    """
     return min(timeit.repeat("pass", number=number, repeat=repeat)) / number * 1e9
 
 
@@ -261,8 +273,11 @@ def ratio_figures(figures: dict[str, float], world_step_us: np.ndarray) -> dict[
 
 
 def run_bench(repeats: int = 2000) -> dict[str, float]:
-    """Flat figures: ``<component>_<single|double>_us_p50/p99`` and the contract keys
-    ``tick_single_us_p50``, ``tick_single_us_p99``, ``tick_double_us_p50``, ... ."""
+    """Flatten the timings to one figure per key.
+
+    Flat figures: ``<component>_<single|double>_us_p50/p99`` and the contract keys
+    ``tick_single_us_p50``, ``tick_single_us_p99``, ``tick_double_us_p50``, ... .
+    """
     figures: dict[str, float] = {}
     for support, label in (("left", "single"), ("double", "double")):
         samples = bench_tick(support, repeats)

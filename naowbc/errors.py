@@ -18,7 +18,7 @@ class ScenarioError(NaowbcError):
 
     exit_code = 2
 
-    def __init__(self, file: str, key_path: str, value: object, allowed: str):
+    def __init__(self, file: str, key_path: str, value: object, allowed: str) -> None:
         self.file = file
         self.key_path = key_path
         self.value = value
@@ -37,15 +37,18 @@ class DivergenceError(NaowbcError):
 
 
 class RobotFault(NaowbcError):
-    """A real (or served) robot misbehaved: a sensor value non-finite or out of range, a
+    """A real (or served) robot misbehaved.
+
+    A real (or served) robot misbehaved: a sensor value non-finite or out of range, a
     malformed, truncated or incomplete message, no message within the watchdog, frozen
     sensors, a lost connection, a joint's temperature status at 2 or above. Exit code 4;
     the run is kept in a folder labelled ``robot_fault``. ``kind`` names the fault in one
     word (``watchdog``, ``malformed``, ``missing_key``, ``non_finite``, ``out_of_range``,
-    ``frozen``, ``connection``, ``temperature``)."""
+    ``frozen``, ``connection``, ``temperature``).
+    """
 
     exit_code = 4
 
-    def __init__(self, kind: str, message: str):
+    def __init__(self, kind: str, message: str) -> None:
         self.kind = kind
         super().__init__(f"robot fault ({kind}): {message}")

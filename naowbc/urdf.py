@@ -59,10 +59,12 @@ def _floats(text: str | None, default: tuple[float, ...]) -> tuple[float, ...]:
 
 
 class Urdf:
-    """A parsed URDF document (the ``<robot>`` element). Build it with :func:`read_urdf`
-    (a file, cached) or :func:`parse_urdf` (text)."""
+    """A parsed URDF document (the ``<robot>`` element).
 
-    def __init__(self, root: ET.Element, source: str):
+    Build it with :func:`read_urdf` (a file, cached) or :func:`parse_urdf` (text).
+    """
+
+    def __init__(self, root: ET.Element, source: str) -> None:
         if root.tag != "robot":
             raise ModelError(
                 f"{source}: not a URDF file (top element <{root.tag}>, expected <robot>)"
@@ -89,9 +91,12 @@ class Urdf:
         self.limits: Mapping[str, tuple[float, float]] = MappingProxyType(self._limits())
 
     def _limits(self) -> dict[str, tuple[float, float]]:
-        """Position limits ``(lower, upper)`` of the movable revolute and prismatic joints
+        """Position limits ``(lower, upper)`` of the movable joints.
+
+        Position limits ``(lower, upper)`` of the movable revolute and prismatic joints
         with a ``<limit>`` element; a missing bound is 0, as Pinocchio's URDF parser reads
-        it."""
+        it.
+        """
         limits: dict[str, tuple[float, float]] = {}
         for el in self._root.findall("joint"):
             limit = el.find("limit")
@@ -117,8 +122,11 @@ class Urdf:
         return tuple(j.name for j in self.joints if j.name and j.type != "fixed")
 
     def link_shapes(self) -> dict[str, list[UrdfShape]]:
-        """The primitive ``<visual>`` shapes of each link (``<collision>`` ones for links
-        without visuals). Meshes are skipped; links without shapes are left out."""
+        """The primitive shapes of each link.
+
+        The primitive ``<visual>`` shapes of each link (``<collision>`` ones for links
+        without visuals). Meshes are skipped; links without shapes are left out.
+        """
         materials: dict[str, tuple[float, ...]] = {}
         for mat in self._root.iter("material"):
             color = mat.find("color")
@@ -135,13 +143,13 @@ class Urdf:
                 xyz = _floats(_attr(origin, "xyz"), (0.0, 0.0, 0.0))
                 rpy = _floats(_attr(origin, "rpy"), (0.0, 0.0, 0.0))
                 rgba = None
-                mat = element.find("material")
-                if mat is not None:
-                    color = mat.find("color")
+                material = element.find("material")
+                if material is not None:
+                    color = material.find("color")
                     if color is not None and color.get("rgba"):
                         rgba = _floats(color.get("rgba"), ())
                     else:
-                        rgba = materials.get(mat.get("name", ""))
+                        rgba = materials.get(material.get("name", ""))
                 for prim in geometry:
                     if prim.tag == "box":
                         size: tuple[float, ...] = _floats(prim.get("size"), (0.0, 0.0, 0.0))
@@ -225,9 +233,11 @@ class ModelNames:
     )
 
     def listed_links(self) -> tuple[str, ...]:
+        """The link names in file order (sorted if no order is known)."""
         return self.link_order or tuple(sorted(self.links))
 
     def listed_joints(self) -> tuple[str, ...]:
+        """The joint names in file order (sorted if no order is known)."""
         return self.joint_order or tuple(sorted(self.joints))
 
 

@@ -1,6 +1,9 @@
-"""The naoqi backend against a robot served by ``naowbc serve naoqi`` in another process:
+"""The naoqi backend against a robot served by ``naowbc serve naoqi`` in another process.
+
+The naoqi backend against a robot served by ``naowbc serve naoqi`` in another process:
 a real libqi session on loopback, never a mock of the client library
-(docs/nao-hardware.md §8.3)."""
+(docs/nao-hardware.md §8.3).
+"""
 
 from __future__ import annotations
 
@@ -38,8 +41,11 @@ NAO_MASS_KG = 5.305
 
 
 def _die_with_parent() -> None:
-    """In the server's child process: SIGTERM when the test process dies (a killed test run
-    leaves no server behind). Linux prctl(PR_SET_PDEATHSIG); elsewhere nothing."""
+    """In the server's child process: SIGTERM when the test process dies.
+
+    In the server's child process: SIGTERM when the test process dies (a killed test run
+    leaves no server behind). Linux prctl(PR_SET_PDEATHSIG); elsewhere nothing.
+    """
     with contextlib.suppress(OSError, AttributeError):
         ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)
 
@@ -188,9 +194,12 @@ def test_get_list_data_round_trip(robot, nao):
 
 
 def test_timed_alias_commands_apply_at_their_date(robot):
-    """A command dated 100 ms ahead: the actuator moves on the line towards it and reaches
+    """A command dated 100 ms ahead reaches its value at its date.
+
+    A command dated 100 ms ahead: the actuator moves on the line towards it and reaches
     it at the first cycle at or after its date; Merge adds, ClearAll with nothing keeps
-    the last value; unknown actuators come back as ""."""
+    the last value; unknown actuators come back as "".
+    """
     key = joint_key("HeadYaw", "Position/Actuator")
     with session(robot) as s:
         memory, dcm = s.service("ALMemory"), s.service("DCM")
@@ -309,8 +318,11 @@ def test_dcm_time_stopping_trips_the_watchdog(robot, emulator, nao):
 
 
 def test_values_are_passed_on_faithfully(robot, emulator, nao):
-    """NaN, out-of-range, frozen and hot readings are the safety layer's to judge: the
-    transport passes them on as read (a temperature status >= 1 adds a warning)."""
+    """Faulty readings are passed on as read: they are the safety layer's to judge.
+
+    NaN, out-of-range, frozen and hot readings are the safety layer's to judge: the
+    transport passes them on as read (a temperature status >= 1 adds a warning).
+    """
     knee = nao.joint_index("LKneePitch")
     with NaoqiBackend(nao, robot) as backend:
         reading = backend.reset()
@@ -338,8 +350,11 @@ def test_values_are_passed_on_faithfully(robot, emulator, nao):
 
 
 def settled(backend, command):
-    """The reading of the second cycle from now: a fault injected just before applies to
-    it (the next cycle may have been published before the injection arrived)."""
+    """The reading of the second cycle from now.
+
+    The reading of the second cycle from now: a fault injected just before applies to
+    it (the next cycle may have been published before the injection arrived).
+    """
     backend.step(command, 0.010)
     return backend.step(command, 0.010)
 
@@ -420,9 +435,12 @@ def test_nothing_non_finite_leaves_the_client(robot, emulator, nao):
 
 
 def test_holding_the_measured_posture_keeps_the_robot_up(tmp_path, nao):
-    """2 s of commands holding the posture measured at the start: the served robot stays
+    """2 s of commands holding the starting posture keep the served robot upright.
+
+    2 s of commands holding the posture measured at the start: the served robot stays
     upright by its own truth, and every command it received was accepted, finite and
-    inside the joint limits."""
+    inside the joint limits.
+    """
     with served(tmp_path, seed=3) as url:
         with NaoqiBackend(nao, url) as backend:
             reading = backend.reset()

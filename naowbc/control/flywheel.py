@@ -41,7 +41,7 @@ other joints cannot produce the CAM task, below the CP task, does not get.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -54,8 +54,11 @@ def support_polygon_world(
     feet: Sequence[str],
     margin_m: float = 0.0,
 ) -> np.ndarray:
-    """The convex hull (world xy, counter-clockwise, (n, 2)) of the sole rectangles of
-    ``feet``, each shrunk by ``margin_m`` on every side."""
+    """The convex hull of the shrunk sole rectangles of ``feet``, world xy.
+
+    The convex hull (world xy, counter-clockwise, (n, 2)) of the sole rectangles of
+    ``feet``, each shrunk by ``margin_m`` on every side.
+    """
     half = np.array([SOLE_HALF_LENGTH_M - margin_m, SOLE_HALF_WIDTH_M - margin_m])
     if not (half > 0.0).all():
         raise ValueError(f"a margin of {margin_m} m leaves no sole")
@@ -72,7 +75,7 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
     """Andrew's monotone chain: hull vertices counter-clockwise, no collinear ones."""
     pts = sorted(map(tuple, points))
 
-    def half_hull(seq):
+    def half_hull(seq: Iterable[tuple[float, float]]) -> list[tuple[float, float]]:
         out: list[tuple[float, float]] = []
         for p in seq:
             while len(out) >= 2 and _cross(out[-2], out[-1], p) <= 0.0:
@@ -83,13 +86,16 @@ def _convex_hull(points: np.ndarray) -> np.ndarray:
     return np.array(half_hull(pts) + half_hull(reversed(pts)))
 
 
-def _cross(o, a, b) -> float:
+def _cross(o: Sequence[float], a: Sequence[float], b: Sequence[float]) -> float:
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
 def closest_point_in_polygon(point: np.ndarray, polygon: np.ndarray) -> np.ndarray:
-    """Π_S: ``point`` itself if it lies in the convex counter-clockwise ``polygon``, else
-    the nearest point of its boundary."""
+    """Π_S: the projection of ``point`` onto a convex polygon.
+
+    Π_S: ``point`` itself if it lies in the convex counter-clockwise ``polygon``, else
+    the nearest point of its boundary.
+    """
     edges = np.roll(polygon, -1, axis=0) - polygon
     rel = point - polygon
     if (edges[:, 0] * rel[:, 1] - edges[:, 1] * rel[:, 0] >= 0.0).all():
@@ -118,10 +124,13 @@ def flywheel_moment(
     max_moment_nm: float,
     max_momentum: float,
 ) -> np.ndarray:
-    """The horizontal centroidal moment k̇_xy (N·m) for the CMP ``cmp_xy`` the CP law asks
+    """The horizontal centroidal moment k̇_xy (N·m) for the CMP the CP law asks for (eq. 25).
+
+    The horizontal centroidal moment k̇_xy (N·m) for the CMP ``cmp_xy`` the CP law asks
     for (eq. 25), the momentum ``momentum_xy`` (kg·m²/s), the moment that would return it
     ``return_moment_xy`` and the support ``polygon``: the CoP Π_S(r_cmp − δ(k̇_ret)) and
-    the rest of the CMP as a moment, capped (module doc)."""
+    the rest of the CMP as a moment, capped (module doc).
+    """
     wanted_cop = cmp_xy - cmp_offset(return_moment_xy, weight_n)
     cop = closest_point_in_polygon(wanted_cop, polygon)
     moment = moment_for_offset(cmp_xy - cop, weight_n)

@@ -1,4 +1,6 @@
-"""The paper's closed loop on a position-controlled NAO (Sec. VII, Fig. 6), sensors in,
+"""The paper's closed loop on a position-controlled NAO (Sec. VII, Fig. 6).
+
+The paper's closed loop on a position-controlled NAO (Sec. VII, Fig. 6), sensors in,
 joint-position commands out. Pure: arrays in, arrays out; no backend imports.
 
 Each control cycle:
@@ -41,10 +43,12 @@ FEEDBACKS = ("virtual_model", "measured_state")
 
 @dataclass(frozen=True, eq=False)
 class LoopConfig:
-    """``command_lead_s`` (scalar or per joint, s): the servo delay to compensate. The
-    command is the virtual model's position extrapolated that far, ``q + lead · q̇``
-    (clipped to the limits), so a servo that lags its command by ``lead`` puts the real
-    joint where the virtual model is (0: the paper's plain virtual-model positions)."""
+    """``command_lead_s`` (scalar or per joint, s): the servo delay to compensate.
+
+    The command is the virtual model's position extrapolated that far, ``q + lead · q̇`` (clipped to
+    the limits), so a servo that lags its command by ``lead`` puts the real joint where the virtual
+    model is (0: the paper's plain virtual-model positions).
+    """
 
     estimator: str = "ekf"
     feedback: str = "virtual_model"
@@ -53,7 +57,7 @@ class LoopConfig:
     ekf: EkfParams = field(default_factory=EkfParams)
     command_lead_s: float | np.ndarray = 0.0
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.estimator not in ESTIMATORS:
             raise ValueError(f"estimator {self.estimator!r}: one of {ESTIMATORS}")
         if self.feedback not in FEEDBACKS:
@@ -67,6 +71,8 @@ class LoopConfig:
 
 @dataclass(frozen=True, eq=False)
 class LoopTick:
+    """One cycle of the loop: the command sent and what the loop computed for it."""
+
     command: JointCommand  # joint positions for the servos (and the copy's rates)
     virtual_positions: np.ndarray  # the copy's joint positions (= command without a lead)
     stiffness: np.ndarray
@@ -88,7 +94,7 @@ class PositionControlLoop:
         config: LoopConfig,
         q0: np.ndarray,
         dt_s: float,
-    ):
+    ) -> None:
         self.nao = nao
         self.controller = controller
         self.config = config
@@ -105,8 +111,11 @@ class PositionControlLoop:
 
     # --- estimation -----------------------------------------------------------------------
     def _foot_imu_rotation(self, joints: np.ndarray, stance: str) -> np.ndarray:
-        """m = (stance foot ← IMU) from the encoders: the IMU is parallel to the torso, so
-        it is the inverse of the sole's orientation in the torso frame."""
+        """M = (stance foot ← IMU) from the encoders.
+
+        m = (stance foot ← IMU) from the encoders: the IMU is parallel to the torso, so
+        it is the inverse of the sole's orientation in the torso frame.
+        """
         q = self.nao.neutral()
         q[7:] = joints
         pin.framesForwardKinematics(self.nao.model, self._data, q)
@@ -114,8 +123,11 @@ class PositionControlLoop:
         return quat.from_rotation_matrix(sole.T)
 
     def _kinematic_yaw_rate(self, joints: np.ndarray, rates: np.ndarray, stance: str) -> float:
-        """Torso yaw rate in the world if the stance sole does not turn (for robots without
-        a yaw gyro): the base twist that keeps the sole still, rotated to the world."""
+        """Torso yaw rate in the world if the stance sole does not turn.
+
+        Torso yaw rate in the world if the stance sole does not turn (for robots without
+        a yaw gyro): the base twist that keeps the sole still, rotated to the world.
+        """
         q = self.virtual.q.copy()
         q[7:] = joints
         model, data = self.nao.model, self._data
@@ -125,7 +137,15 @@ class PositionControlLoop:
         base_twist = -np.linalg.solve(jac[:, :6], jac[:, 6:] @ rates)
         return float((data.oMi[1].rotation @ base_twist[3:])[2])
 
-    def _estimate(self, joints, rates, gyro, fsr, angle_xy, stance) -> np.ndarray:
+    def _estimate(
+        self,
+        joints: np.ndarray,
+        rates: np.ndarray,
+        gyro: np.ndarray,
+        fsr: Mapping[str, np.ndarray],
+        angle_xy: np.ndarray,
+        stance: str,
+    ) -> np.ndarray:
         if self.config.estimator == "onboard_angles":
             yaw = quat.roll_pitch_yaw(quat.from_xyzw(self.virtual.q[3:7]))[2]
             return _rotation_from_roll_pitch(float(angle_xy[0]), float(angle_xy[1]), yaw)
@@ -152,8 +172,11 @@ class PositionControlLoop:
         angle_xy_rad: np.ndarray,
         refs: References,
     ) -> LoopTick:
-        """One cycle for ``refs`` (``feet``: stance first; a ``blend`` as in
-        :meth:`WboscController.tick_blended`)."""
+        """One cycle of the loop for ``refs``.
+
+        One cycle for ``refs`` (``feet``: stance first; a ``blend`` as in
+        :meth:`WboscController.tick_blended`).
+        """
         stance = refs.feet[0]
         rates = (
             np.zeros(self.nao.na)

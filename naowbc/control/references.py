@@ -22,6 +22,8 @@ from naowbc.control.stance import support_centre_world
 
 @dataclass(frozen=True)
 class ComHeightTarget:
+    """CoM height target (world z, m) with its velocity and acceleration."""
+
     height_m: float
     velocity_mps: float = 0.0
     acceleration_mps2: float = 0.0
@@ -29,14 +31,19 @@ class ComHeightTarget:
 
 @dataclass(frozen=True, eq=False)
 class CapturePointTarget:
+    """Capture-point target (world xy, m) and the support-surface height."""
+
     position_xy: np.ndarray  # world, m
     ground_height_m: float = 0.0  # support-surface height: h = z_CoM − ground (eq. 23)
 
 
 @dataclass(frozen=True, eq=False)
 class CamTarget:
-    """What the flywheel CAM task needs each tick: the CP target of the CP law whose CMP it
-    completes, and the feet in contact (their soles are the support polygon)."""
+    """What the flywheel CAM task needs each tick.
+
+    What the flywheel CAM task needs each tick: the CP target of the CP law whose CMP it
+    completes, and the feet in contact (their soles are the support polygon).
+    """
 
     capture_point: CapturePointTarget
     feet: tuple[str, ...]
@@ -44,6 +51,8 @@ class CamTarget:
 
 @dataclass(frozen=True, eq=False)
 class FootPoseTarget:
+    """Sole-frame pose target in world axes, with its twist and acceleration ``[ṗ; ω]``."""
+
     position_world: np.ndarray
     rotation_world: np.ndarray = field(default_factory=lambda: np.eye(3))
     velocity_world: np.ndarray = field(default_factory=lambda: np.zeros(6))  # [ṗ; ω]
@@ -52,15 +61,19 @@ class FootPoseTarget:
 
 @dataclass(frozen=True, eq=False)
 class PostureTarget:
+    """Joint-space posture target (rad), with optional joint velocities (rad/s)."""
+
     positions: np.ndarray  # (na,) rad
     velocities: np.ndarray | None = None
 
 
 @dataclass(frozen=True, eq=False)
 class Targets:
-    """One tick's targets, one per task kind (None: no such target; a task given None
-    fails). ``foot_pose`` is by foot side (``left``, ``right``). The CAM task's target is
-    not stored: it is the capture-point target and the contact set (:class:`CamTarget`)."""
+    """One tick's targets, one per task kind (None: no such target; a task given None fails).
+
+    ``foot_pose`` is by foot side (``left``, ``right``). The CAM task's target is not stored: it is
+    the capture-point target and the contact set (:class:`CamTarget`).
+    """
 
     com_height: ComHeightTarget | None = None
     capture_point: CapturePointTarget | None = None
@@ -75,9 +88,12 @@ class Targets:
         com_height_m: float | None = None,
         cp_target_xy: np.ndarray | None = None,
     ) -> Targets:
-        """Hold the stance of ``initial`` on ``feet``: the CoM at its height (or
+        """Targets that hold the stance of ``initial`` on ``feet``.
+
+        Hold the stance of ``initial`` on ``feet``: the CoM at its height (or
         ``com_height_m``), the CP over the support's centre (or at ``cp_target_xy``) on the
-        soles' mean height, the joints at their angles and each sole at its pose."""
+        soles' mean height, the joints at their angles and each sole at its pose.
+        """
         feet_pos = {k: f.position_world.copy() for k, f in initial.feet.items()}
         feet_rot = {k: f.rotation_world.copy() for k, f in initial.feet.items()}
         centre = support_centre_world(feet_pos, feet_rot, feet)
@@ -100,8 +116,11 @@ class Targets:
 
 @dataclass(frozen=True, eq=False)
 class References:
-    """One tick's references. ``active`` names the tasks in use (None: all); ``blend``
-    asks for ``(1 − α) τ(blend.refs) + α τ(self)`` during a contact switch."""
+    """One tick's references.
+
+    ``active`` names the tasks in use (None: all); ``blend`` asks for ``(1 − α) τ(blend.refs) + α
+    τ(self)`` during a contact switch.
+    """
 
     feet: tuple[str, ...]
     targets: Targets

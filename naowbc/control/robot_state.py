@@ -27,7 +27,14 @@ class FrameState:
     the foot-pose task needs) on first use.
     """
 
-    def __init__(self, rotation_world, position_world, jacobian_local, drift_local, v):
+    def __init__(
+        self,
+        rotation_world: np.ndarray,
+        position_world: np.ndarray,
+        jacobian_local: np.ndarray,
+        drift_local: np.ndarray,
+        v: np.ndarray,
+    ) -> None:
         self.rotation_world: np.ndarray = rotation_world  # (3, 3)
         self.position_world: np.ndarray = position_world  # (3,)
         self.jacobian_local: np.ndarray = jacobian_local  # (6, nv), twist [v; ω] in the frame
@@ -40,6 +47,7 @@ class FrameState:
 
     @functools.cached_property
     def twist_local(self) -> np.ndarray:
+        """(6,) twist ``[v; ω]`` of the frame in its own axes."""
         return self.jacobian_local @ self._v
 
     @functools.cached_property
@@ -54,8 +62,11 @@ class FrameState:
 
     @functools.cached_property
     def drift_world(self) -> np.ndarray:
-        """(6,) classical origin acceleration and ω̇ at v̇ = 0, world axes: the spatial
-        acceleration plus ω × ṗ on the linear part."""
+        """(6,) classical origin acceleration and ω̇ at v̇ = 0, world axes.
+
+        (6,) classical origin acceleration and ω̇ at v̇ = 0, world axes: the spatial
+        acceleration plus ω × ṗ on the linear part.
+        """
         twist = self.twist_local
         drift = self.drift_local.copy()
         drift[:3] += _skew(twist[3:]) @ twist[:3]
@@ -88,6 +99,7 @@ class RobotState:
 
     @property
     def nv(self) -> int:
+        """The number of velocity coordinates (6 + actuated joints)."""
         return self.v.shape[0]
 
     @functools.cached_property
@@ -149,8 +161,11 @@ def _symmetrized(upper: np.ndarray, upper_mask: np.ndarray) -> np.ndarray:
 def compute_robot_state(
     nao: NaoModel, data: pin.Data, q: np.ndarray, v: np.ndarray, include_bias: bool = True
 ) -> RobotState:
-    """Evaluate the model at ``(q, v)``. ``include_bias=False`` sets h = 0 (the paper drops
-    gravity and Coriolis terms in its virtual-model mode, Sec. VII-C)."""
+    """Evaluate the model at ``(q, v)``.
+
+    ``include_bias=False`` sets h = 0 (the paper drops gravity and Coriolis terms in its
+    virtual-model mode, Sec. VII-C).
+    """
     model = nao.model
     # Forward kinematics at v̇ = 0 leaves the drifts (zero-acceleration body accelerations)
     # in data.a; read the frames before dccrba overwrites them.

@@ -44,8 +44,11 @@ def support_centre_world(
     foot_rotations: Mapping[str, np.ndarray],
     feet: tuple[str, ...],
 ) -> np.ndarray:
-    """Centre of the sole rectangle(s) of ``feet`` on the ground, world xy (the default CP
-    target, docs/design.md §5). Two feet: the midpoint of both centres."""
+    """Centre of the support of ``feet`` on the ground, world xy.
+
+    Centre of the sole rectangle(s) of ``feet`` on the ground, world xy (the default CP
+    target, docs/design.md §5). Two feet: the midpoint of both centres.
+    """
     centres = [
         foot_positions[f][:2] + foot_rotations[f][:2, :2] @ SOLE_CENTRE_OFFSET_M[f] for f in feet
     ]
@@ -53,10 +56,14 @@ def support_centre_world(
 
 
 def support_feet(support: str) -> tuple[str, ...]:
+    """The feet in contact for a support: ``("left", "right")`` for "double", else that foot."""
     return ("left", "right") if support == "double" else (support,)
 
 
-def nominal_joint_positions(nao: NaoModel, overrides: Mapping[str, float] | None = None):
+def nominal_joint_positions(
+    nao: NaoModel, overrides: Mapping[str, float] | None = None
+) -> np.ndarray:
+    """The nominal posture's joint angles (rad, one per actuated joint) with ``overrides``."""
     joints = np.zeros(nao.na)
     for name, angle in {**NOMINAL_POSTURE_RAD, **(overrides or {})}.items():
         if name in nao.joint_names:

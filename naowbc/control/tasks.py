@@ -1,5 +1,7 @@
-"""Operational tasks. Each gives, at one state, its Jacobian J (rows × nv), drift J̇v,
-actual value, error and desired acceleration u (docs/design.md §5).
+"""Operational tasks.
+
+Each gives, at one state, its Jacobian J (rows × nv), drift J̇v, actual value, error and desired
+acceleration u (docs/design.md §5).
 
 Tasks are small frozen values holding only gains; what they track arrives as a target
 value at each tick, so a trajectory (CP shift, kick swing) is just a sequence of targets.
@@ -45,6 +47,7 @@ class TaskTerms:
 
     @property
     def dim(self) -> int:
+        """The number of task rows."""
         return self.jacobian.shape[0]
 
 
@@ -58,9 +61,11 @@ class ComHeightTask:
     name: str = "com_height"
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> ComHeightTarget | None:
+        """This task's target among ``targets``."""
         return targets.com_height
 
     def evaluate(self, s: RobotState, target: ComHeightTarget) -> TaskTerms:
+        """The terms of the CoM height task at ``s``: PD on the height."""
         jac = s.centroidal_map[2:3] / s.mass_kg
         drift = s.centroidal_map_dot_v[2:3] / s.mass_kg
         z, dz = s.com_world[2], s.com_velocity_world[2]
@@ -91,13 +96,16 @@ class CapturePointTask:
     name: str = "capture_point"
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> CapturePointTarget | None:
+        """This task's target among ``targets``."""
         return targets.capture_point
 
     def capture_point(self, s: RobotState, ground_height_m: float) -> np.ndarray:
+        """The capture point (world xy, m) of state ``s`` above a ground at ``ground_height_m``."""
         omega0 = math.sqrt(self.gravity_mps2 / (float(s.com_world[2]) - ground_height_m))
         return s.com_world[:2] + s.com_velocity_world[:2] / omega0
 
     def evaluate(self, s: RobotState, target: CapturePointTarget) -> TaskTerms:
+        """The terms of the capture point task at ``s`` (eq. 24-28)."""
         height = float(s.com_world[2]) - target.ground_height_m
         if not height > 0.0:
             raise DivergenceError(f"CoM {height:.3f} m from the support surface: no pendulum")
@@ -131,16 +139,20 @@ class CamTask:
     name: str = "cam"
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> None:
+        """No target: the task damps the momentum to zero."""
         return None  # damps the momentum to zero: nothing to track
 
     def evaluate(self, s: RobotState, target: None = None) -> TaskTerms:
+        """The terms of the CAM damping task at ``s``."""
         _, jac, omega_g, drift = _cam_rows(s)
         return TaskTerms(self.name, jac, drift, -self.kd * omega_g, omega_g, np.zeros(3), -omega_g)
 
 
 @dataclass(frozen=True)
 class FlywheelCamTask:
-    """Centroidal angular momentum as a resource (``mode: flywheel``): the rows of
+    """Centroidal angular momentum as a resource (``mode: flywheel``).
+
+    Centroidal angular momentum as a resource (``mode: flywheel``): the rows of
     :class:`CamTask`, asked for the centroidal moment k̇^d of
     :func:`naowbc.control.flywheel.flywheel_moment` (derivation and sources there).
 
@@ -158,8 +170,13 @@ class FlywheelCamTask:
     gravity_mps2: float = GRAVITY_MPS2
     name: str = "cam"
 
-    def target(self, targets: Targets, feet: tuple[str, ...]) -> CamTarget:
-        """The CP law's target and the support polygon of the feet in contact."""
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> CamTarget | None:
+        """The CP law's target and the support polygon of the feet in contact.
+
+        None without a capture-point target (the task then fails, as any task given None).
+        """
+        if targets.capture_point is None:
+            return None
         return CamTarget(targets.capture_point, feet)
 
     def requested_moment(self, s: RobotState, target: CamTarget) -> np.ndarray:
@@ -180,6 +197,7 @@ class FlywheelCamTask:
         return np.array([horizontal[0], horizontal[1], -self.kd * momentum[2]])
 
     def evaluate(self, s: RobotState, target: CamTarget) -> TaskTerms:
+        """The terms of the flywheel CAM task at ``s``: the rows asked for the requested moment."""
         inertia_dot_omega, jac, omega_g, drift = _cam_rows(s)
         moment = self.requested_moment(s, target)
         u = np.linalg.solve(s.centroidal_inertia[3:, 3:], moment - inertia_dot_omega)
@@ -203,7 +221,9 @@ def foot_pose_task_name(foot: str) -> str:
 
 @dataclass(frozen=True)
 class FootPoseTask:
-    """6-D sole-frame pose in world axes (origin position and orientation), PD on the SE(3)
+    """6-D sole-frame pose in world axes, PD on the SE(3) error.
+
+    6-D sole-frame pose in world axes (origin position and orientation), PD on the SE(3)
     error: e = [p_d − p; log(R_d Rᵀ)], u = a_d + K_p e + K_d (v_d − v).
 
     ``yaw=False`` drops the rotation about the world vertical (a 5-D task): with the hip
@@ -229,12 +249,15 @@ class FootPoseTask:
 
     @property
     def name(self) -> str:
+        """The task's name, by foot side."""
         return foot_pose_task_name(self.foot)
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> FootPoseTarget | None:
+        """This foot's pose target among ``targets``."""
         return targets.foot_pose.get(self.foot)
 
     def evaluate(self, s: RobotState, target: FootPoseTarget) -> TaskTerms:
+        """The terms of the foot pose task at ``s``: PD on the SE(3) error."""
         frame = s.feet[self.foot]
         err = np.concatenate(
             (
@@ -266,9 +289,11 @@ class PostureTask:
     name: str = "posture"
 
     def target(self, targets: Targets, feet: tuple[str, ...]) -> PostureTarget | None:
+        """This task's target among ``targets``."""
         return targets.posture
 
     def evaluate(self, s: RobotState, target: PostureTarget) -> TaskTerms:
+        """The terms of the posture task at ``s``: joint-space PD."""
         jac, zero = _joint_selection(s.nv)
         joints = s.q[7:]
         err = target.positions - joints

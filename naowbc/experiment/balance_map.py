@@ -64,6 +64,7 @@ class Bisection:
         return 0.5 * (self.survived_n + self.fell_n)
 
     def record(self, force_n: float, fell: bool) -> None:
+        """Record a run at ``force_n`` (N) and whether the robot fell."""
         self.runs += 1
         if fell:
             self.fell_n = force_n if self.fell_n is None else min(self.fell_n, force_n)
@@ -77,8 +78,11 @@ def directions_deg(n: int) -> tuple[float, ...]:
 
 
 def pushed_scenario(scenario: Scenario, direction_deg: float, force_n: float) -> Scenario:
-    """``scenario`` with its first push turned about z to ``direction_deg`` (its
-    horizontal part; a vertical part keeps its share) and scaled to ``force_n``."""
+    """``scenario`` with its first push turned to ``direction_deg`` and scaled to ``force_n``.
+
+    ``scenario`` with its first push turned about z to ``direction_deg`` (its
+    horizontal part; a vertical part keeps its share) and scaled to ``force_n``.
+    """
     first = scenario.pushes[0]
     f = np.asarray(first.force, dtype=float)
     turn = math.radians(direction_deg) - math.atan2(f[1], f[0])
@@ -90,6 +94,7 @@ def pushed_scenario(scenario: Scenario, direction_deg: float, force_n: float) ->
 
 
 def run_key(scenario: Scenario) -> str:
+    """The key of a run in the store: the SHA-256 of the resolved scenario's YAML."""
     return hashlib.sha256(scenario.to_yaml().encode()).hexdigest()
 
 
@@ -111,7 +116,7 @@ def run_push(scenario: Scenario) -> dict:
 class RunStore:
     """``runs.jsonl``: one record per finished run, appended and synced as it arrives."""
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path) -> None:
         self.path = path
         self.records: dict[str, dict] = {}
         if path.exists():
@@ -123,6 +128,7 @@ class RunStore:
                 self.records[record["key"]] = record
 
     def add(self, record: dict) -> None:
+        """Append ``record`` to the store's file (flushed to disk)."""
         self.records[record["key"]] = record
         with open(self.path, "a") as f:
             f.write(json.dumps(record) + "\n")
@@ -155,6 +161,8 @@ class MapProgress:
 
 @dataclass(frozen=True, eq=False)
 class BalanceMap:
+    """A balance map: the table of max forces, the progress counts and the polygon areas (N²)."""
+
     table: pd.DataFrame  # MAP_COLUMNS
     progress: MapProgress
     interrupted: bool
@@ -162,8 +170,11 @@ class BalanceMap:
 
 
 def region_area_n2(forces_n: Sequence[float]) -> float:
-    """Area (N²) of the polygon through the max forces at evenly spaced directions:
-    ½ Σ r_i r_{i+1} sin(2π/n)."""
+    """Area (N²) of the polygon through the max forces.
+
+    Area (N²) of the polygon through the max forces at evenly spaced directions:
+    ½ Σ r_i r_{i+1} sin(2π/n).
+    """
     r = np.asarray(forces_n, dtype=float)
     if len(r) < 3:
         return float("nan")
@@ -171,6 +182,7 @@ def region_area_n2(forces_n: Sequence[float]) -> float:
 
 
 def resolve_for_map(loaded: ScenarioFile, spec: MapSpec) -> dict[str, Scenario]:
+    """The scenario of each variant of ``spec``, checked to have a push to scale."""
     scenarios = {v: loaded.resolve(v, seed=spec.seed, duration=spec.duration)
                  for v in spec.variants}  # fmt: skip
     for variant, sc in scenarios.items():
@@ -190,9 +202,12 @@ def build_map(
     store: RunStore,
     on_update: Callable[[MapProgress], None] | None = None,
 ) -> BalanceMap:
-    """Bisect every (variant, direction) at once, as many runs in flight as the engine has
+    """Bisect every (variant, direction) at once.
+
+    Bisect every (variant, direction) at once, as many runs in flight as the engine has
     workers; finished runs are stored as they arrive. Ctrl-C stops submitting, keeps
-    what finished and returns the partial map (``interrupted``)."""
+    what finished and returns the partial map (``interrupted``).
+    """
     dirs = directions_deg(spec.directions)
     searches = {
         (v, d): Bisection(
@@ -205,7 +220,7 @@ def build_map(
     in_flight: dict[object, tuple[tuple[str, float], float, str]] = {}
     notify = on_update or (lambda p: None)
 
-    def advance(search_key) -> None:
+    def advance(search_key: tuple[str, float]) -> None:
         """Feed stored results to one search until it needs a new run, then submit it."""
         variant, direction = search_key
         search = searches[search_key]
@@ -240,7 +255,14 @@ def build_map(
     return BalanceMap(table, progress, interrupted, areas)
 
 
-def _finish_one(engine, in_flight, searches, store, progress, advance) -> None:
+def _finish_one(
+    engine: Engine,
+    in_flight: dict[object, tuple[tuple[str, float], float, str]],
+    searches: dict[tuple[str, float], Bisection],
+    store: RunStore,
+    progress: MapProgress,
+    advance: Callable[[tuple[str, float]], None],
+) -> None:
     handle, result = engine.next_done()
     search_key, force, key = in_flight.pop(handle)
     if result["status"] == "interrupted":  # Ctrl-C reached the worker first
@@ -255,8 +277,11 @@ def _finish_one(engine, in_flight, searches, store, progress, advance) -> None:
 
 
 def _table(searches: dict) -> pd.DataFrame:
-    """One row per (variant, direction), in the searches' order (variants as given,
-    directions ascending)."""
+    """The map's table: one row per (variant, direction).
+
+    One row per (variant, direction), in the searches' order (variants as given,
+    directions ascending).
+    """
     rows = [
         (v, d, s.survived_n, np.nan if s.fell_n is None else s.fell_n, s.runs)
         for (v, d), s in searches.items()
@@ -271,10 +296,13 @@ def make_map(
     engine: Engine,
     on_update: Callable[[MapProgress], None] | None = None,
 ) -> tuple[BalanceMap, dict[str, Path]]:
-    """The map of ``spec`` into ``folder``: runs.jsonl (as runs finish), then map.csv,
+    """Write the map of ``spec`` into ``folder``.
+
+    The map of ``spec`` into ``folder``: runs.jsonl (as runs finish), then map.csv,
     map.png and manifest.json (``running`` at the start, ``ok`` or ``interrupted`` at the
     end). Check the scenarios first with :func:`resolve_for_map` to fail before starting
-    an engine."""
+    an engine.
+    """
     from naowbc.experiment.map_plot import balance_map_figure
 
     scenarios = resolve_for_map(loaded, spec)

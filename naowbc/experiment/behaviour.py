@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -24,13 +26,19 @@ from naowbc.control.robot_state import RobotState
 from naowbc.control.stance import support_centre_world, support_feet
 from naowbc.control.tasks import foot_pose_task_name
 
+if TYPE_CHECKING:
+    from naowbc.scenario import KickSpec, OneFootSpec
+
 OTHER = {"left": "right", "right": "left"}
 
 
 @dataclass(frozen=True, eq=False)
 class Segment:
-    """A sinusoidal (1 − cos) move from ``start`` to ``end`` over ``[t0, t0 + duration]``:
-    position and velocity are continuous, velocity is zero at both ends."""
+    """A sinusoidal (1 − cos) move from ``start`` to ``end``.
+
+    A sinusoidal (1 − cos) move from ``start`` to ``end`` over ``[t0, t0 + duration]``:
+    position and velocity are continuous, velocity is zero at both ends.
+    """
 
     t0: float
     duration: float
@@ -39,6 +47,7 @@ class Segment:
 
     @property
     def t1(self) -> float:
+        """The end time of the segment, s."""
         return self.t0 + self.duration
 
     def at(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -62,12 +71,13 @@ class Balance:
         support: str,
         com_height_m: float | None = None,
         cp_target_xy: np.ndarray | None = None,
-    ):
+    ) -> None:
         feet = support_feet(support)
         targets = Targets.standing(initial, feet, com_height_m, cp_target_xy)
         self._refs = References(feet, targets, "balance")
 
     def references(self, time_s: float, state: RobotState | None = None) -> References:
+        """The references, the same at every time."""
         return self._refs
 
 
@@ -85,7 +95,7 @@ class KickTiming:
     hold: float
 
     @classmethod
-    def from_spec(cls, spec) -> KickTiming:
+    def from_spec(cls, spec: KickSpec) -> KickTiming:
         """Each phase starts when the one before it ends, from ``spec.shift_start``."""
         starts = [spec.shift_start]
         for duration in (spec.shift_duration, spec.settle_duration, spec.switch_duration,
@@ -96,7 +106,9 @@ class KickTiming:
 
 
 class Kick:
-    """The dynamic kick: double support → CP shift → settle → contact switch → lift → wind-up →
+    """The dynamic kick.
+
+    The dynamic kick: double support → CP shift → settle → contact switch → lift → wind-up →
     swing → recover → hold (see :class:`naowbc.scenario.KickSpec`).
 
     Tasks: the swing foot's ``foot_pose_<side>`` task is active from the switch on; before,
@@ -105,7 +117,13 @@ class Kick:
     continuous across the change of contact set.
     """
 
-    def __init__(self, initial: RobotState, spec, task_names, com_height_m=None):
+    def __init__(
+        self,
+        initial: RobotState,
+        spec: KickSpec,
+        task_names: Iterable[str],
+        com_height_m: float | None = None,
+    ) -> None:
         self.spec = spec
         self.stance = spec.stance
         self.swing_side = OTHER[self.stance]
@@ -116,6 +134,7 @@ class Kick:
         self.timing = self._timing(spec)
         t = self.timing.shift
         stance_centre = support_centre_world(feet_pos, feet_rot, (self.stance,))
+        assert targets.capture_point is not None  # Targets.standing sets it
         self.cp_shift = Segment(t, spec.shift_duration, targets.capture_point.position_xy,
                                 stance_centre)  # fmt: skip
         self.ground = float(feet_pos[self.stance][2])
@@ -128,7 +147,7 @@ class Kick:
         self._double_support_tasks = self.all_tasks - {self.swing_task}
 
     @staticmethod
-    def _timing(spec) -> KickTiming:
+    def _timing(spec: KickSpec) -> KickTiming:
         return KickTiming.from_spec(spec)
 
     def _build_swing(self, p0: np.ndarray, rotation: np.ndarray) -> None:
@@ -137,7 +156,7 @@ class Kick:
         lifted = p0 + np.array([0.0, 0.0, spec.lift_height])
         back = lifted - np.array([spec.windup_back, 0.0, 0.0])
         front = back + np.array([spec.swing_distance, 0.0, 0.0])
-        self.foot_segments = (
+        self.foot_segments: tuple[tuple[str, Segment], ...] = (
             ("lift", Segment(t.lift, spec.lift_duration, p0, lifted)),
             ("windup", Segment(t.windup, spec.windup_duration, lifted, back)),
             ("swing", Segment(t.swing, spec.swing_duration, back, front)),
@@ -147,6 +166,7 @@ class Kick:
 
     @property
     def phases(self) -> tuple[tuple[str, float], ...]:
+        """The kick's phases and their start times (s), in order."""
         t = self.timing
         return (("balance", 0.0), ("shift", t.shift), ("settle", t.settle),
                 ("switch", t.switch), ("lift", t.lift),
@@ -154,6 +174,7 @@ class Kick:
                 ("hold", t.hold))  # fmt: skip
 
     def phase(self, time_s: float) -> str:
+        """The phase the kick is in at ``time_s``."""
         name = "balance"
         for phase, start in self.phases:
             if time_s >= start - 1e-12:
@@ -161,6 +182,7 @@ class Kick:
         return name
 
     def swing_foot_target(self, time_s: float) -> FootPoseTarget:
+        """The swing sole's pose target at ``time_s``, world axes."""
         segment = self.foot_segments[0][1]
         for _, seg in self.foot_segments:
             if time_s >= seg.t0 - 1e-12:
@@ -173,11 +195,13 @@ class Kick:
         return CapturePointTarget(self.cp_shift.at(time_s)[0], self.ground)
 
     def references(self, time_s: float, state: RobotState | None = None) -> References:
-        """``state``: the controller's latest state. At the switch the swing trajectory is
-        re-based on the swing sole's pose in it, so the swing foot starts from where the
-        controller has it (on a position-controlled robot the virtual model's foot sits a
-        few mm off its initial pose after seconds of double support; pulling it back would
-        press the real foot into the ground)."""
+        """``state``: the controller's latest state.
+
+        At the switch the swing trajectory is re-based on the swing sole's pose in it, so the swing
+        foot starts from where the controller has it (on a position-controlled robot the virtual
+        model's foot sits a few mm off its initial pose after seconds of double support; pulling it
+        back would press the real foot into the ground).
+        """
         phase = self.phase(time_s)
         if state is not None and not self._rebased and time_s >= self.timing.switch - 1e-12:
             foot = state.feet[self.swing_side]
@@ -202,18 +226,24 @@ class Kick:
 
 
 class OneFootStand(Kick):
-    """Stand, shift onto one foot and hold (see :class:`naowbc.scenario.OneFootSpec`): the
-    kick's double support → CP shift → settle → contact switch → lift, then hold on the
-    stance foot with the free sole ``lift_height`` up, to the end of the run."""
+    """Stand, shift onto one foot and hold (see :class:`naowbc.scenario.OneFootSpec`).
 
+    Stand, shift onto one foot and hold (see :class:`naowbc.scenario.OneFootSpec`): the
+    kick's double support → CP shift → settle → contact switch → lift, then hold on the
+    stance foot with the free sole ``lift_height`` up, to the end of the run.
+    """
+
+    # a OneFootStand is built from a OneFootSpec (the kick's first phases), not a KickSpec;
+    # it overrides every step of Kick that reads the spec's kick-only keys
     @staticmethod
-    def _timing(spec) -> KickTiming:
+    def _timing(spec: OneFootSpec) -> KickTiming:  # type: ignore[override]
         starts = [spec.shift_start]
         for duration in (spec.shift_duration, spec.settle_duration, spec.switch_duration,
                          spec.lift_duration):  # fmt: skip
             starts.append(starts[-1] + duration)
-        hold = starts[-1]
-        return KickTiming(*starts[:-1], windup=hold, swing=hold, recover=hold, hold=hold)
+        shift, settle, switch, lift, hold = starts
+        return KickTiming(shift, settle, switch, lift, windup=hold, swing=hold, recover=hold,
+                          hold=hold)  # fmt: skip
 
     def _build_swing(self, p0: np.ndarray, rotation: np.ndarray) -> None:
         lifted = p0 + np.array([0.0, 0.0, self.spec.lift_height])
@@ -224,6 +254,7 @@ class OneFootStand(Kick):
 
     @property
     def phases(self) -> tuple[tuple[str, float], ...]:
+        """The stand's phases and their start times (s), in order."""
         t = self.timing
         return (("balance", 0.0), ("shift", t.shift), ("settle", t.settle),
                 ("switch", t.switch), ("lift", t.lift), ("hold", t.hold))  # fmt: skip

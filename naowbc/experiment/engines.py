@@ -26,54 +26,66 @@ class EngineError(NaowbcError):
 
 
 class Engine(Protocol):
+    """Where the runs of a balance map execute: a pool of workers."""
+
     workers: int
     info: dict  # for manifests: engine, workers, address
 
-    def submit(self, fn: Callable[[Any], Any], arg: Any) -> object: ...
+    def submit(self, fn: Callable[[Any], Any], arg: Any) -> object:
+        """Start ``fn(arg)`` on a worker; a handle to the job."""
 
     def next_done(self) -> tuple[object, Any]:
         """Block until a submitted job finishes; (its handle, its result)."""
         ...
 
-    def close(self) -> None: ...
+    def close(self) -> None:
+        """Stop the workers and cancel the jobs still pending."""
 
 
 def default_workers() -> int:
     """The cores this process may run on."""
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1  # None: the count is unknown
 
 
 class LocalEngine:
     """A pool of ``workers`` processes on this machine."""
 
-    def __init__(self, workers: int):
+    def __init__(self, workers: int) -> None:
         self.workers = workers
         self.info = {"engine": "local", "workers": workers}
         self._pool = ProcessPoolExecutor(max_workers=workers)
         self._pending: set[Future] = set()
 
-    def submit(self, fn, arg) -> Future:
+    def submit(self, fn: Callable[[Any], Any], arg: Any) -> Future:
+        """Start ``fn(arg)`` in the pool; its future."""
         future = self._pool.submit(fn, arg)
         self._pending.add(future)
         return future
 
     def next_done(self) -> tuple[Future, Any]:
+        """Block until a submitted job finishes; (its future, its result)."""
         done, _ = wait(self._pending, return_when=FIRST_COMPLETED)
         future = next(iter(done))  # any one of them; the rest stay pending
         self._pending.remove(future)
         return future, future.result()
 
     def close(self) -> None:
+        """Shut the pool down, cancelling the jobs not started."""
         self._pool.shutdown(wait=True, cancel_futures=True)
 
 
 class RayEngine:
-    """Ray: ``ray.init()`` of a local instance with ``workers`` CPUs (default: this
+    """Ray: a local instance or a running cluster.
+
+    Ray: ``ray.init()`` of a local instance with ``workers`` CPUs (default: this
     machine's cores) on the loopback interface, or a running cluster at ``address``
     (``ray://host:10001`` or ``host:6379``), with ``workers`` runs in flight (default: the
-    cluster's CPUs)."""
+    cluster's CPUs).
+    """
 
-    def __init__(self, workers: int | None = None, address: str | None = None):
+    def __init__(self, workers: int | None = None, address: str | None = None) -> None:
         try:
             import ray
         except ImportError:
@@ -96,7 +108,8 @@ class RayEngine:
         self._remote: dict[Callable, Any] = {}
         self._pending: list = []
 
-    def submit(self, fn, arg):
+    def submit(self, fn: Callable[[Any], Any], arg: Any) -> object:
+        """Start ``fn(arg)`` as a Ray task of one CPU; its object reference."""
         remote = self._remote.get(fn)
         if remote is None:
             remote = self._remote[fn] = self._ray.remote(num_cpus=1)(fn)
@@ -104,12 +117,14 @@ class RayEngine:
         self._pending.append(ref)
         return ref
 
-    def next_done(self):
+    def next_done(self) -> tuple[object, Any]:
+        """Block until a submitted task finishes; (its reference, its result)."""
         (ref,), rest = self._ray.wait(self._pending, num_returns=1)
         self._pending = rest
         return ref, self._ray.get(ref)
 
     def close(self) -> None:
+        """Cancel the pending tasks and shut Ray down."""
         for ref in self._pending:
             self._ray.cancel(ref, force=True)
         self._pending = []

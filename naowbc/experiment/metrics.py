@@ -7,11 +7,15 @@ controller); ``tick_ms`` and ``realtime_factor`` describe the whole run.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 
 from naowbc.experiment import timeseries as tsc
+
+if TYPE_CHECKING:
+    from naowbc.experiment.runner import RunOutcome
 
 METRIC_COLUMNS = (
     "scenario", "variant", "backend", "seed", "status", "fell", "fall_time_s",
@@ -42,7 +46,7 @@ def _norm_rows(ts: pd.DataFrame, columns: tuple[str, ...]) -> np.ndarray:
     return np.sqrt(np.sum(ts[list(columns)].to_numpy() ** 2, axis=1))
 
 
-def compute_metrics(outcome) -> dict[str, object]:
+def compute_metrics(outcome: RunOutcome) -> dict[str, object]:
     """Metrics of a :class:`~naowbc.experiment.runner.RunOutcome`."""
     sc = outcome.scenario
     ts = outcome.timeseries
@@ -82,10 +86,12 @@ def compute_metrics(outcome) -> dict[str, object]:
 
 
 def metrics_frame(metrics: dict[str, object]) -> pd.DataFrame:
+    """The metrics as a one-row table, in METRIC_COLUMNS order."""
     return pd.DataFrame([{k: metrics[k] for k in METRIC_COLUMNS}])
 
 
 def format_value(value: object) -> str:
+    """A metric for display: floats to 4 significant digits, NaN as a dash."""
     if isinstance(value, float):
         if math.isnan(value):
             return "—"
@@ -121,9 +127,12 @@ def ball_metrics(time_s: np.ndarray, xy: np.ndarray) -> dict[str, object]:
 
 
 def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, object]:
-    """Swing-foot tracking (until a fall), the ball's launch speed and travel (whole run:
-    a ball keeps rolling after a fall), the largest torque step across the contact switch."""
-    out: dict[str, float] = {}
+    """Kick metrics: swing-foot tracking, ball launch speed and travel, torque step.
+
+    Swing-foot tracking (until a fall), the ball's launch speed and travel (whole run:
+    a ball keeps rolling after a fall), the largest torque step across the contact switch.
+    """
+    out: dict[str, object] = {}
     phase = until[tsc.PHASE.name] if tsc.PHASE.name in until else None
     side = tsc.foot_pose_side(until.columns)
     if phase is not None and side is not None:
@@ -146,18 +155,24 @@ def _kick_metrics(until: pd.DataFrame, ts: pd.DataFrame) -> dict[str, object]:
 
 
 def tilt_estimate_error_rad(ts: pd.DataFrame) -> np.ndarray | None:
-    """Per tick, the torso tilt estimate's error: roll and pitch against the truth (yaw is
-    unobservable from a flat foot and not used); None without estimator columns."""
+    """Per tick, the torso tilt estimate's error (rad).
+
+    Per tick, the torso tilt estimate's error: roll and pitch against the truth (yaw is
+    unobservable from a flat foot and not used); None without estimator columns.
+    """
     est, true = tsc.ESTIMATE, tsc.TRUTH
     if est["roll"] not in ts:
         return None
     roll, pitch = (ts[est[a]] - ts[true[a]] for a in ("roll", "pitch"))
-    return np.hypot(roll, pitch).to_numpy()
+    return np.hypot(roll.to_numpy(), pitch.to_numpy())
 
 
 def joint_tracking_error_rad(ts: pd.DataFrame) -> tuple[list[str], np.ndarray] | None:
-    """The joints with virtual-model and measured columns, and per tick and joint the
-    virtual model's angle minus the encoder's (the paper's Fig. 7(d)); None if none."""
+    """Per tick and joint, the virtual model's angle minus the encoder's (rad).
+
+    The joints with virtual-model and measured columns, and per tick and joint the
+    virtual model's angle minus the encoder's (the paper's Fig. 7(d)); None if none.
+    """
     vm, meas = tsc.VIRTUAL_POSITION, tsc.MEASURED_POSITION
     joints = [j for j in vm.joints(ts.columns) if meas[j] in ts.columns]
     if not joints:
@@ -167,8 +182,11 @@ def joint_tracking_error_rad(ts: pd.DataFrame) -> tuple[list[str], np.ndarray] |
 
 
 def _estimation_metrics(until: pd.DataFrame) -> dict[str, float]:
-    """Position-controlled runs: RMS over ticks of :func:`tilt_estimate_error_rad` and RMS
-    over joints and ticks of :func:`joint_tracking_error_rad`."""
+    """Position-controlled runs: the estimate and joint tracking RMS.
+
+    Position-controlled runs: RMS over ticks of :func:`tilt_estimate_error_rad` and RMS
+    over joints and ticks of :func:`joint_tracking_error_rad`.
+    """
     out: dict[str, float] = {}
     tilt = tilt_estimate_error_rad(until)
     if tilt is not None:

@@ -36,8 +36,8 @@ def _time(ts: pd.DataFrame) -> np.ndarray:
 
 
 def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
-    forces = [tsc.numeric(ts, c) for c in tsc.PUSH.columns]
-    forces = [np.nan_to_num(f) for f in forces if f is not None]
+    columns = [tsc.numeric(ts, c) for c in tsc.PUSH.columns]
+    forces = [np.nan_to_num(f) for f in columns if f is not None]
     if not forces or len(t) == 0:
         return []
     active = np.any(np.column_stack(forces) != 0.0, axis=1)
@@ -46,7 +46,7 @@ def _push_spans(ts: pd.DataFrame, t: np.ndarray) -> list[tuple[float, float]]:
     return [(t[a], t[b - 1] + dt) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
-def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None) -> None:
     for a, color in (("x", _X_COLOR), ("y", _Y_COLOR)):
         actual, target = tsc.numeric(ts, tsc.CP[a]), tsc.numeric(ts, tsc.CP_TARGET[a])
         if actual is not None:
@@ -56,7 +56,7 @@ def _draw_cp(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> Non
     ax.set_ylabel(tsc.CP.label("capture point"))
 
 
-def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None) -> None:
     comps = {a: tsc.numeric(ts, tsc.CAM[a]) for a in tsc.CAM.components}
     present = {a: c for a, c in comps.items() if c is not None}
     for a, c in present.items():
@@ -67,7 +67,7 @@ def _draw_cam(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> No
     ax.set_ylabel(tsc.CAM.label("CAM"))
 
 
-def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
+def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None) -> None:
     tilt = tsc.numeric(ts, tsc.TORSO_TILT.name)
     if tilt is not None:
         ax.plot(t, tilt, color="tab:purple", lw=1.4, label="torso tilt")
@@ -76,16 +76,24 @@ def _draw_tilt(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> N
 
 
 def _until_fall(t: np.ndarray, y: np.ndarray, fall_time_s: float | None) -> np.ndarray:
-    """``y`` with the samples after a fall masked (the metrics stop there too; a fallen
-    robot's estimate errors wrap around and would flatten the plot)."""
+    """``y`` with the samples after a fall masked.
+
+    ``y`` with the samples after a fall masked (the metrics stop there too; a fallen
+    robot's estimate errors wrap around and would flatten the plot).
+    """
     if fall_time_s is None or not np.isfinite(fall_time_s):
         return y
     return np.where(t <= fall_time_s, y, np.nan)
 
 
-def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
-    """Position-controlled runs: the tilt estimate's error, what orientation_rms_deg
-    averages, until a fall."""
+def _draw_estimation(
+    ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None
+) -> None:
+    """Plot the tilt estimate's error until a fall.
+
+    Position-controlled runs: the tilt estimate's error, what orientation_rms_deg
+    averages, until a fall.
+    """
     error = tilt_estimate_error_rad(ts)
     if error is not None:
         ax.plot(t, _until_fall(t, np.degrees(error), fall_time_s), color="tab:blue", lw=1.2,
@@ -93,9 +101,14 @@ def _draw_estimation(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None
     ax.set_ylabel(f"tilt estimate error ({tsc.DEGREES})")  # the radians, shown in degrees
 
 
-def _draw_tracking(ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s=None) -> None:
-    """Position-controlled runs: the rms distance of the joints from the virtual model
-    (joint_tracking_rms_rad, the paper's Fig. 7(d)), until a fall."""
+def _draw_tracking(
+    ax: Axes, ts: pd.DataFrame, t: np.ndarray, fall_time_s: float | None = None
+) -> None:
+    """Plot the rms distance of the joints from the virtual model until a fall.
+
+    Position-controlled runs: the rms distance of the joints from the virtual model
+    (joint_tracking_rms_rad, the paper's Fig. 7(d)), until a fall.
+    """
     tracking = joint_tracking_error_rad(ts)
     if tracking is not None:
         rms = np.sqrt(np.mean(tracking[1] ** 2, axis=1))
@@ -167,8 +180,11 @@ def _save(fig: Figure, path: str | Path) -> Path:
 
 
 def comparison_figure(runs: Sequence[Run], path: str | Path) -> Path:
-    """Fig. 4 style PNG, one column per ``(label, ts, fall_time_s or None)``; written
-    atomically to ``path``, which is returned."""
+    """Write a Fig. 4 style PNG, one column per run.
+
+    Fig. 4 style PNG, one column per ``(label, ts, fall_time_s or None)``; written
+    atomically to ``path``, which is returned.
+    """
     return _save(_figure(runs), path)
 
 

@@ -1,4 +1,6 @@
-"""Scenario regression: run a suite, compare metrics with a committed baseline, with a
+"""Scenario regression: run a suite and compare its metrics with a committed baseline.
+
+Scenario regression: run a suite, compare metrics with a committed baseline, with a
 verdict that is the same on any CPU.
 
 Why a plain "stored value ± tolerance" is not enough: a run that is pushed or falls is
@@ -42,6 +44,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TypeGuard, cast
 
 import yaml
 
@@ -65,16 +68,21 @@ DEFAULT_SPREAD_MARGIN = 1.0
 
 @dataclass(frozen=True)
 class SuiteEntry:
+    """One run of the regression suite: a scenario file, its variant and duration."""
+
     scenario: str  # path as written in the baseline file
     variant: str | None = None
     duration: float | None = None
 
     def key(self, resolved: Scenario) -> str:
+        """The entry's key in the baseline: ``<name>:<variant>``."""
         return f"{resolved.name}:{resolved.variant}"
 
 
 @dataclass(frozen=True)
 class Moved:
+    """A metric that moved beyond what the baseline allows."""
+
     entry: str
     metric: str
     baseline: object
@@ -84,12 +92,15 @@ class Moved:
 
 @dataclass(frozen=True, eq=False)
 class RegressionReport:
+    """The suite's results, the metrics that moved and the entries without a baseline."""
+
     results: dict[str, dict[str, object]]
     moved: tuple[Moved, ...]
     missing: tuple[str, ...]  # suite entries without a stored result
 
     @property
     def ok(self) -> bool:
+        """Whether nothing moved and nothing is missing."""
         return not self.moved and not self.missing
 
 
@@ -113,6 +124,7 @@ def _clean(value: object) -> object:
 
 
 def load_baseline(path: Path) -> dict:
+    """The baseline file's contents (a scenario error if missing or not YAML)."""
     if not path.is_file():
         raise ScenarioError(str(path), "", None, "an existing baseline file")
     try:
@@ -188,10 +200,11 @@ def _within(old: object, new: object, tol: dict[str, float]) -> bool:
         return old is None and new is None
     if isinstance(old, bool) or isinstance(new, bool) or isinstance(old, str):
         return old == new
-    return abs(float(new) - float(old)) <= tol["abs"] + tol["rel"] * abs(float(old))
+    old_f, new_f = float(cast(float, old)), float(cast(float, new))  # numbers by now
+    return abs(new_f - old_f) <= tol["abs"] + tol["rel"] * abs(old_f)
 
 
-def _is_number(value: object) -> bool:
+def _is_number(value: object) -> TypeGuard[int | float]:
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
@@ -201,8 +214,11 @@ def _split(seen: list) -> tuple[list[float], list[object]]:
 
 
 def _in_spread(new: object, seen: list, margin: float) -> bool:
-    """``new`` is one of the labels seen across kernels, or a number inside their range
-    widened by ``margin`` × its width on each side."""
+    """Whether ``new`` is within the kernel spread.
+
+    ``new`` is one of the labels seen across kernels, or a number inside their range
+    widened by ``margin`` × its width on each side.
+    """
     numbers, labels = _split(seen)
     if not _is_number(new):
         return new in labels
@@ -232,8 +248,11 @@ def _allowed_text(tol: dict[str, float], seen: list | None, margin: float) -> st
 def compare(
     key: str, result: dict[str, object], old: dict, tolerances: dict, spread: dict
 ) -> list[Moved]:
-    """The metrics of ``result`` that moved beyond both the tolerance around the stored
-    value and the kernel spread."""
+    """The metrics of ``result`` that moved.
+
+    The metrics of ``result`` that moved beyond both the tolerance around the stored
+    value and the kernel spread.
+    """
     seen_by_metric = (spread.get("runs") or {}).get(key) or {}
     margin = float(spread.get("margin", DEFAULT_SPREAD_MARGIN))
     moved = []
@@ -305,8 +324,11 @@ def _write(path: Path, data: dict) -> None:
 
 
 def write_baseline(path: Path, data: dict, results: dict[str, dict[str, object]]) -> list[str]:
-    """Store ``results``; drop the spread of every entry whose new result it would not
-    admit (it was measured on other code) and return those entries' keys."""
+    """Store ``results`` and return the keys whose spread was dropped.
+
+    Store ``results``; drop the spread of every entry whose new result it would not
+    admit (it was measured on other code) and return those entries' keys.
+    """
     merged = {**(data.get("results") or {}), **results}
     spread = data.get("spread") or {}
     margin = float(spread.get("margin", DEFAULT_SPREAD_MARGIN))
@@ -332,9 +354,12 @@ def save_run(path: Path, results: dict[str, dict[str, object]]) -> None:
 
 
 def write_spread(path: Path, data: dict, run_files: Sequence[Path]) -> dict:
-    """The ``spread`` section from runs saved under different kernels: per entry and metric,
+    """The ``spread`` section from runs saved under different kernels.
+
+    The ``spread`` section from runs saved under different kernels: per entry and metric,
     the sorted distinct values seen for status and flags, [min, max] for numbers (with
-    null added when some kernel had none)."""
+    null added when some kernel had none).
+    """
     runs = []
     for f in run_files:
         try:

@@ -17,6 +17,8 @@ from naowbc.scenario import Scenario
 
 @dataclass(frozen=True, eq=False)
 class RunResult:
+    """A run's folder, its metrics and its outcome."""
+
     folder: Path
     metrics: dict[str, object]
     outcome: RunOutcome
@@ -30,9 +32,11 @@ def run_scenario(
     progress: Callable[[float], None] | None = None,
     on_event: Callable[[SafetyEvent], None] | None = None,
 ) -> RunResult:
-    """Run ``scenario`` and write its run folder (docs/design.md §3). A run that ends on a
-    robot fault is written as any other, up to the fault, with status ``robot_fault`` in
-    ``metrics.csv`` and ``manifest.json`` (the caller exits 4)."""
+    """Run ``scenario`` and write its run folder (docs/design.md §3).
+
+    A run that ends on a robot fault is written as any other, up to the fault, with status
+    ``robot_fault`` in ``metrics.csv`` and ``manifest.json`` (the caller exits 4).
+    """
     folder = new_run_dir(out_root, scenario.name, scenario.variant)
     manifest = Manifest(folder, scenario.name, scenario.variant, scenario.seed)
     atomic_write_text(folder / "scenario.yaml", scenario.to_yaml())

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 from naowbc.control.tasks import foot_pose_task_name
 
@@ -46,13 +47,17 @@ class _Prefixed:
 
 @dataclass(frozen=True)
 class Family(_Prefixed):
-    """The columns ``<prefix><component>`` (a single column ``<prefix>`` by default) and
-    the unit of their values."""
+    """The columns of a quantity and the unit of their values.
+
+    The columns ``<prefix><component>`` (a single column ``<prefix>`` by default) and
+    the unit of their values.
+    """
 
     components: tuple[str, ...] = ("",)
 
     @property
     def columns(self) -> tuple[str, ...]:
+        """The family's column names."""
         return tuple(self.prefix + c for c in self.components)
 
     @property
@@ -67,6 +72,7 @@ class JointFamily(_Prefixed):
     """One column ``<prefix><joint>`` per joint, and the unit of their values."""
 
     def columns(self, joints: Iterable[str]) -> tuple[str, ...]:
+        """The family's column for each of ``joints``."""
         return tuple(self.prefix + j for j in joints)
 
     def present(self, columns: Iterable[object]) -> list[str]:
@@ -123,6 +129,8 @@ _TASK_COLUMN = re.compile(r"^task_(?P<task>.+)_(?P<kind>actual|desired|belief)_(
 
 @dataclass(frozen=True)
 class TaskColumn:
+    """A task column's task, kind (one of TASK_KINDS) and component index."""
+
     task: str
     kind: str  # one of TASK_KINDS
     index: int
@@ -134,6 +142,7 @@ def task_columns(task: str, kinds: Iterable[str], dim: int) -> tuple[str, ...]:
 
 
 def task_column(task: str, kind: str, index: int) -> str:
+    """The column name of component ``index`` of ``kind`` of ``task``."""
     return f"task_{task}_{kind}_{index}"
 
 
@@ -197,14 +206,14 @@ class TimeSeriesLog:
     slice assignment (per-column writes cost more than the physics step).
     """
 
-    def __init__(self, n: int):
+    def __init__(self, n: int) -> None:
         self.n = n
         self.rows = 0
         self.blocks: dict[str, tuple[tuple[str, ...], np.ndarray]] = {}
         self.text: dict[str, list[str]] = {}
         self.flags: set[str] = set()
 
-    def put(self, name: str, values, columns: tuple[str, ...] | None = None) -> None:
+    def put(self, name: str, values: ArrayLike, columns: tuple[str, ...] | None = None) -> None:
         """Row values of block ``name`` (columns default to ``(name,)``, a scalar)."""
         block = self.blocks.get(name)
         if block is None:
@@ -214,14 +223,17 @@ class TimeSeriesLog:
             )
         block[1][self.rows] = values
 
-    def put_flags(self, name: str, values, columns: tuple[str, ...]) -> None:
+    def put_flags(self, name: str, values: ArrayLike, columns: tuple[str, ...]) -> None:
+        """Store this row's ``values`` of flag columns (the frame turns them into bools)."""
         self.flags.update(columns)
         self.put(name, values, columns)
 
     def put_text(self, name: str, value: str) -> None:
+        """Append this row's text ``value`` to column ``name``."""
         self.text.setdefault(name, []).append(value)
 
     def frame(self) -> pd.DataFrame:
+        """The logged rows as a DataFrame."""
         data: dict[str, np.ndarray | list[str]] = {}
         for columns, values in self.blocks.values():
             for k, col in enumerate(columns):

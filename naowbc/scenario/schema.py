@@ -1,4 +1,6 @@
-"""The scenario schema: the controller, initial state, pushes, ball, kick, and the
+"""The scenario schema (docs/design.md §2).
+
+The scenario schema: the controller, initial state, pushes, ball, kick, and the
 :class:`Scenario` that holds them with the backend (docs/design.md §2).
 
 Field types and their messages are in :mod:`naowbc.scenario.fields`, the task specs in
@@ -226,11 +228,14 @@ class BallSpec(Spec):
 
 
 class ShiftSpec(Spec):
-    """Double support → shift (the CP target moves to the stance-foot centre along a
+    """The phases a kick and a one-foot stand share: the shift onto the stance foot, the lift.
+
+    Double support → shift (the CP target moves to the stance-foot centre along a
     sinusoid) → settle (still double support, CP target held, so the CP catches up: the
     paper's law has no feed-forward) → switch (torques blend from the double- to the
     single-support controller) → lift (the free sole up by ``lift_height``): the phases a
-    kick and a one-foot stand share."""
+    kick and a one-foot stand share.
+    """
 
     stance: choice("left", "right") = Field(
         "left", description="stance foot; the other foot lifts (and kicks, in a kick)"
@@ -248,7 +253,9 @@ class ShiftSpec(Spec):
 
 
 class KickSpec(ShiftSpec):
-    """The dynamic kick (paper Sec. VI-B, VII-D): the shift onto the stance foot
+    """The dynamic kick (paper Sec. VI-B, VII-D).
+
+    The dynamic kick (paper Sec. VI-B, VII-D): the shift onto the stance foot
     (:class:`ShiftSpec`), then windup (swing sole back) → swing (forward by swing_distance
     in swing_duration) → recover (back above its start) → hold. Every swing-foot segment is
     a sinusoidal (1 − cos) profile: position and velocity are continuous at each boundary.
@@ -270,9 +277,12 @@ class KickSpec(ShiftSpec):
 
 
 class OneFootSpec(ShiftSpec):
-    """Stand, shift onto one foot and hold it (the start of a kick without the kick): the
+    """Stand, shift onto one foot and hold it (the start of a kick without the kick).
+
+    Stand, shift onto one foot and hold it (the start of a kick without the kick): the
     shift onto the stance foot (:class:`ShiftSpec`), then hold on one foot to the end of the
-    run."""
+    run.
+    """
 
 
 class Scenario(Spec):
@@ -377,10 +387,13 @@ class Scenario(Spec):
         return self
 
     def _check_locked_angles(self, info: ValidationInfo) -> None:
-        """Every ``initial.posture`` angle must be within its joint's limits (the robot
+        """Check the initial and locked angles against the joint limits.
+
+        Every ``initial.posture`` angle must be within its joint's limits (the robot
         cannot start outside them); a locked joint is held at :attr:`locked_angles`, which
         must be too (the reduced model cannot be built otherwise). Needs the model's
-        names."""
+        names.
+        """
         names, label = context_names(info)
         if names is None:
             return
@@ -416,15 +429,21 @@ class Scenario(Spec):
 
     @property
     def locked_angles(self) -> dict[str, float]:
-        """The angle each locked joint is held at, in rad: its initial angle (the nominal
+        """The angle each locked joint is held at, in rad.
+
+        The angle each locked joint is held at, in rad: its initial angle (the nominal
         standing posture unless ``initial.posture`` says otherwise, 0 for joints the
-        nominal posture does not name), so locking never changes the stance."""
+        nominal posture does not name), so locking never changes the stance.
+        """
         posture = {**NOMINAL_POSTURE_RAD, **self.initial.posture}
         return {j: float(posture.get(j, 0.0)) for j in self.controller.locked_joints}
 
     def task_spec(self, spec_class: type[_T]) -> _T | None:
-        """The first task of ``spec_class`` in the task list (e.g.
-        ``scenario.task_spec(CapturePointSpec)``), or None."""
+        """The first task of ``spec_class`` in the task list, or None.
+
+        The first task of ``spec_class`` in the task list (e.g.
+        ``scenario.task_spec(CapturePointSpec)``), or None.
+        """
         return next((t for t in self.controller.tasks if isinstance(t, spec_class)), None)
 
     @property

@@ -1,5 +1,8 @@
-"""Scenario YAML: reading a file (YAML 1.2 floats, no duplicate keys, errors with line and
-column) and writing a resolved scenario (block style, vectors in flow style)."""
+"""Scenario YAML: reading a file and writing a resolved scenario.
+
+Scenario YAML: reading a file (YAML 1.2 floats, no duplicate keys, errors with line and
+column) and writing a resolved scenario (block style, vectors in flow style).
+"""
 
 from __future__ import annotations
 
@@ -15,7 +18,7 @@ from naowbc.errors import ScenarioError
 class _Loader(yaml.SafeLoader):
     """SafeLoader that reads ``1e-3`` as a float (YAML 1.2) and rejects duplicate keys."""
 
-    def construct_mapping(self, node: yaml.Node, deep: bool = False) -> dict:
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
         if isinstance(node, yaml.MappingNode):
             seen: set[Any] = set()
             for key_node, _ in node.value:
@@ -66,6 +69,7 @@ _Dumper.add_representer(list, _represent_list)
 
 
 def read_yaml(path: Path, file: str) -> dict[str, Any]:
+    """Read a scenario YAML file (``file``: its name for messages) into a mapping."""
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
