@@ -28,9 +28,12 @@ __all__ = ["JointMotors"]
 
 @dataclass(frozen=True, eq=False)
 class JointMotors:
-    """Per joint, in a model's ``joint_names`` order, the joint-side motor and gearbox:
+    """Per joint, the joint-side motor and gearbox.
+
+    Per joint, in a model's ``joint_names`` order, the joint-side motor and gearbox:
     ``no_load_speed_rad_s`` ω_0 (inf: no speed limit), ``stall_torque_nm`` τ_s,
-    ``coulomb_friction_nm`` τ_c and ``viscous_friction_nms`` d."""
+    ``coulomb_friction_nm`` τ_c and ``viscous_friction_nms`` d.
+    """
 
     no_load_speed_rad_s: np.ndarray
     stall_torque_nm: np.ndarray
@@ -55,10 +58,13 @@ class JointMotors:
     def envelope_excess_nm(
         self, torque_nm: np.ndarray, start_rad_s: np.ndarray, end_rad_s: np.ndarray
     ) -> float:
-        """How far (N·m) the worst joint's torque, held over a time step in which the joint
+        """How far (N·m) the worst joint's torque lies outside the envelope over a step.
+
+        How far (N·m) the worst joint's torque, held over a time step in which the joint
         speeds went from ``start_rad_s`` to ``end_rad_s``, lies outside the envelope at
         every speed of the step (0 if it is inside at some speed: a discrete torque stands
-        for the motor's over the step, evaluated at one of its speeds)."""
+        for the motor's over the step, evaluated at one of its speeds).
+        """
         lower_start, upper_start = self.torque_bounds(start_rad_s)
         lower_end, upper_end = self.torque_bounds(end_rad_s)
         upper, lower = np.maximum(upper_start, upper_end), np.minimum(lower_start, lower_end)

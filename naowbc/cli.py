@@ -514,7 +514,8 @@ def bench(repeats: int, as_json: bool) -> None:
 @main.group(short_help="Serve an emulated robot over a real low-level protocol.")
 def serve() -> None:
     """Serve the emulated NAO over a robot's own protocol on a local socket, to test a
-    hardware backend without hardware. Ctrl-C stops the server (exit 0)."""
+    hardware backend without hardware. Ctrl-C stops the server (exit 0).
+    """
 
 
 @serve.command("lola", short_help="The emulated NAO6 over LoLA on a UNIX socket.")

@@ -59,9 +59,10 @@ __all__ = [
 
 class ProfileError(NaowbcError):
     """A bad profile name, key or value. ``key_path`` is relative to the overrides mapping
-    (``"pt2.LKneePitch.T"``), so a scenario loader can prefix its own path."""
+    (``"pt2.LKneePitch.T"``), so a scenario loader can prefix its own path.
+    """
 
-    def __init__(self, profile: str, key_path: str, value: object, allowed: str):
+    def __init__(self, profile: str, key_path: str, value: object, allowed: str) -> None:
         self.profile = profile
         self.key_path = key_path
         self.value = value
@@ -74,7 +75,8 @@ class ProfileError(NaowbcError):
 @dataclass(frozen=True)
 class PT2Target:
     """A joint's measured position response (B-Human's PT2 model, docs/nao-hardware.md §5.2):
-    ``T² ÿ + 2 D T ẏ + y = K u`` with ``|ẏ| <= V``; ``T`` in s, ``V`` in rad/s."""
+    ``T² ÿ + 2 D T ẏ + y = K u`` with ``|ẏ| <= V``; ``T`` in s, ``V`` in rad/s.
+    """
 
     T: float
     D: float
@@ -116,7 +118,8 @@ _UPPER_V = {
 class Motor:
     """A joint's DC motor and gearbox, joint side (see :mod:`naowbc.actuators`):
     no-load speed ω_0 [rad/s], stall torque τ_s [N·m], gearbox Coulomb friction [N·m]
-    and viscous friction [N·m·s/rad]."""
+    and viscous friction [N·m·s/rad].
+    """
 
     no_load_speed_rad_s: float
     stall_torque_nm: float
@@ -136,7 +139,8 @@ COULOMB_FRACTION_OF_STALL = 0.01
 def _motor(no_load_rpm: float, stall_mnm: float, gear_ratio: float) -> Motor:
     """Joint-side figures of a motor (datasheet no-load speed in rpm and stall torque in
     mN·m) behind a gear ratio: ω_0 = rpm · 2π/60 / ratio, τ_s = stall · ratio, gearbox
-    efficiency ignored (§4.2's own arithmetic)."""
+    efficiency ignored (§4.2's own arithmetic).
+    """
     speed = no_load_rpm * 2.0 * math.pi / 60.0 / gear_ratio
     stall = stall_mnm * 1e-3 * gear_ratio
     coulomb = COULOMB_FRACTION_OF_STALL * stall
@@ -151,7 +155,8 @@ _LEG_A, _LEG_B, _ARM_A, _ARM_B, _WRIST = 201.3, 130.85, 150.27, 173.22, 50.61
 
 def _motor_table(leg, arm, shoulder_pitch, wrist) -> Mapping[str, Motor]:
     """Per joint, from the (rpm, mN·m) of the leg, head/arm, shoulder-pitch and wrist
-    motors."""
+    motors.
+    """
     per_motor = {
         "HeadYaw": _motor(*arm, _ARM_A), "HeadPitch": _motor(*arm, _ARM_B),
         "ShoulderPitch": _motor(*shoulder_pitch, _ARM_A), "ShoulderRoll": _motor(*arm, _ARM_B),
@@ -451,7 +456,8 @@ def _merge_pt2(profile: str, table: Mapping[str, PT2Target], value: Any) -> dict
 def servo_delays_s(profile: NaoProfile, joint_names: Sequence[str]) -> np.ndarray:
     """Per joint (s): how far a joint lags a command moving at constant speed — the
     command latency, ``latency_cycles · cycle_s``, plus the ramp lag of its PT2 fit,
-    ``2 D T`` (``T² ÿ + 2 D T ẏ + y = u`` follows ``u = v t`` at ``y = v (t − 2 D T)``)."""
+    ``2 D T`` (``T² ÿ + 2 D T ẏ + y = u`` follows ``u = v t`` at ``y = v (t − 2 D T)``).
+    """
     latency = profile.latency_cycles * profile.cycle_s
     return np.array([latency + 2.0 * profile.pt2[n].D * profile.pt2[n].T for n in joint_names])
 

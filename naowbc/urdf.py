@@ -11,7 +11,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import xml.etree.ElementTree as ET
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from pathlib import Path
 from types import MappingProxyType
 
@@ -164,7 +164,7 @@ class Urdf:
                 shapes[link.get("name", "")] = found
         return shapes
 
-    def without_links(self, links: set[str] | frozenset[str]) -> str:
+    def without_links(self, links: Collection[str | None]) -> str:
         """The URDF text without ``links`` and the joints whose child they are."""
         root = ET.fromstring(ET.tostring(self._root, encoding="unicode"))  # a copy
         for joint in root.findall("joint"):

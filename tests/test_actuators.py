@@ -1,5 +1,6 @@
 """NAO's DC motors: the torque-speed envelope, gearbox friction in DART, the motor tables of
-the profiles, and the controller holding a joint at its speed limit."""
+the profiles, and the controller holding a joint at its speed limit.
+"""
 
 from __future__ import annotations
 
@@ -32,7 +33,8 @@ def one_motor(stall=2.0, no_load=5.0, coulomb=0.0, viscous=0.0) -> JointMotors:
 def test_the_envelope_is_the_line_through_stall_and_no_load_with_a_current_limit():
     """τ_s = 2 N·m, ω_0 = 5 rad/s: upper(ω) = 2 − 0.4 ω on [0, 10] (stall at rest, 0 at the
     no-load speed, −stall at twice it), the current limit ±2 elsewhere; lower(ω) is its
-    mirror image. The numbers are exact (binary-exact inputs)."""
+    mirror image. The numbers are exact (binary-exact inputs).
+    """
     m = one_motor()
     speeds = np.array([-20.0, -10.0, -5.0, 0.0, 2.5, 5.0, 10.0, 20.0])
     lower, upper = m.torque_bounds(speeds)
@@ -53,7 +55,8 @@ def test_the_envelope_is_the_line_through_stall_and_no_load_with_a_current_limit
 def test_profile_motors_are_the_fact_sheet_figures():
     """NAO6 (docs/nao-hardware.md §4.2): legs 4.53 / 6.96 rad/s and 13.08 / 8.51 N·m; V5 (§4.3 [U]):
     4.32 / 6.64 rad/s and 13.69 / 8.90 N·m; friction 1 % of stall, as much again
-    viscously at the no-load speed [U]. Rounded as the fact sheet rounds (0.01)."""
+    viscously at the no-load speed [U]. Rounded as the fact sheet rounds (0.01).
+    """
     for name, (speed_a, speed_b, stall_a, stall_b) in {
         "v6": (4.53, 6.96, 13.08, 8.51),
         "v5": (4.32, 6.64, 13.69, 8.90),
@@ -107,7 +110,8 @@ def test_a_motor_spins_its_joint_up_to_the_envelope_s_free_speed(head):
     (> 20 time constants) that fixed point is met to 1e-6 relative, and the recorded motor
     torque is τ_s − b ω. An ideal source at the same stall torque accelerates at τ_s / I
     all along instead, past 5 times the no-load speed in 20 ms (to 1e-6: no friction, one
-    rigid body about a fixed axis)."""
+    rigid body about a fixed axis).
+    """
     motors = joint_motors(PROFILES["v5"], head.joint_names)
     inertia = yaw_inertia(head)
     assert inertia / (motors.back_emf_damping_nms[0] + motors.viscous_friction_nms[0]) < 0.005
@@ -140,7 +144,8 @@ def test_gearbox_friction_holds_a_joint_below_coulomb_and_takes_its_share_above(
     step of τ dt² / I ≈ 1e-5 rad), where without friction it would turn by τ t² / (2 I).
     At τ = 2 τ_c it turns as I θ̈ = τ − τ_c − d θ̇ says: θ = ω∞ (t − T (1 − e^(−t/T)))
     with ω∞ = (τ − τ_c) / d and T = I / d, to 1 % (implicit Euler's lag over a time
-    constant of ~0.4 s in steps of 1 ms: 0.1-0.3 %)."""
+    constant of ~0.4 s in steps of 1 ms: 0.1-0.3 %).
+    """
     motors = joint_motors(PROFILES["v5"], head.joint_names)
     coulomb, viscous = motors.coulomb_friction_nm[0], motors.viscous_friction_nms[0]
     inertia = yaw_inertia(head)
@@ -164,7 +169,8 @@ def test_the_controller_holds_a_joint_at_its_speed_limit(nao):
     """LShoulderPitch moving at its speed limit with a posture target that would speed it
     up further: the controller holds it (zero acceleration, checked by the independent KKT
     forward dynamics) instead of asking a torque the motor no longer has; moving the other
-    way, or below the limit, it is free."""
+    way, or below the limit, it is free.
+    """
     q = standing_configuration(nao, "left")
     i = nao.joint_index("LShoulderPitch")
     limits = np.full(nao.na, 5.0)

@@ -159,7 +159,8 @@ def test_cycle_must_be_whole_physics_steps(nao, q_stand):
 @pytest.mark.parametrize("latency", [1, 2])
 def test_a_command_acts_after_the_latency(nao, q_stand, latency):
     """Two identical robots; one gets a knee step at cycle k. Physics is deterministic, so
-    the two are bit-identical until the step acts, from cycle k + latency on."""
+    the two are bit-identical until the step acts, from cycle k + latency on.
+    """
     robots = [bench(nao, q_stand, gravity=False, latency_cycles=latency) for _ in range(2)]
     hold = command(nao, robots[0][1])
     step = command(nao, robots[0][1], LKneePitch=0.1)
@@ -202,7 +203,8 @@ def test_unloaded_joint_follows_its_pt2_fit(nao, q_stand, joint):
     """A 0.05 rad step of an unloaded joint (torso welded, no gravity, other joints held)
     against the continuous PT2 it was fitted with (docs/nao-hardware.md §5.2). The reference is
     stepped exactly; what remains is the tracking error from the coupling with the other held
-    joints (finite holding stiffness): 0.9 ms at most on t63, 0.3 points of overshoot."""
+    joints (finite holding stiffness): 0.9 ms at most on t63, 0.3 points of overshoot.
+    """
     backend, q, _ = bench(nao, q_stand, gravity=False)
     fit = backend.profile.pt2[joint]
     t, y = sampled_step(backend, q, joint, 0.05)
@@ -246,7 +248,8 @@ def test_a_long_step_cruises_at_the_motor_s_free_speed(nao, q_stand):
     (facts §7.2 [U]): the servo's torque meets its envelope and the joint cruises at the
     free speed (τ_s − τ_c) / (b + d) = 6.51 rad/s where motor and friction balance (to
     0.5 %: the envelope is applied at each step's start speed), never above the no-load
-    speed, and gets to the target once the reference does."""
+    speed, and gets to the target once the reference does.
+    """
     backend, q, _ = bench(nao, q_stand, gravity=False)
     index = nao.joint_index("LKneePitch")
     motors = backend.servos.motors
@@ -270,7 +273,8 @@ def test_stiffness_is_a_torque_limit(nao, q_stand):
     """A 0.3 rad hip-roll step at stiffness 0.3: the drive train's torque saturates at
     exactly 0.3 τ_stall plus the gearbox's Coulomb friction the moving joint drags (never
     more), and the joint gets there later than at stiffness 1. (The step stays clear of
-    the −0.79 rad end stop: a joint at its stop records the stop's reaction too.)"""
+    the −0.79 rad end stop: a joint at its stop records the stop's reaction too.)
+    """
     index = nao.joint_index("RHipRoll")
     servos = joint_servos(PROFILES["v5"], nao.joint_names)
     motors = servos.motors
@@ -306,7 +310,8 @@ def test_recorded_torques_are_what_the_physics_applied(nao, q_stand):
     """Inverse dynamics of the recorded motion (torso welded, gravity on) gives back the
     recorded servo torques, in linear and saturated steps alike: DART's semi-implicit
     Euler is ``M(q_k) (v_{k+1} − v_k) / h + b(q_k, v_k) = τ_k`` exactly (round-off only,
-    1e-7 of the largest torque)."""
+    1e-7 of the largest torque).
+    """
     backend, q, _ = bench(nao, q_stand)
     cmd = command(nao, q, LKneePitch=0.4, RHipPitch=-0.3, LShoulderRoll=0.5, HeadYaw=0.8)
     cmd.stiffness[nao.joint_index("RHipPitch")] = 0.1  # saturates
@@ -338,7 +343,8 @@ def test_recorded_torques_are_what_the_physics_applied(nao, q_stand):
 
 def kinetic_friction(backend, qd):
     """The gearbox friction −τ_c sign(q̇) − d q̇ of the controller's joints moving at
-    ``qd`` (0 at rest), from the profile's motors."""
+    ``qd`` (0 at rest), from the profile's motors.
+    """
     motors = joint_motors(backend.profile, backend.nao.joint_names)
     kinetic = -motors.coulomb_friction_nm * np.sign(qd) - motors.viscous_friction_nms * qd
     return np.where(np.abs(qd) > 1e-6, kinetic, 0.0)
@@ -350,7 +356,8 @@ def test_servo_torques_of_a_one_legged_robot_are_its_statics(nao):
     rows of g(q), then τ = g_j − J_jᵀ f), so they are what the physics applied. Tolerance
     0.05 N·m: the robot is not perfectly still (it sways by ~1e-4 rad), against loads of
     up to 2.9 N·m. (With DART's implicit joint springs, which its contact solver does not
-    see, the ankle recorded 3.9 N·m for these 1.4 N·m.)"""
+    see, the ankle recorded 3.9 N·m for these 1.4 N·m.)
+    """
     q0 = standing_configuration(nao, "left")
     backend = make(nao, q0)
     backend.reset(q0, np.zeros(nao.nv))
@@ -373,7 +380,8 @@ def test_an_overloaded_servo_pushes_at_its_limit_and_yields(nao, q_stand):
     gravity's torque, ∝ cos of that angle, stays above the limit) every physics step
     records exactly the limit plus the gearbox's friction against the sag (Coulomb plus
     viscous at the step's start speed), with no saw-tooth between the limit and zero, and
-    the arm sags ever faster, as gravity minus a constant torque makes it."""
+    the arm sags ever faster, as gravity minus a constant torque makes it.
+    """
     index = nao.joint_index("LShoulderPitch")
     horizontal = {"LShoulderPitch": -q_stand[7 + index]}  # ShoulderPitch 0: arm forward
     backend, q, _ = bench(nao, q_stand)
@@ -402,7 +410,8 @@ def test_an_overloaded_servo_pushes_at_its_limit_and_yields(nao, q_stand):
 def test_stiffness_zero_leaves_the_joint_free(nao, q_stand):
     """The lower leg hangs from a bent knee: at stiffness 0 no servo torque at all, only
     the gearbox's friction (at most its Coulomb friction plus the viscous d ω), and it
-    swings down under gravity; at stiffness 1 it holds (within the ~1° sag)."""
+    swings down under gravity; at stiffness 1 it holds (within the ~1° sag).
+    """
     moved = {}
     knee = nao.joint_index("LKneePitch")
     for stiffness in (0.0, 1.0):
@@ -426,7 +435,8 @@ def test_stiffness_zero_leaves_the_joint_free(nao, q_stand):
 def test_hip_yaw_pitch_is_one_motor(nao, q_stand):
     """Only LHipYawPitch's command counts: two robots that differ only in their
     RHipYawPitch command move identically; both joints follow the left command; the right
-    encoder reads the left one."""
+    encoder reads the left one.
+    """
     left, right = nao.joint_index("LHipYawPitch"), nao.joint_index("RHipYawPitch")
     finals = []
     for r_delta in (-0.3, 0.5):
@@ -532,7 +542,8 @@ def test_v4_has_no_yaw_gyro(nao, q_stand):
 
 def test_gyro_reads_the_body_rate_of_a_tumbling_robot(nao, q_stand):
     """Free fall with an initial spin about a non-principal axis: the body rate changes
-    (Euler's equations), the gyro follows it within 5 σ (no bias here)."""
+    (Euler's equations), the gyro follows it within 5 σ (no bias here).
+    """
     backend = make(nao, q_stand, gyro_bias_initial_sigma=0.0, gyro_bias_walk=0.0)
     q = q_stand.copy()
     q[2] = 1.5
@@ -551,7 +562,8 @@ def test_gyro_reads_the_body_rate_of_a_tumbling_robot(nao, q_stand):
 def test_accelerometer_and_angles_at_rest(nao, q_stand, rpy):
     """A welded torso, upright or tilted: the accelerometer's mean is Rᵀ (0, 0, +g) (the
     specific force; +9.81 on z upright); AngleX/AngleY are the roll and pitch (within
-    0.005 rad: the filter averages the accelerometer noise over its 1 s)."""
+    0.005 rad: the filter averages the accelerometer noise over its 1 s).
+    """
     n = 200
     backend, q, _ = bench(nao, q_stand, torso_rpy=rpy, gyro_bias_initial_sigma=0.0)
     sigma = backend.profile.accel_noise
@@ -579,7 +591,8 @@ def test_accelerometer_in_free_fall_reads_zero(nao, q_stand):
 
 def test_angle_filter_drifts_by_time_constant_times_bias(nao, q_stand):
     """The complementary filter's steady error under a constant gyro bias b is exactly τ b
-    (e = α (e + dt b) → e = α dt b / (1 − α) = τ b); noise off to see it alone."""
+    (e = α (e + dt b) → e = α dt b / (1 − α) = τ b); noise off to see it alone.
+    """
     tau = 0.2
     backend, q, _ = bench(
         nao,
@@ -649,7 +662,8 @@ def test_fsr_of_a_standing_robot(nao, q_stand, support):
     about σ · 5 cm / 2.6 kg ≈ 0.2 mm) on one foot, where every cell carries load. With both
     feet down only the loads are checked: the rigid servos leave the split of the load
     statically indeterminate and each foot bears on one edge, outside the cells' reach
-    (the module docstring's known limit)."""
+    (the module docstring's known limit).
+    """
     q0 = q_stand if support == "double" else standing_configuration(nao, "left")
     backend = make(nao, q_stand, seed=2)
     backend.reset(q0, np.zeros(nao.nv))
@@ -736,7 +750,8 @@ def test_same_seed_same_sensors(nao, q_stand):
 @pytest.mark.parametrize("name", ["v5", "v6"])
 def test_servos_hold_a_standing_robot(nao, q_stand, name, capsys):
     """The standing posture commanded at stiffness 1 for 2 s: the robot stays up, its
-    torso within 1 cm of its height and 3° of upright, the joints within their ~1.5° sag."""
+    torso within 1 cm of its height and 3° of upright, the joints within their ~1.5° sag.
+    """
     backend = make(nao, q_stand, profile=name)
     backend.reset(q_stand, np.zeros(nao.nv))
     cmd = command(nao, q_stand)
@@ -776,7 +791,8 @@ def test_servo_delay_is_latency_plus_the_pt2_ramp_lag(nao, q_stand):
     """An unloaded knee commanded along a 1 rad/s ramp: once the PT2 transient has died
     (0.3 s, > 10 T), the joint runs the ramp ``servo_delays_s`` behind. The command is held
     over each 10 ms cycle (a staircase, on average half a cycle behind the ramp it
-    samples), so the lag is compared with that added; 1 ms of tolerance."""
+    samples), so the lag is compared with that added; 1 ms of tolerance.
+    """
     from naowbc.robot_description import servo_delays_s
 
     backend, q, _ = bench(nao, q_stand, gravity=False)
@@ -800,7 +816,8 @@ def test_servo_torques_stay_inside_the_motor_envelope(nao, q_stand):
     motor's share of the recorded torque lies inside its envelope at that step's start
     speed (widened by the gearbox's Coulomb friction on a step that starts at rest, whose
     stiction we cannot tell from the motor's torque), and near the top speed the
-    envelope, not the stall torque, is what bounds it."""
+    envelope, not the stall torque, is what bounds it.
+    """
     index = nao.joint_index("RHipRoll")
     backend, q, _ = bench(nao, q_stand)
     motors = joint_motors(backend.profile, nao.joint_names)
@@ -831,7 +848,8 @@ def test_plant_error_is_drawn_from_the_seed_within_its_bounds(nao, q_stand):
     nominal model's, every encoder offset within ±0.01 rad; the same seed gives the same
     plant, another seed another; no error leaves the nominal plant. The encoders read
     the truth plus the offset (to the 12-bit rounding, half a count). The controller's
-    model is untouched."""
+    model is untouched.
+    """
     error = PlantError(mass_fraction=0.05, com_offset_m=0.005, encoder_offset_rad=0.01)
     nominal = _links(make(nao, q_stand))
     mass_before = nao.total_mass_kg
@@ -863,7 +881,8 @@ def test_plant_error_is_drawn_from_the_seed_within_its_bounds(nao, q_stand):
 def test_the_plant_model_carries_the_plant_s_masses(nao, q_stand):
     """Ground truth under plant error: the plant model's inertias are the DART plant's
     (its total mass and CoM at the reset state are DART's to 1e-12), and without plant
-    error it is the nominal model (every joint's inertia to 1e-15)."""
+    error it is the nominal model (every joint's inertia to 1e-15).
+    """
     error = PlantError(mass_fraction=0.05, com_offset_m=0.005)
     backend = EmulatedBackend(nao, "v5", seed=3, plant_error=error)
     obs = backend.reset(q_stand, np.zeros(nao.nv))
@@ -888,7 +907,8 @@ def test_the_controller_s_locked_joints_are_held_by_their_own_servos(q_stand):
     with gravity they hold their locked angles as the PT2 servos do (within 1e-3 rad: the
     elbow carries its forearm), both hip yaw-pitch joints stay one motor (equal angles),
     and a plant whose controller locks nothing, commanded the same angles, moves the same
-    way (1e-9 rad: the same physics, only the command's source differs)."""
+    way (1e-9 rad: the same physics, only the command's source differs).
+    """
     locked = {"LHipYawPitch": 0.0, "RHipYawPitch": 0.0, "LElbowRoll": -0.5}
     names = (*REDUCED_LOCK_NAMES, *locked)
     reduced = load_model(URDF, names, {**dict.fromkeys(REDUCED_LOCK_NAMES, 0.0), **locked})
@@ -947,7 +967,8 @@ def test_a_loaded_joint_deflects_by_its_load_over_its_stiffness(nao):
     plus 0.2 mrad (the sway). Measured (V5): knee 1.26 mrad (0.56 N·m / 445 N·m/rad),
     ankle pitch 2.91 mrad (1.44 N·m; its fit's gain K = 0.999 moves the reference by
     0.5 mrad), hip roll 4.02 mrad (2.89 N·m / 684 N·m/rad), hip pitch 0.87 mrad (0.34 N·m),
-    ankle roll 0.30 mrad (0.28 N·m)."""
+    ankle roll 0.30 mrad (0.28 N·m).
+    """
     q0 = standing_configuration(nao, "left")
     backend = make(nao, q0, servo_law="pd")
     backend.reset(q0, np.zeros(nao.nv))
@@ -978,7 +999,8 @@ def test_the_torque_law_needs_more_than_the_stiction_to_move_a_joint(nao, q_stan
     """Gearbox friction under ``servo_law: pd`` (DART's Coulomb friction constraint): a
     limp (stiffness 0) shoulder roll on the stand, no gravity, pushed by a torque just below its
     Coulomb friction τ_c (1 % of its stall torque, [U]) does not move in 50 ms, and just
-    above it turns (measured: 0 and 0.37 mrad)."""
+    above it turns (measured: 0 and 0.37 mrad).
+    """
     index = nao.joint_index("LShoulderRoll")
     moved = {}
     for factor in (0.9, 1.1):
@@ -1005,7 +1027,8 @@ def test_a_left_hip_yaw_pitch_command_moves_both_hips_on_an_unlocked_controller(
     RHipYawPitch command and stiffness change nothing (bit for bit). The plant drives the
     two joints by two servos on one command, so "identically" is to their tracking error:
     measured 1.4e-9 rad (constraint) and 6.1e-6 rad (pd: each deflects under its own
-    inertia), held to 1e-8 and 1e-4."""
+    inertia), held to 1e-8 and 1e-4.
+    """
     same = {"constraint": 1e-8, "pd": 1e-4}
     assert {"LHipYawPitch", "RHipYawPitch"} <= set(nao.joint_names)
     left, right = nao.joint_index("LHipYawPitch"), nao.joint_index("RHipYawPitch")
@@ -1031,7 +1054,8 @@ def test_gear_backlash_is_a_dead_band_between_motor_side_and_joint(nao, q_stand)
     (the servo reference, ``targets``) by half the dead band, on the way down it leads by
     as much, so the motor side minus the joint differs by the whole band between the two
     legs (to 5 %: the servo's tracking error while engaged; measured 8.5 mrad for the
-    band's 8.7); without backlash by less than 0.3 mrad (measured)."""
+    band's 8.7); without backlash by less than 0.3 mrad (measured).
+    """
     band = math.radians(0.5)
     index = nao.joint_index("HeadYaw")
     gaps = {}

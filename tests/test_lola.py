@@ -1,6 +1,7 @@
 """The ``lola`` backend against LoLA servers the tests start themselves: the codec and the
 joint map, the emulated NAO6 served over real LoLA (threads, and a separate process for
-the closed loop), and every transport fault (docs/nao-hardware.md §8.2)."""
+the closed loop), and every transport fault (docs/nao-hardware.md §8.2).
+"""
 
 from __future__ import annotations
 
@@ -63,7 +64,8 @@ def sample_frame(seed: int = 0) -> dict:
 
 def float_markers(data: bytes) -> list[int]:
     """The type bytes of every float in a MessagePack map of arrays (a walker for the
-    subset LoLA uses: fixmap, fixstr/str8, fixarray/array16, floats, small ints)."""
+    subset LoLA uses: fixmap, fixstr/str8, fixarray/array16, floats, small ints).
+    """
     markers, i = [], 0
 
     def item() -> None:
@@ -358,7 +360,8 @@ def test_no_robot_and_no_first_message_are_faults(nao, sock_path):
 )
 def test_sensor_values_pass_through_for_the_safety_layer(nao, sock_path, fault, check):
     """NaN, out-of-range and hot readings are not transport faults: they reach the
-    reading as sent (the safety layer judges them)."""
+    reading as sent (the safety layer judges them).
+    """
     with served(sock_path, fault=Fault(fault, after_frames=2, joint="LKneePitch")):
         with LolaBackend(nao, sock_path, watchdog_s=SLACK_S) as robot:
             reading = hold(robot, robot.reset(), 4)

@@ -26,7 +26,8 @@ FOOT_SIDES = ("left", "right")
 class ExternalForce:
     """A push: the world-frame force ``force_world`` (3,) in N on the body (link) ``body``,
     applied at ``point_body`` (3,), m in the body's (link) frame, or at the body's centre of
-    mass when None."""
+    mass when None.
+    """
 
     body: str
     force_world: np.ndarray
@@ -112,7 +113,8 @@ class Backend(abc.ABC):
     @abc.abstractmethod
     def reset(self, q: np.ndarray, v: np.ndarray) -> Observation | RobotReading:
         """Put the robot in state ``(q, v)`` at time 0 with no forces; return what it sees.
-        A real robot connects and returns its first reading; it ignores ``q, v``."""
+        A real robot connects and returns its first reading; it ignores ``q, v``.
+        """
 
     @abc.abstractmethod
     def step(
@@ -188,7 +190,8 @@ class NaoSensors:
 class PositionCommand:
     """A low-level joint command: target ``positions`` (na,) in rad and ``stiffness`` (na,)
     in [0, 1], in :attr:`NaoModel.joint_names` order (the RHipYawPitch entries are ignored
-    by a NAO: the hip yaw-pitch motor follows LHipYawPitch)."""
+    by a NAO: the hip yaw-pitch motor follows LHipYawPitch).
+    """
 
     positions: np.ndarray
     stiffness: np.ndarray
@@ -197,7 +200,8 @@ class PositionCommand:
 @dataclass(frozen=True, eq=False)
 class TorqueCommand:
     """Joint torques ``torques`` (na,) in N·m, in :attr:`NaoModel.joint_names` order, held
-    for the step (a torque-controlled robot: the paper's Sec. VI)."""
+    for the step (a torque-controlled robot: the paper's Sec. VI).
+    """
 
     torques: np.ndarray
 
@@ -207,7 +211,8 @@ Command = TorqueCommand | PositionCommand
 
 def command_arrays(command: object, na: int, who: str) -> tuple[np.ndarray, np.ndarray]:
     """The positions and stiffness of a :class:`PositionCommand` for ``na`` joints, as float
-    arrays (copies); a :class:`NaowbcError` naming ``who`` (what refuses it) otherwise."""
+    arrays (copies); a :class:`NaowbcError` naming ``who`` (what refuses it) otherwise.
+    """
     if not isinstance(command, PositionCommand):
         raise NaowbcError(
             f"{who} takes a PositionCommand (joint positions and stiffness), got "
@@ -248,7 +253,8 @@ class BackendInfo:
 @dataclass(frozen=True, eq=False)
 class RobotReading:
     """What a robot without ground truth reports each cycle: its sensors, and the
-    warnings (``"temperature LKneePitch hot"``, ``"battery 12 %"``) seen this cycle."""
+    warnings (``"temperature LKneePitch hot"``, ``"battery 12 %"``) seen this cycle.
+    """
 
     time_s: float
     sensors: NaoSensors
@@ -258,6 +264,7 @@ class RobotReading:
 @dataclass(frozen=True, eq=False, kw_only=True)
 class EmulatedObservation(Observation):
     """An :class:`Observation` whose base fields are ground truth (for metrics) plus
-    ``sensors``: what the robot itself reports (the only thing a controller may use)."""
+    ``sensors``: what the robot itself reports (the only thing a controller may use).
+    """
 
     sensors: NaoSensors

@@ -51,6 +51,7 @@ from naowbc.actuators import JointMotors
 from naowbc.backends.base import (
     Backend,
     BackendInfo,
+    Command,
     ExternalForce,
     Observation,
     TorqueCommand,
@@ -88,7 +89,7 @@ class DartBackend(OnDartWorld, Backend):
         collision_detector: str = "bullet",
         ball_damping: tuple[float, float] = (0.0, 0.0),
         motors: JointMotors | None = None,
-    ):
+    ) -> None:
         self.nao = nao
         self.sim = DartWorld(
             nao, physics_dt, ground_friction, ball, collision_detector, ball_damping
@@ -119,19 +120,23 @@ class DartBackend(OnDartWorld, Backend):
         )
 
     def reset(self, q: np.ndarray, v: np.ndarray) -> Observation:
+        """See :meth:`Backend.reset`."""
         return self.sim.reset(q, v)
 
     def step(
         self,
-        command: TorqueCommand,
+        command: Command,
         duration_s: float,
         external_forces: Sequence[ExternalForce] = (),
     ) -> Observation:
-        """See :meth:`Backend.step`: ``command.torques`` (na,) held for ``duration_s``. Runs
+        """Advance the simulation by ``duration_s`` with ``command.torques`` held.
+
+        See :meth:`Backend.step`: ``command.torques`` (na,) held for ``duration_s``. Runs
         ``duration_s / physics_dt`` DART steps with the same torques and pushes; the
         observed contacts, wrenches and CoP are those of the last physics step (after a
         reset: contact flags from geometry, zero wrenches), the fall quantities those of
-        every step (:class:`PhysicsSteps`)."""
+        every step (:class:`PhysicsSteps`).
+        """
         if not isinstance(command, TorqueCommand):
             raise NaowbcError(
                 f"the dart backend is torque controlled: it takes a TorqueCommand, got "
@@ -175,10 +180,14 @@ class DartBackend(OnDartWorld, Backend):
     # --- internals -----------------------------------------------------------------------
 
     def _motor_torque(self, tau: np.ndarray) -> np.ndarray:
-        """The motors' torques for command ``tau`` at the current joint speeds, to apply
+        """The motors' torques for command ``tau`` at the current joint speeds.
+
+        The motors' torques for command ``tau`` at the current joint speeds, to apply
         this step, and which joints are on the envelope's slope (their damping becomes
-        ``viscous + b`` for the step; see the module docstring)."""
+        ``viscous + b`` for the step; see the module docstring).
+        """
         motors = self.motors
+        assert motors is not None  # called only with motors (step)
         velocity = self.skeleton.getVelocities()[self._joint_dofs]
         lower, upper = motors.torque_bounds(velocity)
         # The slope runs from stall at rest to −stall at twice the no-load speed, where the

@@ -44,7 +44,7 @@ def strip_massless_fixed_links(urdf_text: str) -> str:
     """
     urdf = parse_urdf(urdf_text)
     parents = {j.parent for j in urdf.joints}
-    drop_links: set[str] = set()
+    drop_links: set[str | None] = set()  # UrdfJoint.child is None for a joint without <child>
     for joint in urdf.joints:
         if joint.child in urdf.massive_links:
             continue
@@ -90,7 +90,7 @@ class DartStateMap:
     - ``free_dart_indices``: the six FreeJoint dofs (``0..5``), angular first.
     """
 
-    def __init__(self, nao: NaoModel, skeleton: dart.dynamics.Skeleton):
+    def __init__(self, nao: NaoModel, skeleton: dart.dynamics.Skeleton) -> None:
         self.nao = nao
         self.skeleton = skeleton
         self.ndofs = skeleton.getNumDofs()

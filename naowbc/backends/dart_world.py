@@ -63,7 +63,7 @@ class DartWorld:
         ball: tuple[float, float, Sequence[float]] | None = None,
         collision_detector: str = "bullet",
         ball_damping: tuple[float, float] = (0.0, 0.0),
-    ):
+    ) -> None:
         if not (np.isfinite(physics_dt) and physics_dt > 0):
             raise NaowbcError(f"physics_dt = {physics_dt!r}: must be a positive number of seconds")
         if not (np.isfinite(ground_friction) and ground_friction >= 0):
@@ -211,7 +211,8 @@ class DartWorld:
 
     def reset(self, q: np.ndarray, v: np.ndarray) -> Observation:
         """Put the robot in state ``(q, v)`` (the controller model's convention) and the
-        ball at its start, at time 0, no forces; contact flags from a geometric query."""
+        ball at its start, at time 0, no forces; contact flags from a geometric query.
+        """
         q = np.asarray(q, dtype=float)
         v = np.asarray(v, dtype=float)
         if q.shape != (self.nao.nq,) or v.shape != (self.nao.nv,):
@@ -247,7 +248,8 @@ class DartWorld:
 
     def advance(self, pushes) -> None:
         """One physics step with ``pushes`` (from :meth:`resolve_pushes`) acting on it; the
-        robot's joint commands or forces must be set before."""
+        robot's joint commands or forces must be set before.
+        """
         for body, force, point in pushes:
             # world-frame force (isForceLocal=False) at a point in body coordinates
             body.addExtForce(force, point, False, True)
@@ -278,7 +280,8 @@ class DartWorld:
 
     def record_physics_step(self, contacts, joint_torques: np.ndarray) -> None:
         """Append this physics step's truth (:class:`PhysicsSteps`): about 20 us (measured
-        with four contacts), against 115-180 us for the step itself."""
+        with four contacts), against 115-180 us for the step itself.
+        """
         others = tuple(sorted(self._non_foot_bodies(contacts)))
         up_z = float(self.root_body.getTransform().rotation()[2, 2])
         velocities = self.skeleton.getVelocities()[self.joint_dofs]
@@ -406,14 +409,16 @@ class DartWorld:
 def damping_rate(fraction_per_s: float) -> float:
     """The continuous decay rate (1/s) of Webots' ``Damping``: a body losing the fraction
     ``c`` of its speed per second, ``v(t + 1 s) = (1 − c) v(t)``, obeys ``v̇ = −k v`` with
-    ``k = −ln(1 − c)`` (0.186 /s for c = 0.17, 1.20 /s for c = 0.7)."""
+    ``k = −ln(1 − c)`` (0.186 /s for c = 0.17, 1.20 /s for c = 0.7).
+    """
     return -math.log1p(-fraction_per_s)
 
 
 def _cop(wrench_origin: np.ndarray) -> np.ndarray:
     """CoP on the ground plane z = 0 from the total contact wrench ``[F, M]`` about the
     world origin (world axes): ``p = (-M_y / F_z, M_x / F_z, 0)`` is where the moment has
-    no x, y components. NaN when the feet carry (almost) no vertical force."""
+    no x, y components. NaN when the feet carry (almost) no vertical force.
+    """
     fz = wrench_origin[2]
     if fz < MIN_COP_FORCE_N:
         return np.full(3, np.nan)
@@ -422,7 +427,8 @@ def _cop(wrench_origin: np.ndarray) -> np.ndarray:
 
 class OnDartWorld:
     """What a backend built on a :class:`DartWorld` (``self.sim``) shows of it, for tests
-    and tools: the DART world, the robot's skeleton, the ball, the state map, the time."""
+    and tools: the DART world, the robot's skeleton, the ball, the state map, the time.
+    """
 
     sim: DartWorld
 

@@ -179,7 +179,8 @@ class PlantError:
     scaled by ``1 + u`` with ``|u| <= mass_fraction`` (its inertia about the CoM with it),
     its CoM moves by up to ``com_offset_m`` along each of its axes, and each encoder reads
     its joint plus a constant offset of up to ``encoder_offset_rad``; all uniform, drawn
-    from the backend's seed (:meth:`EmulatedBackend.plant_offsets`)."""
+    from the backend's seed (:meth:`EmulatedBackend.plant_offsets`).
+    """
 
     mass_fraction: float = 0.0
     com_offset_m: float = 0.0
@@ -240,7 +241,7 @@ class EmulatedBackend(OnDartWorld, Backend):
         fixed_base: bool = False,
         plant_error: PlantError | None = None,
         ground_truth: bool = True,
-    ):
+    ) -> None:
         if isinstance(profile, str):
             profile = profile_with_overrides(profile)
         if not isinstance(profile, NaoProfile):
@@ -321,7 +322,8 @@ class EmulatedBackend(OnDartWorld, Backend):
         """The controller's model with the plant's (perturbed) link inertias: ground truth
         for metrics of mass-dependent quantities (CoM, CP, centroidal momentum). Each DART
         body's inertia, moved from its link frame into its Pinocchio joint's, summed per
-        joint (a locked child's with its parent, as the reduced model does)."""
+        joint (a locked child's with its parent, as the reduced model does).
+        """
         model = pin.Model(self.nao.model)
         inertias = [pin.Inertia.Zero() for _ in range(model.njoints)]
         for body in self.skeleton.getBodyNodes():
@@ -339,7 +341,8 @@ class EmulatedBackend(OnDartWorld, Backend):
     def _perturb_plant(self, error: PlantError) -> np.ndarray:
         """Scale and shift every link's mass and CoM in the DART plant; return the encoder
         offsets (na,). Drawn from a stream of the seed of its own (the sensor noise keeps
-        its stream), so the same seed gives the same plant."""
+        its stream), so the same seed gives the same plant.
+        """
         rng = np.random.default_rng([self.seed, 1])
         for body in self.skeleton.getBodyNodes():
             inertia = body.getInertia()
@@ -370,7 +373,8 @@ class EmulatedBackend(OnDartWorld, Backend):
     @property
     def info(self) -> BackendInfo:
         """Position actuation at the profile's cycle; the profile's gyro; ground truth unless
-        built with ``ground_truth=False``."""
+        built with ``ground_truth=False``.
+        """
         return BackendInfo(
             actuation="position",
             control_period_s=self.profile.cycle_s,
@@ -392,7 +396,8 @@ class EmulatedBackend(OnDartWorld, Backend):
     @property
     def applied_command(self) -> PositionCommand:
         """The command the controller's joints' servos follow now (after latency, limits and
-        hip coupling)."""
+        hip coupling).
+        """
         u, s = self._applied
         na = self.nao.na
         return PositionCommand(u[:na].copy(), s[:na].copy())
@@ -450,7 +455,8 @@ class EmulatedBackend(OnDartWorld, Backend):
         """Advance exactly one low-level cycle (``duration_s``, if given, must be the
         profile's cycle). ``command``, a :class:`PositionCommand`, acts from the next cycle
         (after ``latency_cycles``); this cycle runs the command latched earlier.
-        ``external_forces`` (pushes, as on the ``dart`` backend) act for this cycle."""
+        ``external_forces`` (pushes, as on the ``dart`` backend) act for this cycle.
+        """
         if self._rng is None:
             raise NaowbcError("reset the emulated backend before stepping it")
         if duration_s is not None and abs(duration_s - self.profile.cycle_s) > 1e-9:
@@ -522,7 +528,8 @@ class EmulatedBackend(OnDartWorld, Backend):
 
     def _accel_step(self, gravity: np.ndarray) -> np.ndarray:
         """The accelerometer point's specific force over the last physics step, torso
-        frame; remembers the point's velocity for the next."""
+        frame; remembers the point's velocity for the next.
+        """
         point_velocity = np.asarray(self._torso.getLinearVelocity(self._accel_offset))
         rotation = np.asarray(self._torso.getTransform().rotation())
         acceleration = (point_velocity - self._accel_point_velocity) / self.physics_dt
@@ -536,7 +543,8 @@ class EmulatedBackend(OnDartWorld, Backend):
         """``servo_law: pd``: each plant joint's stiffness ``K = τ_s / e_sat``, its
         unloaded inertia ``J`` (the diagonal of DART's mass matrix with the torso welded,
         at the zero posture, before any plant error: the nominal robot) and damping
-        ``B = 2 ζ √(K J)``."""
+        ``B = 2 ζ √(K J)``.
+        """
         positions = self.skeleton.getPositions()
         self.skeleton.setPositions(np.zeros_like(positions))
         inertia = np.diag(np.asarray(self.skeleton.getMassMatrix()))[self._plant_dofs].copy()
@@ -545,7 +553,8 @@ class EmulatedBackend(OnDartWorld, Backend):
 
     def _position_loop_step(self, u, s, q, qd, limit):
         """One physics step of ``servo_law: pd``; returns (reference y, the drive train's
-        torque, the motor's torque) per plant joint."""
+        torque, the motor's torque) per plant joint.
+        """
         h, idx, gains = self.physics_dt, self._plant_dofs, self._pd_gains
         motors = self.servos.motors
         yd_old = self._ref_v.copy()
@@ -599,7 +608,8 @@ class EmulatedBackend(OnDartWorld, Backend):
 
     def _latch(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
         """Validate a command; return (positions clipped to the limits, stiffness), with the
-        right hip yaw-pitch following the left one."""
+        right hip yaw-pitch following the left one.
+        """
         positions, stiffness = command_arrays(
             command, self.nao.na, "the emulated NAO is position controlled: it"
         )
@@ -619,7 +629,8 @@ class EmulatedBackend(OnDartWorld, Backend):
 
     def _gearbox_friction(self, qd: np.ndarray) -> np.ndarray:
         """The gearbox's kinetic friction on joints moving at ``qd``: ``−τ_c sign(q̇) − d q̇``
-        (0 on a joint at rest, below 1e-6 rad/s)."""
+        (0 on a joint at rest, below 1e-6 rad/s).
+        """
         motors = self.servos.motors
         kinetic = -motors.coulomb_friction_nm * np.sign(qd) - motors.viscous_friction_nms * qd
         return np.where(np.abs(qd) > 1e-6, kinetic, 0.0)

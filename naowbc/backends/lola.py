@@ -71,7 +71,8 @@ def reading_from_frame(
     low_battery: float = 0.2,
 ) -> RobotReading:
     """The :class:`RobotReading` of one LoLA sensor map: values as sent, in the model's
-    joint order and naowbc's conventions; warnings for hot joints and a low battery."""
+    joint order and naowbc's conventions; warnings for hot joints and a low battery.
+    """
     fsr = {side: frame.fsr[4 * i : 4 * i + 4].copy() for i, side in enumerate(FOOT_SIDES)}
     charge = float(frame.battery[BATTERY_CHARGE])
     status = joints.to_model(frame.status).astype(int)
@@ -125,7 +126,7 @@ class LolaBackend(Backend):
         low_battery: float = 0.2,
         connect_timeout_s: float = 1.0,
         leds: Mapping[str, Sequence[float]] | None = None,
-    ):
+    ) -> None:
         if not (watchdog_s > 0 and math.isfinite(watchdog_s)):
             raise NaowbcError(f"watchdog_s = {watchdog_s!r}: a positive number of seconds")
         if accel_sign not in (-1.0, 1.0):
@@ -158,7 +159,8 @@ class LolaBackend(Backend):
 
     def reset(self, q: np.ndarray | None = None, v: np.ndarray | None = None) -> RobotReading:
         """Connect (taking the lock) and return the first sensor message. ``q, v`` are
-        ignored: a real robot is where it is."""
+        ignored: a real robot is where it is.
+        """
         self.close()
         self._take_lock()
         try:
@@ -178,7 +180,8 @@ class LolaBackend(Backend):
         external_forces: Sequence[ExternalForce] = (),
     ) -> RobotReading:
         """Answer the newest sensor message with ``command`` (model order) and return the
-        next one. ``duration_s`` must be one LoLA cycle; a real robot takes no pushes."""
+        next one. ``duration_s`` must be one LoLA cycle; a real robot takes no pushes.
+        """
         if self._sock is None or self._frame is None:
             raise NaowbcError("reset (connect) the lola backend before stepping it")
         if abs(duration_s - CYCLE_S) > 1e-9:
@@ -259,7 +262,8 @@ class LolaBackend(Backend):
 
     def _wait_for_message(self) -> LolaFrame:
         """Block until at least one complete message arrives (within the watchdog), read
-        everything that is there, and return the newest message."""
+        everything that is there, and return the newest message.
+        """
         deadline = time.monotonic() + self.watchdog_s
         newest = None
         while True:
@@ -275,7 +279,8 @@ class LolaBackend(Backend):
 
     def _drain(self, newest: LolaFrame | None) -> LolaFrame | None:
         """Read all bytes available now and decode every complete message (any bad one
-        is a fault, not only the newest); return the newest (``newest`` if none came)."""
+        is a fault, not only the newest); return the newest (``newest`` if none came).
+        """
         while True:
             try:
                 data = self._sock.recv(65536)

@@ -144,7 +144,8 @@ def encode_command(
     """One answer map: ``Position`` and ``Stiffness`` (25 each, :data:`LOLA_JOINTS` order)
     and every LED array of :data:`LED_LENGTHS` (``leds`` overrides some; the rest are off),
     floats as float32. Raises :class:`NaowbcError` instead of sending a non-finite value or
-    a stiffness outside [0, 1]: the last check before the wire."""
+    a stiffness outside [0, 1]: the last check before the wire.
+    """
     body = {
         "Position": _finite_floats("Position", positions, N_JOINTS),
         "Stiffness": _finite_floats("Stiffness", stiffness, N_JOINTS),
@@ -162,7 +163,8 @@ def encode_command(
 
 def encode_sensors(frame: Mapping[str, Sequence]) -> bytes:
     """One sensor map as LoLA sends it: floats as float32, ``Status`` as integers,
-    ``RobotConfig`` as strings. Values are written as given (a server may inject NaN)."""
+    ``RobotConfig`` as strings. Values are written as given (a server may inject NaN).
+    """
     body = {}
     for key, values in frame.items():
         if key == "RobotConfig":
@@ -183,7 +185,7 @@ class MessageReader:
     but not ended (a truncated message, if the stream ends now).
     """
 
-    def __init__(self, max_message_bytes: int = MAX_MESSAGE_BYTES):
+    def __init__(self, max_message_bytes: int = MAX_MESSAGE_BYTES) -> None:
         self._unpacker = msgpack.Unpacker(raw=False, max_buffer_size=4 * max_message_bytes)
         self._fed = 0
         self._consumed = 0  # the stream offset after the last complete message
@@ -229,7 +231,8 @@ def _numbers(message: Mapping, key: str, length: int) -> np.ndarray:
 @dataclass(frozen=True, eq=False)
 class LolaFrame:
     """One decoded sensor map, arrays in LoLA's order and units (docs/nao-hardware.md
-    §8.2); ``current``, ``sonar`` and ``robot_config`` are None when absent."""
+    §8.2); ``current``, ``sonar`` and ``robot_config`` are None when absent.
+    """
 
     position: np.ndarray
     stiffness: np.ndarray
@@ -250,7 +253,8 @@ def decode_sensors(message: object) -> LolaFrame:
     """Check and convert one sensor map. A message that is not a map, or an array of the
     wrong length or type, raises :class:`RobotFault` ``malformed``; a missing category
     ``missing_key``. Values are passed through as sent (NaN included: judging values is
-    the safety layer's job)."""
+    the safety layer's job).
+    """
     if not isinstance(message, dict):
         raise RobotFault("malformed", f"a LoLA message must be a map, got {type(message).__name__}")
     missing = [key for key in REQUIRED_SENSORS if key not in message]
@@ -285,7 +289,8 @@ def decode_sensors(message: object) -> LolaFrame:
 
 def decode_command(message: object) -> tuple[np.ndarray, np.ndarray]:
     """``(positions, stiffness)`` (25 each) of one answer map (the server's side). Raises
-    :class:`NaowbcError` for a map without them; values are returned as sent."""
+    :class:`NaowbcError` for a map without them; values are returned as sent.
+    """
     if not isinstance(message, dict):
         raise NaowbcError(f"a LoLA command must be a map, got {type(message).__name__}")
     try:
@@ -310,7 +315,9 @@ class JointMap:
     as B-Human sends joints it switches off.
     """
 
-    def __init__(self, joint_names: Sequence[str], locked: Mapping[str, float] | None = None):
+    def __init__(
+        self, joint_names: Sequence[str], locked: Mapping[str, float] | None = None
+    ) -> None:
         self.joint_names = tuple(joint_names)
         self.locked = dict(locked or {})
         known = set(LOLA_JOINTS) | {"RHipYawPitch"}
@@ -347,7 +354,8 @@ class JointMap:
         self, positions: np.ndarray, stiffness: np.ndarray, measured: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
         """LoLA's ``Position`` and ``Stiffness`` (25,) for a command in model order;
-        ``measured`` is the latest LoLA ``Position`` (25,), sent back for free slots."""
+        ``measured`` is the latest LoLA ``Position`` (25,), sent back for free slots.
+        """
         positions = np.asarray(positions, dtype=float)
         stiffness = np.asarray(stiffness, dtype=float)
         na = len(self.joint_names)

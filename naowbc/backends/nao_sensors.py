@@ -1,11 +1,15 @@
-"""The emulated NAO's sensor models, as pure functions (docs/nao-hardware.md §7): the
+"""The emulated NAO's sensor models, as pure functions.
+
+The emulated NAO's sensor models, as pure functions (docs/nao-hardware.md §7): the
 encoders' quantization and the four force cells under each sole (the foot's normal force
-and CoP split onto the cells, and back)."""
+and CoP split onto the cells, and back).
+"""
 
 from __future__ import annotations
 
 import math
 from itertools import combinations
+from typing import cast
 
 import numpy as np
 import pinocchio as pin
@@ -25,15 +29,19 @@ def quantize_angle(q: np.ndarray, bits: int) -> np.ndarray:
 
 
 def fsr_cell_positions(nao: NaoModel) -> dict[str, np.ndarray]:
-    """Per foot, (4, 2) FSR cell positions (x, y) in m in the sole frame, cells in
-    :data:`naowbc.model.FSR_FRAMES` order (FL, FR, RL, RR; docs/nao-hardware.md §7.3)."""
+    """Per foot, the (4, 2) FSR cell positions in the sole frame.
+
+    Per foot, (4, 2) FSR cell positions (x, y) in m in the sole frame, cells in
+    :data:`naowbc.model.FSR_FRAMES` order (FL, FR, RL, RR; docs/nao-hardware.md §7.3).
+    """
     data = nao.create_data()
     pin.framesForwardKinematics(nao.model, data, nao.neutral())
     cells = {}
     for side in FOOT_SIDES:
         sole = data.oMf[nao.frame_id(FOOT_FRAMES[side])]
-        local = [sole.actInv(data.oMf[nao.frame_id(f)]).translation for f in FSR_FRAMES[side]]
-        local = np.array(local)
+        local = np.array(
+            [sole.actInv(data.oMf[nao.frame_id(f)]).translation for f in FSR_FRAMES[side]]
+        )
         if np.abs(local[:, 2]).max() > 1e-9:
             raise ModelError(f"the FSR frames of the {side} foot are not on the sole plane")
         cells[side] = local[:, :2].copy()
@@ -51,7 +59,7 @@ class FsrCells:
     of the quadrilateral first (total force kept, CoP as close as possible).
     """
 
-    def __init__(self, positions: np.ndarray):
+    def __init__(self, positions: np.ndarray) -> None:
         self.positions = np.asarray(positions, dtype=float)
         if self.positions.shape != (4, 2):
             raise ModelError(f"FSR positions must be (4, 2), got {self.positions.shape}")
@@ -72,7 +80,10 @@ class FsrCells:
             return np.zeros(4)
         weights = self._weights(np.asarray(cop, dtype=float))
         if weights is None:
-            weights = self._weights(self._nearest_on_boundary(np.asarray(cop, dtype=float)))
+            # a point of the cells' quadrilateral has a non-negative solution
+            weights = cast(
+                np.ndarray, self._weights(self._nearest_on_boundary(np.asarray(cop, dtype=float)))
+            )
         return normal_force * weights
 
     def cop(self, forces: np.ndarray) -> np.ndarray:
@@ -107,4 +118,4 @@ class FsrCells:
             d = float((p - c) @ (p - c))
             if d < best_d:
                 best, best_d = c, d
-        return best
+        return cast(np.ndarray, best)  # set by the first edge (d < inf)

@@ -104,7 +104,8 @@ def import_qi():
 
 def joint_key(joint: str, what: str) -> str:
     """The ALMemory key of a joint's ``what``: ``"Position/Sensor"``, ``"Position/Actuator"``,
-    ``"Hardness/Actuator"``, ``"Temperature/Sensor"`` (value), ``"Temperature/Status"``."""
+    ``"Hardness/Actuator"``, ``"Temperature/Sensor"`` (value), ``"Temperature/Status"``.
+    """
     if what == "Temperature/Status":
         return f"{PREFIX}{joint}/Temperature/Sensor/Status"
     return f"{PREFIX}{joint}/{what}/Value"
@@ -112,7 +113,8 @@ def joint_key(joint: str, what: str) -> str:
 
 def device_key(name: str) -> str:
     """``Device/SubDeviceList/<name>/Sensor/Value`` (an inertial, FSR, button or battery
-    sensor)."""
+    sensor).
+    """
     return f"{PREFIX}{name}/Sensor/Value"
 
 
@@ -171,7 +173,8 @@ class SensorKeys:
 
 def sensor_keys(joint_names: Sequence[str], has_yaw_gyro: bool = True) -> SensorKeys:
     """The ALMemory keys of everything :class:`NaoSensors` holds (docs/nao-hardware.md §8.3),
-    for a model's ``joint_names``; V4 (``has_yaw_gyro=False``) has no GyroscopeZ key."""
+    for a model's ``joint_names``; V4 (``has_yaw_gyro=False``) has no GyroscopeZ key.
+    """
     joints = driven_joints(joint_names)
     keys: list[str] = []
     for what in ("Position/Sensor", "Hardness/Actuator", "Temperature/Sensor"):
@@ -209,7 +212,8 @@ def decode_reading(
     """``(DCM time in ms, sensors)`` of one ``getListData`` reply, values as read (NaN,
     out-of-range and stale values pass); ``time_s`` is the DCM time in s (the caller makes
     it relative). RHipYawPitch gets LHipYawPitch's readings. RobotFault ``malformed`` if
-    the reply is not a list of numbers of the right length."""
+    the reply is not a list of numbers of the right length.
+    """
     x = _numbers(keys, values)
     dcm_time = values[keys.block("dcm_time").start]
     if isinstance(dcm_time, bool) or not isinstance(dcm_time, int):
@@ -282,7 +286,7 @@ class NaoqiBackend(Backend):
         command_delay_ms: int = 10,
         accel_sign: float = 1.0,
         connect_timeout_s: float = 5.0,
-    ):
+    ) -> None:
         if version not in VERSIONS:
             raise NaowbcError(f"version = {version!r}: the DCM drives " + " or ".join(VERSIONS))
         if not (isinstance(url, str) and url.startswith(("tcp://", "tcps://"))):
@@ -342,7 +346,8 @@ class NaoqiBackend(Backend):
 
     def reset(self, q: np.ndarray | None = None, v: np.ndarray | None = None) -> RobotReading:
         """Connect, make the command aliases, read the first sensors (``q``, ``v`` are
-        ignored: a real robot is where it is). Sends no command."""
+        ignored: a real robot is where it is). Sends no command.
+        """
         self.close()
         qi = import_qi()
         self._disconnected = False
@@ -405,7 +410,8 @@ class NaoqiBackend(Backend):
 
     def close(self) -> None:
         """Release the aliases (the served robot's controller lock) and disconnect. The DCM
-        keeps the last command (§8.1): stop the robot (stiffness down) before closing."""
+        keeps the last command (§8.1): stop the robot (stiffness down) before closing.
+        """
         session, self._session = self._session, None
         if session is None:
             return
@@ -426,7 +432,8 @@ class NaoqiBackend(Backend):
         """A plain TCP connection first: with Pinocchio loaded before libqi (both bring
         their own Boost), freeing a qi session whose connect failed hangs the process
         (docs/nao-hardware.md §8.3), so a robot that is not there must be seen before a
-        session exists."""
+        session exists.
+        """
         host, _, port = self.url.split("://", 1)[1].rpartition(":")
         try:
             with socket.create_connection((host.strip("[]"), int(port)), self.connect_timeout_s):
@@ -486,7 +493,8 @@ class NaoqiBackend(Backend):
         cycle's DCM time and its reading's arrival here (local clock minus DCM clock, ms;
         :meth:`_track_lag`), so the next cycle's data is due at ``DCM/Time + period + lag``. (Timing
         the read from the previous reading's arrival instead lets every read slip by a
-        round trip until a cycle is skipped.)"""
+        round trip until a cycle is skipped.)
+        """
         deadline = self._last_new_wall + self.watchdog_s
         due_ms = self._last_ms + 1000 * CONTROL_PERIOD_S + self._lag_ms
         pause = due_ms / 1000.0 - time.monotonic()
@@ -518,7 +526,8 @@ class NaoqiBackend(Backend):
     def _track_lag(self, dcm_ms: int, now: float) -> None:
         """``lag``: the lower quartile of the last 50 arrival lags (local clock minus DCM
         clock, ms). The minimum would be the earliest a reading ever came, so that with a
-        jittery cycle most reads would come too early and be repeated."""
+        jittery cycle most reads would come too early and be repeated.
+        """
         self._lags.append(1000.0 * now - dcm_ms)
         self._lag_ms = float(np.percentile(self._lags, 25))
 
@@ -529,7 +538,8 @@ class NaoqiBackend(Backend):
 
     def _wire_values(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
         """The command's values for the aliases; never anything non-finite (checked here,
-        at the wire), stiffness in [0, 1]."""
+        at the wire), stiffness in [0, 1].
+        """
         positions, stiffness = command_arrays(command, self.nao.na, "the DCM")
         positions, stiffness = positions[self._command_index], stiffness[self._command_index]
         joints = driven_joints(self.nao.joint_names)
@@ -555,6 +565,7 @@ def _alias_keys(made: Any) -> list:
 
 def _time_separate(alias: str, date_ms: int, values: np.ndarray) -> list:
     """``[alias, "ClearAll", "time-separate", 0, [date], [[v] per actuator]]`` (§8.1),
-    with plain Python floats (qi sends them as doubles; a real DCM converts to ALValue)."""
+    with plain Python floats (qi sends them as doubles; a real DCM converts to ALValue).
+    """
     assert np.isfinite(values).all(), "non-finite value at the wire"
     return [alias, "ClearAll", "time-separate", 0, [int(date_ms)], [[float(v)] for v in values]]

@@ -36,13 +36,15 @@ BackendFactory = Callable[[Any, NaoModel], Backend]
 
 def plant_profile(scenario) -> NaoProfile:
     """The robot as a simulated backend plays it: ``backend.profile`` with
-    ``backend.profile_overrides`` (the controller does not see these)."""
+    ``backend.profile_overrides`` (the controller does not see these).
+    """
     return profile_with_overrides(scenario.backend.profile, scenario.backend.profile_overrides)
 
 
 def actuator_motors(scenario, nao: NaoModel) -> JointMotors:
     """The motors as the torque-controlled simulation plays them: the robot version's
-    (``backend.actuators: motor``) or ideal sources at their stall torques (``ideal``)."""
+    (``backend.actuators: motor``) or ideal sources at their stall torques (``ideal``).
+    """
     motors = joint_motors(plant_profile(scenario), nao.joint_names)
     return motors if scenario.backend.actuators == "motor" else motors.ideal()
 

@@ -2,7 +2,8 @@
 (docs/nao-hardware.md §5): each joint's PT2 reference (B-Human's measured fits), its
 stiffness-limited motor, and the position loop's gains of the torque law; the step-response
 figures the tests compare with the fits. The physics that uses them is
-:mod:`naowbc.backends.emulated`."""
+:mod:`naowbc.backends.emulated`.
+"""
 
 from __future__ import annotations
 
@@ -21,7 +22,8 @@ from naowbc.robot_description import NaoProfile, PT2Target, joint_motors
 @dataclass(frozen=True, eq=False)
 class JointServos:
     """Per-joint servo parameters in ``nao.joint_names`` order: the PT2 targets ``T`` s,
-    ``D``, ``K``, ``V`` rad/s and the joints' motors and gearboxes ``motors``."""
+    ``D``, ``K``, ``V`` rad/s and the joints' motors and gearboxes ``motors``.
+    """
 
     T: np.ndarray
     D: np.ndarray
@@ -52,7 +54,8 @@ def joint_servos(profile: NaoProfile, joint_names: Sequence[str]) -> JointServos
 class PositionLoopGains:
     """``servo_law: pd``, per plant joint: the position loop's stiffness ``K`` N·m/rad,
     damping ``B`` N·m·s/rad, and the unloaded inertia ``J`` kg·m² its gains and its
-    acceleration feedforward are set for."""
+    acceleration feedforward are set for.
+    """
 
     stiffness: np.ndarray
     damping: np.ndarray
@@ -63,7 +66,8 @@ def position_loop_gains(
     profile: NaoProfile, servos: JointServos, inertia: np.ndarray
 ) -> PositionLoopGains:
     """``K = τ_s / servo_saturation_error_rad`` (the error that asks for the stall torque)
-    and ``B = 2 ζ √(K J)`` (``ζ = servo_damping_ratio`` on the unloaded inertia ``J``)."""
+    and ``B = 2 ζ √(K J)`` (``ζ = servo_damping_ratio`` on the unloaded inertia ``J``).
+    """
     inertia = np.asarray(inertia, dtype=float)
     stiffness = servos.stall / profile.servo_saturation_error_rad
     damping = 2.0 * profile.servo_damping_ratio * np.sqrt(stiffness * inertia)
@@ -72,7 +76,8 @@ def position_loop_gains(
 
 def pt2_transition(T: np.ndarray, D: np.ndarray, dt: float) -> np.ndarray:
     """(2, 2, n): the exact one-step map of ``[y − K u, ẏ]`` for ``T² ÿ + 2 D T ẏ + y = K u``
-    with ``u`` held over ``dt``, per joint (``expm`` of the 2x2 system matrix)."""
+    with ``u`` held over ``dt``, per joint (``expm`` of the 2x2 system matrix).
+    """
     T, D = np.atleast_1d(np.asarray(T, dtype=float)), np.atleast_1d(np.asarray(D, dtype=float))
     maps = [
         expm(np.array([[0.0, 1.0], [-1.0 / t**2, -2.0 * d / t]]) * dt)
@@ -99,7 +104,8 @@ def pt2_step_response(target: PT2Target, t: np.ndarray) -> np.ndarray:
 def pt2_step_metrics(target: PT2Target) -> tuple[float, float]:
     """``(t63, overshoot)`` of the PT2 unit step: the first time the response reaches
     1 − 1/e (63.2 %) of its final value ``K``, and the peak's excess over ``K`` as a
-    fraction (``exp(−π D / √(1 − D²))`` for ``D < 1``, else 0)."""
+    fraction (``exp(−π D / √(1 − D²))`` for ``D < 1``, else 0).
+    """
     level = 1.0 - math.exp(-1.0)
     lo, hi = 0.0, target.T
     while pt2_step_response(target, hi) / target.K < level:
@@ -118,7 +124,8 @@ def step_response_metrics(
 ) -> tuple[float, float]:
     """``(t63, overshoot)`` of a sampled step response from ``start`` to ``final``: the
     first time (linear interpolation between samples) ``y`` covers 63.2 % of the step, and
-    the largest excess beyond ``final`` as a fraction of the step (0 if none)."""
+    the largest excess beyond ``final`` as a fraction of the step (0 if none).
+    """
     t = np.asarray(t, dtype=float)
     s = (np.asarray(y, dtype=float) - start) / (final - start)
     level = 1.0 - math.exp(-1.0)

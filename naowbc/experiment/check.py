@@ -1,4 +1,6 @@
-"""``naowbc run SCENARIO --check`` (docs/design.md §1): connect to the scenario's robot, read
+"""``naowbc run SCENARIO --check``: read a robot's sensors, drive nothing.
+
+``naowbc run SCENARIO --check`` (docs/design.md §1): connect to the scenario's robot, read
 one second of sensors, report its state; drive nothing.
 
 Only holds at zero stiffness are sent: each cycle a :class:`PositionCommand` of the joints'
@@ -11,10 +13,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 
-from naowbc.backends.base import NaoSensors, PositionCommand
+from naowbc.backends.base import NaoSensors, PositionCommand, RobotReading
 from naowbc.backends.registry import make_backend
 from naowbc.control.stance import standing_configuration
 from naowbc.errors import NaowbcError
@@ -28,8 +31,11 @@ CHECK_DURATION_S = 1.0
 
 @dataclass(frozen=True, eq=False)
 class CheckReport:
-    """What ``--check`` read: the last reading, the cycles read, the joint names, the
-    range each joint's angle moved over the second, and every warning seen."""
+    """What ``--check`` read.
+
+    What ``--check`` read: the last reading, the cycles read, the joint names, the
+    range each joint's angle moved over the second, and every warning seen.
+    """
 
     backend: str
     joint_names: tuple[str, ...]
@@ -65,9 +71,12 @@ class CheckReport:
 
 
 def check_robot(scenario: Scenario, duration_s: float = CHECK_DURATION_S) -> CheckReport:
-    """Connect to ``scenario``'s backend, read ``duration_s`` of sensors while sending
+    """Read ``duration_s`` of ``scenario``'s robot's sensors while holding it at zero stiffness.
+
+    Connect to ``scenario``'s backend, read ``duration_s`` of sensors while sending
     zero-stiffness holds, and return what was read. Raises :class:`NaowbcError` for a
-    torque-controlled backend and lets a :class:`~naowbc.errors.RobotFault` through."""
+    torque-controlled backend and lets a :class:`~naowbc.errors.RobotFault` through.
+    """
     nao = build_model(scenario)
     q0 = standing_configuration(nao, scenario.initial.support, scenario.initial.posture)
     with make_backend(scenario, nao) as backend:
@@ -78,7 +87,8 @@ def check_robot(scenario: Scenario, duration_s: float = CHECK_DURATION_S) -> Che
                 f"{scenario.backend.type!r} is torque controlled"
             )
         period = info.control_period_s or scenario.controller.dt
-        reading = backend.reset(q0, np.zeros(nao.nv))
+        # a position-controlled backend reports readings
+        reading = cast(RobotReading, backend.reset(q0, np.zeros(nao.nv)))
         sensors = reading.sensors
         low = high = np.asarray(sensors.joint_positions, dtype=float)
         warnings: list[str] = list(getattr(reading, "warnings", ()))
@@ -86,7 +96,7 @@ def check_robot(scenario: Scenario, duration_s: float = CHECK_DURATION_S) -> Che
         zero = np.zeros(nao.na)
         for _ in range(cycles):
             hold = PositionCommand(np.array(sensors.joint_positions, dtype=float), zero.copy())
-            reading = backend.step(hold, period)
+            reading = cast(RobotReading, backend.step(hold, period))
             sensors = reading.sensors
             low = np.minimum(low, sensors.joint_positions)
             high = np.maximum(high, sensors.joint_positions)

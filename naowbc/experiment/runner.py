@@ -104,7 +104,8 @@ def robot_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
 def controller_robot(scenario: Scenario) -> NaoProfile:
     """The robot description the controller assumes (docs/design.md §6): ``backend.profile``
     with ``controller.robot_overrides``. ``backend.profile_overrides`` changes the robot
-    (the plant) only, never this."""
+    (the plant) only, never this.
+    """
     overrides = getattr(scenario.controller, "robot_overrides", None)
     return profile_with_overrides(scenario.backend.profile, overrides)
 
@@ -134,7 +135,8 @@ def torso_tilt_deg(rotation_world: np.ndarray) -> float:
 @dataclass(frozen=True, eq=False)
 class DriverStep:
     """One control tick's output: the WBOSC tick, the torque it asked for, the command the
-    backend gets, and extra logged columns."""
+    backend gets, and extra logged columns.
+    """
 
     tick: ControlTick
     torque: np.ndarray
@@ -145,9 +147,10 @@ class DriverStep:
 class TorqueDriver:
     """DART's fully torque-controlled NAO (the paper's Sec. VI): the WBOSC sees the true
     state and its torque, saturated in the motors' envelope at the joints' speeds, is
-    applied for one tick."""
+    applied for one tick.
+    """
 
-    def __init__(self, controller: WboscController, motors: JointMotors):
+    def __init__(self, controller: WboscController, motors: JointMotors) -> None:
         self.controller = controller
         self.motors = motors
 
@@ -170,9 +173,12 @@ class TorqueDriver:
 
 class PositionDriver:
     """A position-controlled NAO (the paper's Sec. VII): sensors → estimator → virtual
-    model → WBOSC → joint positions. Ground truth is used for metrics only."""
+    model → WBOSC → joint positions. Ground truth is used for metrics only.
+    """
 
-    def __init__(self, nao, controller, scenario: Scenario, q0, info: BackendInfo | None = None):
+    def __init__(
+        self, nao, controller, scenario: Scenario, q0, info: BackendInfo | None = None
+    ) -> None:
         from naowbc.control.ekf import EkfParams
         from naowbc.control.nao_loop import LoopConfig, PositionControlLoop
         from naowbc.control.virtual_model import VirtualModelConfig
@@ -226,7 +232,8 @@ class PositionDriver:
 
     def measure_on(self, plant: NaoModel) -> None:
         """Take the ground truth's mass-dependent quantities with ``plant``'s inertias (the
-        emulated robot's, which may differ from the controller's model)."""
+        emulated robot's, which may differ from the controller's model).
+        """
         self._plant, self._data = plant, plant.create_data()
 
     def truth(self, obs: Observation, step: DriverStep) -> RobotState:
@@ -368,9 +375,10 @@ class _Estimate:
     what the metrics and the recording take in place of the truth, from the controller's
     belief. The state is the WBOSC's input (the virtual model, its base oriented by the
     EKF or the on-board angles); foot contacts and the CoP come from the FSRs at the
-    belief's foot poses; pushes and the ball are unknown. Also logs the sensors."""
+    belief's foot poses; pushes and the ball are unknown. Also logs the sensors.
+    """
 
-    def __init__(self, nao: NaoModel):
+    def __init__(self, nao: NaoModel) -> None:
         self.nao = nao
         self._data = nao.create_data()
         self._fsr_ids = {side: [nao.frame_id(f) for f in FSR_FRAMES[side]] for side in tsc.SIDES}
@@ -421,7 +429,8 @@ class _Estimate:
 
 def _estimated_fall(belief: RobotState, com_start_z: float, time_s: float):
     """The fall criteria (docs/design.md §3) on the controller's belief: the estimated torso
-    tilt and CoM height (a non-foot contact cannot be seen without ground truth)."""
+    tilt and CoM height (a non-foot contact cannot be seen without ground truth).
+    """
     tilt = torso_tilt_deg(belief.torso_rotation_world)
     if tilt > FALL_TILT_DEG:
         return time_s, f"estimated torso tilt {tilt:.0f}° > {FALL_TILT_DEG:.0f}°"
@@ -445,7 +454,8 @@ def _active_pushes(scenario: Scenario, t: float) -> tuple[ExternalForce, ...]:
 
 def _first_fall(obs: Observation, com_start_z: float) -> tuple[float, str] | None:
     """The first physics step since the last observation that meets a fall criterion
-    (docs/design.md §3), as (its time, why), or None."""
+    (docs/design.md §3), as (its time, why), or None.
+    """
     steps = obs.physics_steps
     cos_tilt = math.cos(math.radians(FALL_TILT_DEG))
     for k in range(len(steps.time_s)):
@@ -467,7 +477,8 @@ def _true_task_terms(
 ):
     """The tick's operational tasks evaluated on the true state (the controller's own terms
     when it saw the true state), so that every task metric is the robot's, not the
-    controller's belief."""
+    controller's belief.
+    """
     if truth is tick.state:
         return tick.terms
     operational = {t.name for t in tick.terms if not t.joint_space}
@@ -478,9 +489,10 @@ def _true_task_terms(
 class _MotorMonitor:
     """Per tick, the worst joint speed as a fraction of its no-load speed and the worst
     torque's excess over the envelope (N·m), over the physics steps since the last tick,
-    against the robot version's real motors (whatever the simulation's actuators)."""
+    against the robot version's real motors (whatever the simulation's actuators).
+    """
 
-    def __init__(self, motors: JointMotors):
+    def __init__(self, motors: JointMotors) -> None:
         self.motors = motors
         self._last_speed: np.ndarray | None = None  # the previous step's end speeds
 
@@ -513,7 +525,8 @@ def _row_columns(joints) -> dict[str, tuple[str, ...]]:
 def _record(log, t, obs, truth, step, true_terms, joints, forces, phase, tick_ms) -> None:
     """One row: ground truth (``truth``, ``obs``, ``true_terms``: the tasks on the true
     state) for metrics; where the controller saw another state (the virtual model's on a
-    position-controlled robot), its view of each task as its ``belief`` columns."""
+    position-controlled robot), its view of each task as its ``belief`` columns.
+    """
     s = truth
     tick = step.tick
     if not log.blocks:  # first row: fix the column names once

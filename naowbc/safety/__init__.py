@@ -1,4 +1,6 @@
-"""The safety layer between every controller and every robot (docs/design.md §6,
+"""The safety layer between every controller and every robot.
+
+The safety layer between every controller and every robot (docs/design.md §6,
 docs/nao-hardware.md §12).
 
 - :mod:`~naowbc.safety.config`: the named thresholds and :class:`SafetyConfig`;

@@ -60,7 +60,8 @@ def inspect(sensors: NaoSensors, limits: JointLimits, has_yaw_gyro: bool = True)
     of :data:`TEMPERATURE_FAULT_STATUS` or more. Warnings: a temperature status of
     :data:`TEMPERATURE_WARNING_STATUS`, a battery below :data:`BATTERY_LOW_FRACTION`.
     AngleX/AngleY are checked for finiteness only (angles: the emulator's filter does not
-    wrap them to ±π after a fall)."""
+    wrap them to ±π after a fall).
+    """
     names = limits.joint_names
     n = len(names)
     joints = _vector(sensors.joint_positions, (n,))
@@ -189,9 +190,10 @@ def sensor_values(sensors: NaoSensors) -> np.ndarray:
 class FrozenDetector:
     """Raises ``RobotFault("frozen")`` once every sensor value has stayed unchanged (NaN
     equal to NaN) for :data:`FROZEN_TIMEOUT_S`, i.e. over ``ceil(timeout / period)``
-    consecutive cycles after the first of them."""
+    consecutive cycles after the first of them.
+    """
 
-    def __init__(self, period_s: float, timeout_s: float = FROZEN_TIMEOUT_S):
+    def __init__(self, period_s: float, timeout_s: float = FROZEN_TIMEOUT_S) -> None:
         self.cycles = max(1, math.ceil(timeout_s / period_s - 1e-9))
         self.timeout_s = timeout_s
         self._last: np.ndarray | None = None

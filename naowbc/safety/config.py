@@ -1,4 +1,6 @@
-"""The safety layer's settings and the per-joint limits it enforces (docs/nao-hardware.md
+"""The safety layer's settings and the per-joint limits it enforces.
+
+The safety layer's settings and the per-joint limits it enforces (docs/nao-hardware.md
 §12). Every number is named here with its source; the code elsewhere only uses them.
 """
 
@@ -83,7 +85,9 @@ CHEST_BUTTON_HOLD_S = 3.0
 
 @dataclass(frozen=True)
 class SafetyConfig:
-    """The scenario's safety settings (``backend.start_ramp_s``, ``backend.stop_stiffness``,
+    """The scenario's safety settings and the durations of the sequences.
+
+    The scenario's safety settings (``backend.start_ramp_s``, ``backend.stop_stiffness``,
     ``backend.stop_ramp_s``) and the durations of the sequences, in s.
 
     - ``start_ramp_s``: stiffness 0 → target while the measured positions are held (1 s:
@@ -114,9 +118,12 @@ class SafetyConfig:
 
 @dataclass(frozen=True, eq=False)
 class JointLimits:
-    """Per joint, in ``joint_names`` order: position limits ``lower``, ``upper`` (rad), the
+    """Per joint, the position limits, the largest command step per cycle and the cycle.
+
+    Per joint, in ``joint_names`` order: position limits ``lower``, ``upper`` (rad), the
     largest command step per cycle ``max_step`` (rad), and the cycle ``period_s``.
-    ``hip_yaw_pitch``: the indices (left, right) of the one-motor pair, or None."""
+    ``hip_yaw_pitch``: the indices (left, right) of the one-motor pair, or None.
+    """
 
     joint_names: tuple[str, ...]
     lower: np.ndarray
@@ -126,13 +133,17 @@ class JointLimits:
     hip_yaw_pitch: tuple[int, int] | None
 
     def index(self, name: str) -> int:
+        """The index of joint ``name`` in ``joint_names``."""
         return self.joint_names.index(name)
 
 
 def joint_limits(nao: NaoModel, motors: JointMotors, period_s: float) -> JointLimits:
-    """The limits of ``nao``'s joints: the model's position limits, and per cycle of
+    """The limits of ``nao``'s joints.
+
+    The limits of ``nao``'s joints: the model's position limits, and per cycle of
     ``period_s`` a step of :data:`STEP_SPEED_FRACTION` × the motor's no-load speed
-    (``motors`` in ``nao.joint_names`` order, e.g. ``robot_description.joint_motors``)."""
+    (``motors`` in ``nao.joint_names`` order, e.g. ``robot_description.joint_motors``).
+    """
     if not (math.isfinite(period_s) and period_s > 0):
         raise NaowbcError(f"safety: control period {period_s!r}: a positive number of seconds")
     speed = np.asarray(motors.no_load_speed_rad_s, dtype=float)

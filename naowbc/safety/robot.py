@@ -60,12 +60,14 @@ from naowbc.safety.sequences import (
 
 class NonFiniteCommand(DivergenceError):
     """The controller produced a non-finite command (the controller diverged: exit code
-    3). It was not sent; the robot was stopped first."""
+    3). It was not sent; the robot was stopped first.
+    """
 
 
 class StopRequested(NaowbcError):
     """The chest button was held for 3 s: the robot was stopped through the stop sequence.
-    Exit code 130, as a Ctrl-C."""
+    Exit code 130, as a Ctrl-C.
+    """
 
     exit_code = 130
 
@@ -76,7 +78,8 @@ class SafetyEvent:
     ``step_limited``, ``stiffness_clamped``, ``non_finite_command``, ``warning``, ``fault``,
     ``fall_protection``, ``chest_button``, ``stop_sequence``, ``ramp_down``,
     ``interrupted``, ``stop_aborted``. ``cycles``: how many consecutive cycles it lasted
-    (repeats of the same event are counted, not listed)."""
+    (repeats of the same event are counted, not listed).
+    """
 
     time_s: float
     kind: str
@@ -86,7 +89,8 @@ class SafetyEvent:
 
 def sensors_of(reading) -> NaoSensors:
     """The :class:`NaoSensors` of a reading (a ``RobotReading`` or an emulated
-    observation)."""
+    observation).
+    """
     sensors = getattr(reading, "sensors", None)
     if not isinstance(sensors, NaoSensors):
         raise RobotFault("malformed", f"a reading without sensors: {type(reading).__name__}")
@@ -115,7 +119,7 @@ class SafeRobot(Backend):
         target_stiffness: float | Sequence[float] = 1.0,
         config: SafetyConfig | None = None,
         on_event: Callable[[SafetyEvent], None] | None = None,
-    ):
+    ) -> None:
         self.backend = backend
         self.nao = nao
         self.motors = motors
@@ -166,7 +170,8 @@ class SafeRobot(Backend):
     @property
     def safe_to_leave(self) -> bool:
         """Nothing is left to do for a supervisor: the robot was stopped (or never
-        started, or is limp). A runner tells its supervisor "done" only when this holds."""
+        started, or is limp). A runner tells its supervisor "done" only when this holds.
+        """
         if self.state in ("idle", "stopped"):
             return True
         return self.position and self._sensors is not None and not self._stiff()
@@ -174,7 +179,8 @@ class SafeRobot(Backend):
     def reset(self, q: np.ndarray, v: np.ndarray, start: bool = True):
         """Reset (connect to) the robot and, with ``start``, run the start sequence; return
         the last reading. ``start=False`` takes over a robot as it is (the supervisor): the
-        measured positions and stiffness become the last command, nothing is sent."""
+        measured positions and stiffness become the last command, nothing is sent.
+        """
         self.events.clear()
         self.state, self.fall_direction = "idle", None
         self._button = ChestButtonHold()
@@ -247,7 +253,8 @@ class SafeRobot(Backend):
 
     def close(self) -> None:
         """Stop the robot (stop sequence if upright and stiff, ramp-down if stiff and not
-        upright), then close the backend. Idempotent."""
+        upright), then close the backend. Idempotent.
+        """
         if self._closed:
             return
         try:
@@ -382,7 +389,8 @@ class SafeRobot(Backend):
     def _stop(self, why: str) -> None:
         """The stop sequence (upright), a ramp-down in place (not upright), or nothing
         (not stiff). Faults while stopping are recorded, not raised: the commands do not
-        depend on the readings, and the fault that led here is the one to report."""
+        depend on the readings, and the fault that led here is the one to report.
+        """
         if self.state in ("stopped", "stopping", "faulted", "idle") or self._sensors is None:
             return
         config, last = self.config, self._last_sent

@@ -75,8 +75,11 @@ def sanitize(
     measured: np.ndarray,
     limits: JointLimits,
 ) -> Sanitized:
-    """Apply the module's rules to ``command`` given the last command sent ``previous``
-    (itself sanitized) and the measured joint positions ``measured`` (na,)."""
+    """Apply the module's rules to ``command``.
+
+    Apply the module's rules to ``command`` given the last command sent ``previous``
+    (itself sanitized) and the measured joint positions ``measured`` (na,).
+    """
     n = len(limits.joint_names)
     positions, stiffness = _arrays(command, n)
     prev_positions, _ = _arrays(previous, n)
@@ -110,8 +113,11 @@ def sanitize(
 def sanitize_torque(
     command: TorqueCommand, previous: TorqueCommand, stall_torque_nm: np.ndarray
 ) -> tuple[TorqueCommand, tuple[int, ...]]:
-    """A torque command: non-finite → the previous one held (the indices of the bad joints
-    are returned, the caller stops the run); otherwise clamped to ± the stall torques."""
+    """A torque command, sanitized: non-finite values held, the rest clamped.
+
+    A torque command: non-finite → the previous one held (the indices of the bad joints
+    are returned, the caller stops the run); otherwise clamped to ± the stall torques.
+    """
     if not isinstance(command, TorqueCommand):
         raise NaowbcError(f"safety: expected a TorqueCommand, got {type(command).__name__}")
     torques = np.array(command.torques, dtype=float)

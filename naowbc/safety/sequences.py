@@ -121,7 +121,8 @@ def tilt_of_accelerometer(accel_mps2: np.ndarray) -> float:
 def upright_to_start(sensors: NaoSensors) -> str | None:
     """None when the torso is upright enough to start (|AngleX|, |AngleY| and the
     accelerometer's tilt below :data:`UPRIGHT_TILT_RAD`, its norm within
-    :data:`UPRIGHT_ACCEL_TOLERANCE` of g), else why not."""
+    :data:`UPRIGHT_ACCEL_TOLERANCE` of g), else why not.
+    """
     angles = np.asarray(sensors.angle_xy_rad, dtype=float)
     if np.max(np.abs(angles)) >= UPRIGHT_TILT_RAD:
         return (
@@ -144,7 +145,8 @@ def upright_to_start(sensors: NaoSensors) -> str | None:
 def beyond_fall_tilt(sensors: NaoSensors) -> str | None:
     """The direction (``"forward"``, ``"backward"``, ``"left"``, ``"right"``) in which the
     torso's on-board angles are past the fall thresholds, the most exceeded one; None if
-    none is."""
+    none is.
+    """
     roll, pitch = (float(a) for a in sensors.angle_xy_rad)
     excess = {
         "forward": pitch / FALL_PITCH_FORWARD_RAD,
@@ -160,7 +162,8 @@ def falling(sensors: NaoSensors) -> str | None:
     """The direction of a fall: the tilt past its threshold (:func:`beyond_fall_tilt`) and
     still growing faster than :data:`FALL_MIN_RATE_RAD_S` (gyro x is the roll rate, y the
     pitch rate), or past :data:`FALLEN_TILT_RAD` (fallen); None otherwise (a robot leaning
-    past a threshold and not moving further is not falling)."""
+    past a threshold and not moving further is not falling).
+    """
     direction = beyond_fall_tilt(sensors)
     if direction is None:
         return None
@@ -175,9 +178,10 @@ def falling(sensors: NaoSensors) -> str | None:
 
 class ChestButtonHold:
     """``update(pressed, time_s)`` is True once the chest button has been held for
-    :data:`CHEST_BUTTON_HOLD_S` without release."""
+    :data:`CHEST_BUTTON_HOLD_S` without release.
+    """
 
-    def __init__(self, hold_s: float = CHEST_BUTTON_HOLD_S):
+    def __init__(self, hold_s: float = CHEST_BUTTON_HOLD_S) -> None:
         self.hold_s = hold_s
         self._since: float | None = None
 
@@ -206,7 +210,8 @@ def start_ramp(
 ) -> list[PositionCommand]:
     """The start: the measured positions held while stiffness ramps linearly from
     ``start_stiffness`` (the first command; 0 for a limp robot) to ``target_stiffness``
-    (the last), over ``ramp_s``. ``ramp_s = 0``: no ramp, one command at the target."""
+    (the last), over ``ramp_s``. ``ramp_s = 0``: no ramp, one command at the target.
+    """
     target = np.asarray(target_stiffness, dtype=float)
     positions = np.asarray(measured, dtype=float).copy()
     if ramp_s <= 0.0:
@@ -221,7 +226,8 @@ def interpolate(
     start: np.ndarray, goal: np.ndarray, stiffness: np.ndarray, duration_s: float, period_s: float
 ) -> list[PositionCommand]:
     """From ``start`` to ``goal`` along a cosine blend (zero speed at both ends) over
-    ``duration_s``, at constant ``stiffness``; the last command is ``goal``."""
+    ``duration_s``, at constant ``stiffness``; the last command is ``goal``.
+    """
     n = _cycles(duration_s, period_s)
     start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
     stiffness = np.asarray(stiffness, dtype=float)
@@ -236,7 +242,8 @@ def ramp_stiffness(
     positions: np.ndarray, start: np.ndarray, end: float, duration_s: float, period_s: float
 ) -> list[PositionCommand]:
     """``positions`` held while each joint's stiffness goes linearly from ``start`` to
-    ``end`` over ``duration_s``; the last command is at ``end``."""
+    ``end`` over ``duration_s``; the last command is at ``end``.
+    """
     n = _cycles(duration_s, period_s)
     start = np.asarray(start, dtype=float)
     positions = np.asarray(positions, dtype=float)
@@ -254,7 +261,8 @@ def stop_sequence(
     stop_ramp_s: float,
 ) -> list[PositionCommand]:
     """The stop: from the last command to :data:`CROUCH` over ``crouch_s`` at the
-    stiffness the robot had, then stiffness → ``stop_stiffness`` over ``stop_ramp_s``."""
+    stiffness the robot had, then stiffness → ``stop_stiffness`` over ``stop_ramp_s``.
+    """
     crouch = posture(CROUCH, limits)
     period = limits.period_s
     moving = interpolate(start_positions, crouch, start_stiffness, crouch_s, period)
@@ -263,7 +271,8 @@ def stop_sequence(
 
 def fall_command(direction: str, early: bool, limits: JointLimits) -> PositionCommand:
     """The protective posture for a fall in ``direction`` at the fall stiffness of its
-    phase (:data:`FALL_STIFFNESS`, early or late)."""
+    phase (:data:`FALL_STIFFNESS`, early or late).
+    """
     positions = posture(FALL_POSTURES[direction], limits)
     stiffness = np.array(
         [FALL_STIFFNESS[body_part(name)][0 if early else 1] for name in limits.joint_names]

@@ -108,7 +108,8 @@ def load_factory(path: str) -> Callable[..., object]:
 def watch(fd: int, controller_alive: Callable[[], bool], poll_s: float = POLL_S) -> str:
     """Block on the pipe ``fd`` until the controller says done (``"done"``) or has died
     (``"died"``: the pipe ended without ``done`` and ``controller_alive()`` turned False;
-    while it is True after the end of the pipe, keep waiting)."""
+    while it is True after the end of the pipe, keep waiting).
+    """
     received = b""
     while True:
         chunk = os.read(fd, 64)
@@ -124,7 +125,8 @@ def watch(fd: int, controller_alive: Callable[[], bool], poll_s: float = POLL_S)
 
 def stop_robot(spec: RobotSpec, log: Callable[[str], None] = print) -> bool:
     """Connect through ``spec``, take the robot over as it is and stop it. True when the
-    robot was left stopped (or was not stiff)."""
+    robot was left stopped (or was not stiff).
+    """
     from naowbc.model import load_model
     from naowbc.robot_description import joint_motors, profile_with_overrides
     from naowbc.safety.config import SafetyConfig
@@ -160,7 +162,7 @@ def stop_robot(spec: RobotSpec, log: Callable[[str], None] = print) -> bool:
 class Supervisor:
     """The controller's handle on its supervisor process (see the module docstring)."""
 
-    def __init__(self, spec: RobotSpec):
+    def __init__(self, spec: RobotSpec) -> None:
         self.spec = spec
         self.process: subprocess.Popen | None = None
         self._write: int | None = None
@@ -188,7 +190,8 @@ class Supervisor:
     def finish(self, robot_safe: bool, timeout_s: float = 10.0) -> None:
         """End of the run. ``robot_safe`` (the robot was stopped): say done and wait for the
         supervisor to exit. Otherwise close the pipe without done: the supervisor stops the
-        robot once this process has exited."""
+        robot once this process has exited.
+        """
         if self._write is None:
             return
         try:

@@ -116,7 +116,8 @@ class ReceivedCommand:
     """One command map as received: ``positions`` and ``stiffness`` (25,) in LoLA order,
     the server's wall time ``time_s`` (since start), the simulated time ``sim_time_s`` and
     ``answer_s``, the time since the server sent its newest frame to this client (the
-    client's round trip: transport and its own computation)."""
+    client's round trip: transport and its own computation).
+    """
 
     time_s: float
     sim_time_s: float
@@ -158,7 +159,7 @@ class LolaServer:
         chunking: str = "whole",
         battery_charge: float = 0.9,
         record: bool = True,
-    ):
+    ) -> None:
         from naowbc.backends.emulated import EmulatedBackend
         from naowbc.control.stance import standing_configuration
         from naowbc.model import load_model
@@ -503,7 +504,8 @@ class LolaServer:
     def command_violations(self, tolerance: float = 1e-6) -> dict[str, int]:
         """Counts of received commands with a non-finite value, a position outside the
         joint limits (± ``tolerance`` rad, for float32 rounding) or a stiffness outside
-        [0, 1]."""
+        [0, 1].
+        """
         counts = {"non_finite": 0, "outside_limits": 0, "stiffness_outside": 0}
         for c in self.commands:
             if not (np.isfinite(c.positions).all() and np.isfinite(c.stiffness).all()):
@@ -550,7 +552,8 @@ def serve_lola(
     on_ready: Callable[[LolaServer], None] | None = None,
 ) -> LolaServer:
     """Serve the emulated NAO until Ctrl-C (``KeyboardInterrupt``, a clean stop); then
-    write the record to ``record_path`` (an ``.npz``) if given. Returns the server."""
+    write the record to ``record_path`` (an ``.npz``) if given. Returns the server.
+    """
     server = LolaServer(socket_path, profile, seed, fault=fault, chunking=chunking)
     if on_ready is not None:
         threading.Thread(

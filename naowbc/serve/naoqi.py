@@ -100,7 +100,7 @@ def _emulated_cycle(backend, command: PositionCommand):
 class TimedActuator:
     """One actuator's buffer of timed commands (§8.1) and the value it was sent last."""
 
-    def __init__(self, value: float, time_ms: int):
+    def __init__(self, value: float, time_ms: int) -> None:
         self.times: list[int] = []
         self.values: list[float] = []
         self.value, self.time_ms = float(value), int(time_ms)
@@ -151,7 +151,7 @@ def _is_number(x: Any) -> bool:
 class ServedNao:
     """The served robot: the emulated NAO, ALMemory's values and the DCM's buffers."""
 
-    def __init__(self, profile: str = "v5", seed: int = 0):
+    def __init__(self, profile: str = "v5", seed: int = 0) -> None:
         from naowbc.backends.emulated import EmulatedBackend
         from naowbc.control.stance import standing_configuration
         from naowbc.model import load_model
@@ -227,7 +227,8 @@ class ServedNao:
 
     def run(self, stop: threading.Event) -> None:
         """Cycle every ``period_s`` of wall time until ``stop`` (a late cycle runs at once;
-        more than a cycle late, the schedule restarts from now)."""
+        more than a cycle late, the schedule restarts from now).
+        """
         deadline = time.monotonic()
         try:
             while not stop.is_set():
@@ -355,7 +356,8 @@ class ServedNao:
 
     def _parse_set_alias(self, command: Any, record: list) -> tuple[str, str, list]:
         """``(alias, update type, [[(time, value), ...] per actuator])``; RuntimeError with
-        what is wrong and what is allowed. Fills ``record`` as far as it can."""
+        what is wrong and what is allowed. Fills ``record`` as far as it can.
+        """
 
         def bad(why: str) -> RuntimeError:
             return RuntimeError(f"DCM::setAlias: {why}")
@@ -440,7 +442,7 @@ class ServedNao:
 
 
 class _ALMemory:
-    def __init__(self, robot: ServedNao):
+    def __init__(self, robot: ServedNao) -> None:
         self._robot = robot
 
     def getData(self, key):  # noqa: N802 - NAOqi's names
@@ -465,7 +467,7 @@ class _ALMemory:
 
 
 class _DCM:
-    def __init__(self, robot: ServedNao):
+    def __init__(self, robot: ServedNao) -> None:
         self._robot = robot
 
     def getTime(self, offset):  # noqa: N802
@@ -481,7 +483,7 @@ class _DCM:
 
 
 class _Emulator:
-    def __init__(self, robot: ServedNao):
+    def __init__(self, robot: ServedNao) -> None:
         self._robot = robot
 
     def truth(self):
@@ -516,7 +518,8 @@ def serve_naoqi(
     """Serve the emulated robot at ``listen_url`` (a loopback ``tcp://127.0.0.1:PORT``;
     port 0 picks a free one) until ``stop`` is set, SIGINT/SIGTERM, or the
     ``close_session`` fault. ``on_ready(endpoint)`` is called once it listens (default:
-    print ``listening on <endpoint>`` on stdout)."""
+    print ``listening on <endpoint>`` on stdout).
+    """
     qi = import_qi()
     if not listen_url.startswith(("tcp://127.", "tcp://localhost:", "tcp://[::1]:")):
         raise NaowbcError(f"--listen {listen_url!r}: serve on loopback only (tcp://127.0.0.1:PORT)")
@@ -555,7 +558,8 @@ def measure_round_trips(url: str, calls: int = 500) -> dict[str, float]:
     calls each: ``getListData`` of every sensor key of the full model, ``setAlias`` of the
     23 joint positions (time-separate, one date), and one cycle's worth of calls back to
     back (``getTime``, ``setAlias``, ``getListData``), paced at 10 ms like a controller.
-    The positions sent are the robot's own commands read back, so it does not move."""
+    The positions sent are the robot's own commands read back, so it does not move.
+    """
     from naowbc.backends.naoqi import sensor_keys
     from naowbc.model import load_model
     from naowbc.paths import models_dir
