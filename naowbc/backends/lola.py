@@ -40,6 +40,7 @@ from naowbc.backends.base import (
     FOOT_SIDES,
     Backend,
     BackendInfo,
+    Command,
     ExternalForce,
     NaoSensors,
     PositionCommand,
@@ -70,7 +71,9 @@ def reading_from_frame(
     accel_sign: float = -1.0,
     low_battery: float = 0.2,
 ) -> RobotReading:
-    """The :class:`RobotReading` of one LoLA sensor map: values as sent, in the model's
+    """The :class:`RobotReading` of one LoLA sensor map.
+
+    The :class:`RobotReading` of one LoLA sensor map: values as sent, in the model's
     joint order and naowbc's conventions; warnings for hot joints and a low battery.
     """
     fsr = {side: frame.fsr[4 * i : 4 * i + 4].copy() for i, side in enumerate(FOOT_SIDES)}
@@ -149,6 +152,7 @@ class LolaBackend(Backend):
 
     @property
     def info(self) -> BackendInfo:
+        """See :attr:`Backend.info`."""
         return BackendInfo(
             actuation="position",
             control_period_s=CYCLE_S,
@@ -158,7 +162,9 @@ class LolaBackend(Backend):
         )
 
     def reset(self, q: np.ndarray | None = None, v: np.ndarray | None = None) -> RobotReading:
-        """Connect (taking the lock) and return the first sensor message. ``q, v`` are
+        """Connect (taking the lock) and return the first sensor message.
+
+        Connect (taking the lock) and return the first sensor message. ``q, v`` are
         ignored: a real robot is where it is.
         """
         self.close()
@@ -175,11 +181,13 @@ class LolaBackend(Backend):
 
     def step(
         self,
-        command: PositionCommand,
+        command: Command,
         duration_s: float = CYCLE_S,
         external_forces: Sequence[ExternalForce] = (),
     ) -> RobotReading:
-        """Answer the newest sensor message with ``command`` (model order) and return the
+        """Answer the newest sensor message with ``command`` and return the next one.
+
+        Answer the newest sensor message with ``command`` (model order) and return the
         next one. ``duration_s`` must be one LoLA cycle; a real robot takes no pushes.
         """
         if self._sock is None or self._frame is None:
@@ -210,6 +218,7 @@ class LolaBackend(Backend):
         return self._reading()
 
     def close(self) -> None:
+        """See :meth:`Backend.close`."""
         if self._sock is not None:
             try:
                 self._sock.close()
@@ -261,9 +270,12 @@ class LolaBackend(Backend):
             return
 
     def _wait_for_message(self) -> LolaFrame:
-        """Block until at least one complete message arrives (within the watchdog), read
+        """Block until a complete message arrives and return the newest.
+
+        Block until at least one complete message arrives (within the watchdog), read
         everything that is there, and return the newest message.
         """
+        assert self._sock is not None  # connected (reset)
         deadline = time.monotonic() + self.watchdog_s
         newest = None
         while True:
@@ -278,9 +290,12 @@ class LolaBackend(Backend):
             select.select([self._sock], [], [], remaining)
 
     def _drain(self, newest: LolaFrame | None) -> LolaFrame | None:
-        """Read all bytes available now and decode every complete message (any bad one
+        """Decode every complete message available now and return the newest.
+
+        Read all bytes available now and decode every complete message (any bad one
         is a fault, not only the newest); return the newest (``newest`` if none came).
         """
+        assert self._sock is not None and self._reader is not None  # connected (reset)
         while True:
             try:
                 data = self._sock.recv(65536)
@@ -303,6 +318,7 @@ class LolaBackend(Backend):
                 newest = decode_sensors(message)
 
     def _reading(self) -> RobotReading:
+        assert self._frame is not None  # a message came (reset)
         return reading_from_frame(
             self._frame,
             self.joints,

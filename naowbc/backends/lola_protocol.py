@@ -137,8 +137,8 @@ def _finite_floats(name: str, values, length: int) -> list[float]:
 
 
 def encode_command(
-    positions: Sequence[float],
-    stiffness: Sequence[float],
+    positions: Sequence[float] | np.ndarray,
+    stiffness: Sequence[float] | np.ndarray,
     leds: Mapping[str, Sequence[float]] | None = None,
 ) -> bytes:
     """One answer map: ``Position`` and ``Stiffness`` (25 each, :data:`LOLA_JOINTS` order)
@@ -377,7 +377,7 @@ class JointMap:
         return out_p, out_s
 
 
-def torso_tilt_rad(quaternion_xyzw: Sequence[float]) -> float:
+def torso_tilt_rad(quaternion_xyzw: Sequence[float] | np.ndarray) -> float:
     """The angle between the torso's z axis and the world's (used by the server's truth)."""
     x, y = float(quaternion_xyzw[0]), float(quaternion_xyzw[1])
     return math.acos(max(-1.0, min(1.0, 1.0 - 2.0 * (x * x + y * y))))

@@ -12,14 +12,17 @@ The scenario is read duck-typed (``scenario.backend.*``, ``scenario.ball``,
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from typing import Any
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any, TypedDict
 
 from naowbc.actuators import JointMotors
 from naowbc.backends.base import Backend
 from naowbc.errors import NaowbcError
 from naowbc.model import NaoModel
 from naowbc.robot_description import NaoProfile, joint_motors, profile_with_overrides
+
+if TYPE_CHECKING:
+    from naowbc.scenario import Scenario
 
 __all__ = [
     "BACKENDS",
@@ -34,22 +37,28 @@ __all__ = [
 BackendFactory = Callable[[Any, NaoModel], Backend]
 
 
-def plant_profile(scenario) -> NaoProfile:
-    """The robot as a simulated backend plays it: ``backend.profile`` with
+def plant_profile(scenario: Scenario) -> NaoProfile:
+    """The robot as a simulated backend plays it.
+
+    The robot as a simulated backend plays it: ``backend.profile`` with
     ``backend.profile_overrides`` (the controller does not see these).
     """
     return profile_with_overrides(scenario.backend.profile, scenario.backend.profile_overrides)
 
 
-def actuator_motors(scenario, nao: NaoModel) -> JointMotors:
-    """The motors as the torque-controlled simulation plays them: the robot version's
+def actuator_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
+    """The motors as the torque-controlled simulation plays them.
+
+    The motors as the torque-controlled simulation plays them: the robot version's
     (``backend.actuators: motor``) or ideal sources at their stall torques (``ideal``).
     """
     motors = joint_motors(plant_profile(scenario), nao.joint_names)
     return motors if scenario.backend.actuators == "motor" else motors.ideal()
 
 
-def _ball(scenario):
+def _ball(
+    scenario: Scenario,
+) -> tuple[tuple[float, float, tuple[float, ...]] | None, tuple[float, float]]:
     ball = scenario.ball
     if ball is None:
         return None, (0.0, 0.0)
@@ -59,7 +68,7 @@ def _ball(scenario):
     )
 
 
-def _dart(scenario, nao: NaoModel) -> Backend:
+def _dart(scenario: Scenario, nao: NaoModel) -> Backend:
     from naowbc.backends.dart import DartBackend
 
     ball, damping = _ball(scenario)
@@ -73,7 +82,7 @@ def _dart(scenario, nao: NaoModel) -> Backend:
     )
 
 
-def _emulated(scenario, nao: NaoModel) -> Backend:
+def _emulated(scenario: Scenario, nao: NaoModel) -> Backend:
     from naowbc.backends.emulated import EmulatedBackend, PlantError
 
     ball, damping = _ball(scenario)
@@ -91,23 +100,35 @@ def _emulated(scenario, nao: NaoModel) -> Backend:
     )
 
 
-def _lola_kwargs(scenario) -> dict[str, object]:
+class _LolaKwargs(TypedDict):
+    socket_path: str
+    watchdog_s: float
+    accel_sign: float
+
+
+class _NaoqiKwargs(TypedDict):
+    url: str
+    version: str
+    watchdog_s: float
+
+
+def _lola_kwargs(scenario: Scenario) -> _LolaKwargs:
     b = scenario.backend
     return {"socket_path": b.socket, "watchdog_s": b.watchdog_s, "accel_sign": float(b.accel_sign)}
 
 
-def _lola(scenario, nao: NaoModel) -> Backend:
+def _lola(scenario: Scenario, nao: NaoModel) -> Backend:
     from naowbc.backends.lola import LolaBackend
 
     return LolaBackend(nao, **_lola_kwargs(scenario))
 
 
-def _naoqi_kwargs(scenario) -> dict[str, object]:
+def _naoqi_kwargs(scenario: Scenario) -> _NaoqiKwargs:
     b = scenario.backend
     return {"url": b.url, "version": b.profile, "watchdog_s": b.watchdog_s}
 
 
-def _naoqi(scenario, nao: NaoModel) -> Backend:
+def _naoqi(scenario: Scenario, nao: NaoModel) -> Backend:
     from naowbc.backends.naoqi import NaoqiBackend
 
     return NaoqiBackend(nao, **_naoqi_kwargs(scenario))
@@ -125,13 +146,13 @@ BACKENDS: dict[str, BackendFactory] = {
 #: Robots another process can reach again (a supervisor stops them if the controller dies):
 #: ``backend.type`` → (``"module:class"`` called as ``class(nao, **kwargs)``, kwargs from the
 #: scenario, JSON values).
-RECONNECTABLE: dict[str, tuple[str, Callable[[Any], dict[str, object]]]] = {
+RECONNECTABLE: dict[str, tuple[str, Callable[[Scenario], Mapping[str, object]]]] = {
     "lola": ("naowbc.backends.lola:LolaBackend", _lola_kwargs),
     "naoqi": ("naowbc.backends.naoqi:NaoqiBackend", _naoqi_kwargs),
 }
 
 
-def reconnection(scenario) -> tuple[str, dict[str, object]] | None:
+def reconnection(scenario: Scenario) -> tuple[str, Mapping[str, object]] | None:
     """How another process reaches the scenario's robot again, or None (a simulation)."""
     entry = RECONNECTABLE.get(scenario.backend.type)
     return None if entry is None else (entry[0], entry[1](scenario))
@@ -142,7 +163,7 @@ def register_backend(kind: str, factory: BackendFactory) -> None:
     BACKENDS[kind] = factory
 
 
-def make_backend(scenario, nao: NaoModel) -> Backend:
+def make_backend(scenario: Scenario, nao: NaoModel) -> Backend:
     """The backend ``scenario.backend.type`` names, for the controller's model ``nao``."""
     kind = scenario.backend.type
     factory = BACKENDS.get(kind)

@@ -1,4 +1,6 @@
-"""The emulated NAO's joint servos, as pure functions of their parameters
+"""The emulated NAO's joint servos, as pure functions of their parameters.
+
+The emulated NAO's joint servos, as pure functions of their parameters
 (docs/nao-hardware.md §5): each joint's PT2 reference (B-Human's measured fits), its
 stiffness-limited motor, and the position loop's gains of the torque law; the step-response
 figures the tests compare with the fits. The physics that uses them is
@@ -21,7 +23,9 @@ from naowbc.robot_description import NaoProfile, PT2Target, joint_motors
 
 @dataclass(frozen=True, eq=False)
 class JointServos:
-    """Per-joint servo parameters in ``nao.joint_names`` order: the PT2 targets ``T`` s,
+    """Per-joint servo parameters in ``nao.joint_names`` order.
+
+    Per-joint servo parameters in ``nao.joint_names`` order: the PT2 targets ``T`` s,
     ``D``, ``K``, ``V`` rad/s and the joints' motors and gearboxes ``motors``.
     """
 
@@ -52,7 +56,9 @@ def joint_servos(profile: NaoProfile, joint_names: Sequence[str]) -> JointServos
 
 @dataclass(frozen=True, eq=False)
 class PositionLoopGains:
-    """``servo_law: pd``, per plant joint: the position loop's stiffness ``K`` N·m/rad,
+    """``servo_law: pd``, per plant joint: the position loop's gains and inertia.
+
+    ``servo_law: pd``, per plant joint: the position loop's stiffness ``K`` N·m/rad,
     damping ``B`` N·m·s/rad, and the unloaded inertia ``J`` kg·m² its gains and its
     acceleration feedforward are set for.
     """
@@ -65,7 +71,9 @@ class PositionLoopGains:
 def position_loop_gains(
     profile: NaoProfile, servos: JointServos, inertia: np.ndarray
 ) -> PositionLoopGains:
-    """``K = τ_s / servo_saturation_error_rad`` (the error that asks for the stall torque)
+    """The position loop's stiffness ``K`` and damping ``B``.
+
+    ``K = τ_s / servo_saturation_error_rad`` (the error that asks for the stall torque)
     and ``B = 2 ζ √(K J)`` (``ζ = servo_damping_ratio`` on the unloaded inertia ``J``).
     """
     inertia = np.asarray(inertia, dtype=float)
@@ -75,7 +83,9 @@ def position_loop_gains(
 
 
 def pt2_transition(T: np.ndarray, D: np.ndarray, dt: float) -> np.ndarray:
-    """(2, 2, n): the exact one-step map of ``[y − K u, ẏ]`` for ``T² ÿ + 2 D T ẏ + y = K u``
+    """(2, 2, n): the exact one-step map of the PT2 per joint.
+
+    (2, 2, n): the exact one-step map of ``[y − K u, ẏ]`` for ``T² ÿ + 2 D T ẏ + y = K u``
     with ``u`` held over ``dt``, per joint (``expm`` of the 2x2 system matrix).
     """
     T, D = np.atleast_1d(np.asarray(T, dtype=float)), np.atleast_1d(np.asarray(D, dtype=float))
@@ -86,7 +96,7 @@ def pt2_transition(T: np.ndarray, D: np.ndarray, dt: float) -> np.ndarray:
     return np.stack(maps, axis=-1)
 
 
-def pt2_step_response(target: PT2Target, t: np.ndarray) -> np.ndarray:
+def pt2_step_response(target: PT2Target, t: float | np.ndarray) -> np.ndarray:
     """Unit-step response of ``T² ÿ + 2 D T ẏ + y = K u`` from rest (no velocity cap)."""
     t = np.asarray(t, dtype=float)
     T, D, K = target.T, target.D, target.K
@@ -102,7 +112,9 @@ def pt2_step_response(target: PT2Target, t: np.ndarray) -> np.ndarray:
 
 
 def pt2_step_metrics(target: PT2Target) -> tuple[float, float]:
-    """``(t63, overshoot)`` of the PT2 unit step: the first time the response reaches
+    """``(t63, overshoot)`` of the PT2 unit step.
+
+    ``(t63, overshoot)`` of the PT2 unit step: the first time the response reaches
     1 − 1/e (63.2 %) of its final value ``K``, and the peak's excess over ``K`` as a
     fraction (``exp(−π D / √(1 − D²))`` for ``D < 1``, else 0).
     """
@@ -122,7 +134,9 @@ def pt2_step_metrics(target: PT2Target) -> tuple[float, float]:
 def step_response_metrics(
     t: np.ndarray, y: np.ndarray, start: float, final: float
 ) -> tuple[float, float]:
-    """``(t63, overshoot)`` of a sampled step response from ``start`` to ``final``: the
+    """``(t63, overshoot)`` of a sampled step response from ``start`` to ``final``.
+
+    ``(t63, overshoot)`` of a sampled step response from ``start`` to ``final``: the
     first time (linear interpolation between samples) ``y`` covers 63.2 % of the step, and
     the largest excess beyond ``final`` as a fraction of the step (0 if none).
     """

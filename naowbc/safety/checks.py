@@ -1,4 +1,6 @@
-"""Sensor-value checks (docs/nao-hardware.md §12): what makes a reading a fault, what
+"""Sensor-value checks: what makes a reading a fault, what makes it a warning.
+
+Sensor-value checks (docs/nao-hardware.md §12): what makes a reading a fault, what
 makes it a warning. The transport's faults (malformed, missing key, watchdog, connection)
 are the backends'; these are the values'.
 
@@ -13,6 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from naowbc.backends.base import FOOT_SIDES, NaoSensors
 from naowbc.errors import RobotFault
@@ -44,7 +47,7 @@ def _fmt(names: Sequence[str], values: np.ndarray) -> str:
     return ", ".join(f"{n} = {float(v):.4g}" for n, v in zip(names, values, strict=True))
 
 
-def _vector(value, shape: tuple[int, ...]) -> np.ndarray:
+def _vector(value: ArrayLike, shape: tuple[int, ...]) -> np.ndarray:
     array = np.asarray(value, dtype=float)
     if array.shape != shape:
         raise RobotFault("malformed", f"a sensor array of shape {array.shape}, {shape} expected")
@@ -52,7 +55,9 @@ def _vector(value, shape: tuple[int, ...]) -> np.ndarray:
 
 
 def inspect(sensors: NaoSensors, limits: JointLimits, has_yaw_gyro: bool = True) -> Findings:
-    """Faults: non-finite values (the gyro's z may be NaN without a yaw gyro, the battery
+    """Faults: the values outside what a working robot can report.
+
+    Faults: non-finite values (the gyro's z may be NaN without a yaw gyro, the battery
     when not reported); joints beyond their limits by more than
     :data:`JOINT_RANGE_MARGIN_RAD`; gyro or accelerometer beyond :data:`IMU_RANGE_MARGIN`
     × the IMU's range; an FSR cell below −:data:`FSR_NEGATIVE_TOLERANCE_KG` or above
@@ -96,7 +101,14 @@ def inspect(sensors: NaoSensors, limits: JointLimits, has_yaw_gyro: bool = True)
     if faults:
         return Findings(tuple(faults), ())
 
-    def out_of_range(what: str, labels, values: np.ndarray, low, high, allowed: str) -> None:
+    def out_of_range(
+        what: str,
+        labels: tuple[str, ...],
+        values: np.ndarray,
+        low: float | np.ndarray,
+        high: float | np.ndarray,
+        allowed: str,
+    ) -> None:
         bad = (values < low) | (values > high)
         if bad.any():
             picked = [labels[i] for i in np.flatnonzero(bad)]
@@ -188,7 +200,9 @@ def sensor_values(sensors: NaoSensors) -> np.ndarray:
 
 
 class FrozenDetector:
-    """Raises ``RobotFault("frozen")`` once every sensor value has stayed unchanged (NaN
+    """Raises ``RobotFault("frozen")`` once every sensor value has stayed unchanged.
+
+    Raises ``RobotFault("frozen")`` once every sensor value has stayed unchanged (NaN
     equal to NaN) for :data:`FROZEN_TIMEOUT_S`, i.e. over ``ceil(timeout / period)``
     consecutive cycles after the first of them.
     """
@@ -200,9 +214,11 @@ class FrozenDetector:
         self._repeats = 0
 
     def reset(self) -> None:
+        """Forget the values seen so far."""
         self._last, self._repeats = None, 0
 
     def update(self, sensors: NaoSensors) -> None:
+        """Take one cycle's ``sensors``; raises ``RobotFault("frozen")`` as described above."""
         values = sensor_values(sensors)
         same = (
             self._last is not None

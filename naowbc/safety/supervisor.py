@@ -1,4 +1,6 @@
-"""The supervisor: a separate process that stops the robot when the controller dies
+"""The supervisor: a separate process that stops the robot when the controller dies.
+
+The supervisor: a separate process that stops the robot when the controller dies
 (docs/nao-hardware.md §12).
 
 A stiff robot left alone stays stiff (LoLA and the DCM keep the last command, §8). So a run
@@ -42,10 +44,14 @@ import sys
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from naowbc.errors import NaowbcError
+
+if TYPE_CHECKING:
+    from naowbc.backends.base import Backend
 
 #: How long the supervisor keeps trying to connect after the controller died (s), and how
 #: often (s): B-Human's crash watchdog reconnects after ~100 ms (Src/Apps/Nao/Main.cpp).
@@ -58,7 +64,9 @@ DONE = b"done\n"
 
 @dataclass(frozen=True)
 class RobotSpec:
-    """What the supervisor needs to reach and stop the robot, all JSON values (it crosses a
+    """What the supervisor needs to reach and stop the robot.
+
+    What the supervisor needs to reach and stop the robot, all JSON values (it crosses a
     process boundary).
 
     - ``factory``: ``"module:callable"`` returning a :class:`naowbc.backends.base.Backend`
@@ -86,10 +94,12 @@ class RobotSpec:
     reset_v: tuple[float, ...] | None = None
 
     def to_json(self) -> str:
+        """This spec as JSON text."""
         return json.dumps(dataclasses.asdict(self))
 
     @classmethod
     def from_json(cls, text: str) -> RobotSpec:
+        """The spec :meth:`to_json` wrote."""
         data = json.loads(text)
         data["locked_joints"] = tuple(data.get("locked_joints", ()))
         for key in ("reset_q", "reset_v"):
@@ -98,7 +108,8 @@ class RobotSpec:
         return cls(**data)
 
 
-def load_factory(path: str) -> Callable[..., object]:
+def load_factory(path: str) -> Callable[..., Backend]:
+    """The callable ``"module:callable"`` names (a backend factory, see :class:`RobotSpec`)."""
     module, _, name = path.partition(":")
     if not module or not name:
         raise NaowbcError(f"supervisor: factory {path!r}: expected 'module:callable'")
@@ -106,7 +117,9 @@ def load_factory(path: str) -> Callable[..., object]:
 
 
 def watch(fd: int, controller_alive: Callable[[], bool], poll_s: float = POLL_S) -> str:
-    """Block on the pipe ``fd`` until the controller says done (``"done"``) or has died
+    """Block on the pipe ``fd`` until the controller says done or has died.
+
+    Block on the pipe ``fd`` until the controller says done (``"done"``) or has died
     (``"died"``: the pipe ended without ``done`` and ``controller_alive()`` turned False;
     while it is True after the end of the pipe, keep waiting).
     """
@@ -124,7 +137,9 @@ def watch(fd: int, controller_alive: Callable[[], bool], poll_s: float = POLL_S)
 
 
 def stop_robot(spec: RobotSpec, log: Callable[[str], None] = print) -> bool:
-    """Connect through ``spec``, take the robot over as it is and stop it. True when the
+    """Connect through ``spec``, take the robot over as it is and stop it.
+
+    Connect through ``spec``, take the robot over as it is and stop it. True when the
     robot was left stopped (or was not stiff).
     """
     from naowbc.model import load_model
@@ -169,6 +184,7 @@ class Supervisor:
 
     @property
     def pid(self) -> int | None:
+        """The supervisor's process id, or None before it is started."""
         return None if self.process is None else self.process.pid
 
     def start(self) -> Supervisor:
@@ -180,6 +196,7 @@ class Supervisor:
                  "--fd", str(read), "--controller-pid", str(os.getpid())],
                 pass_fds=(read,), stdin=subprocess.PIPE, start_new_session=True,
             )  # fmt: skip
+            assert self.process.stdin is not None  # stdin=PIPE
             self.process.stdin.write(self.spec.to_json().encode())
             self.process.stdin.close()
         finally:
@@ -188,7 +205,9 @@ class Supervisor:
         return self
 
     def finish(self, robot_safe: bool, timeout_s: float = 10.0) -> None:
-        """End of the run. ``robot_safe`` (the robot was stopped): say done and wait for the
+        """End of the run.
+
+        End of the run. ``robot_safe`` (the robot was stopped): say done and wait for the
         supervisor to exit. Otherwise close the pipe without done: the supervisor stops the
         robot once this process has exited.
         """
@@ -206,11 +225,12 @@ class Supervisor:
     def __enter__(self) -> Supervisor:
         return self.start()
 
-    def __exit__(self, *exc_info) -> None:
+    def __exit__(self, *exc_info: object) -> None:
         self.finish(False)
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The supervisor process's entry point (``python -m naowbc.safety.supervisor``)."""
     parser = argparse.ArgumentParser(prog="python -m naowbc.safety.supervisor")
     parser.add_argument("--fd", type=int, required=True)
     parser.add_argument("--controller-pid", type=int, required=True)

@@ -1,4 +1,6 @@
-"""A NAO6 served over real LoLA on a local UNIX socket: the emulated robot
+"""A NAO6 served over real LoLA on a local UNIX socket.
+
+A NAO6 served over real LoLA on a local UNIX socket: the emulated robot
 (:class:`naowbc.backends.emulated.EmulatedBackend`, profile ``v6``) behind the protocol of
 docs/nao-hardware.md §8.2, so that a LoLA client (ours, or any team's) can be tested on
 loopback against a robot that stands, falls and reports like one.
@@ -43,6 +45,7 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
@@ -56,6 +59,9 @@ from naowbc.backends.lola_protocol import (
     torso_tilt_rad,
 )
 from naowbc.errors import NaowbcError, RobotFault
+
+if TYPE_CHECKING:
+    from naowbc.backends.emulated import EmulatedBackend, EmulatedObservation
 
 __all__ = [
     "CHUNKING",
@@ -113,7 +119,9 @@ class Fault:
 
 @dataclass(frozen=True, eq=False)
 class ReceivedCommand:
-    """One command map as received: ``positions`` and ``stiffness`` (25,) in LoLA order,
+    """One command map as received.
+
+    One command map as received: ``positions`` and ``stiffness`` (25,) in LoLA order,
     the server's wall time ``time_s`` (since start), the simulated time ``sim_time_s`` and
     ``answer_s``, the time since the server sent its newest frame to this client (the
     client's round trip: transport and its own computation).
@@ -138,9 +146,10 @@ class _Client:
     frozen: bytes | None = None
 
 
-def _emulated_step(backend, command: PositionCommand):
+def _emulated_step(backend: EmulatedBackend, command: PositionCommand) -> EmulatedObservation:
     """One cycle of the emulated robot under ``command``."""
-    return backend.step(command, backend.info.control_period_s)
+    # the server's emulated robot has ground truth: its steps return EmulatedObservation
+    return cast("EmulatedObservation", backend.step(command, backend.info.control_period_s))
 
 
 class LolaServer:
@@ -215,6 +224,7 @@ class LolaServer:
     # --- life cycle ------------------------------------------------------------------------
 
     def start(self) -> LolaServer:
+        """Serve in a background thread; returns this server."""
         self._thread = threading.Thread(target=self._serve_in_thread, daemon=True)
         self._thread.start()
         if not self.ready.wait(10.0):
@@ -222,6 +232,7 @@ class LolaServer:
         return self
 
     def stop(self) -> None:
+        """Stop serving and wait (up to 5 s) for the thread."""
         self._stop.set()
         if self._thread is not None:
             self._thread.join(5.0)
@@ -230,7 +241,7 @@ class LolaServer:
     def __enter__(self) -> LolaServer:
         return self.start()
 
-    def __exit__(self, *exc_info) -> None:
+    def __exit__(self, *exc_info: object) -> None:
         self.stop()
 
     def _serve_in_thread(self) -> None:
@@ -243,6 +254,7 @@ class LolaServer:
     def serve(self) -> None:
         """Serve until :meth:`stop` is called (or ``KeyboardInterrupt``)."""
         self._listen()
+        assert self._listener is not None  # set by _listen
         self._t0 = time.monotonic()
         next_tick = self._t0
         first = True
@@ -308,6 +320,7 @@ class LolaServer:
         self._listener = listener
 
     def _accept(self) -> None:
+        assert self._listener is not None  # listening (serve)
         try:
             sock, _ = self._listener.accept()
         except (BlockingIOError, InterruptedError):
@@ -359,7 +372,9 @@ class LolaServer:
             return False
         return True
 
-    def _accept_command(self, positions: np.ndarray, stiffness: np.ndarray, answer_s) -> None:
+    def _accept_command(
+        self, positions: np.ndarray, stiffness: np.ndarray, answer_s: float
+    ) -> None:
         if self.record:
             self.commands.append(
                 ReceivedCommand(
@@ -445,34 +460,35 @@ class LolaServer:
         now = time.monotonic()
         fault = self.fault
         active = fault is not None and client.frames >= fault.after_frames
+        kind, joint = ("", "") if fault is None else (fault.kind, fault.joint)  # used if active
         frame = self.frame()
         data: bytes | None
-        if active and fault.kind == "silence":
+        if active and kind == "silence":
             return
-        if active and fault.kind == "drop":
+        if active and kind == "drop":
             self._drop_client()
             return
-        if active and fault.kind == "frozen":
+        if active and kind == "frozen":
             if client.frozen is None:
                 client.frozen = encode_sensors(frame)
             data = client.frozen
-        elif active and fault.kind == "garbage":
+        elif active and kind == "garbage":
             data = b"\xc1" * 64  # 0xc1: the one byte MessagePack never uses
         else:
-            if active and fault.kind == "missing_key":
+            if active and kind == "missing_key":
                 del frame["Gyroscope"]
-            elif active and fault.kind == "nan":
-                frame["Position"][LOLA_JOINTS.index(fault.joint)] = math.nan
-            elif active and fault.kind == "out_of_range":
-                frame["Position"][LOLA_JOINTS.index(fault.joint)] = 10.0
-            elif active and fault.kind == "temperature":
-                frame["Status"][LOLA_JOINTS.index(fault.joint)] = 2
-                frame["Temperature"][LOLA_JOINTS.index(fault.joint)] = 80.0
+            elif active and kind == "nan":
+                frame["Position"][LOLA_JOINTS.index(joint)] = math.nan
+            elif active and kind == "out_of_range":
+                frame["Position"][LOLA_JOINTS.index(joint)] = 10.0
+            elif active and kind == "temperature":
+                frame["Status"][LOLA_JOINTS.index(joint)] = 2
+                frame["Temperature"][LOLA_JOINTS.index(joint)] = 80.0
             data = encode_sensors(frame)
         client.frames += 1
         client.last_send = now
         self.send_times.append(now - self._t0)
-        if active and fault.kind == "truncate":
+        if active and kind == "truncate":
             client.outgoing.append((now, data[: len(data) // 2]))
             client.outgoing.append((now, None))
         else:
@@ -502,7 +518,9 @@ class LolaServer:
     # --- results ---------------------------------------------------------------------------
 
     def command_violations(self, tolerance: float = 1e-6) -> dict[str, int]:
-        """Counts of received commands with a non-finite value, a position outside the
+        """Counts of received commands with an invalid value.
+
+        Counts of received commands with a non-finite value, a position outside the
         joint limits (± ``tolerance`` rad, for float32 rounding) or a stiffness outside
         [0, 1].
         """
@@ -551,7 +569,9 @@ def serve_lola(
     record_path: str | os.PathLike | None = None,
     on_ready: Callable[[LolaServer], None] | None = None,
 ) -> LolaServer:
-    """Serve the emulated NAO until Ctrl-C (``KeyboardInterrupt``, a clean stop); then
+    """Serve the emulated NAO until Ctrl-C.
+
+    Serve the emulated NAO until Ctrl-C (``KeyboardInterrupt``, a clean stop); then
     write the record to ``record_path`` (an ``.npz``) if given. Returns the server.
     """
     server = LolaServer(socket_path, profile, seed, fault=fault, chunking=chunking)
