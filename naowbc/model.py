@@ -15,11 +15,14 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TypeVar
 
 import numpy as np
 import pinocchio as pin
 
 from naowbc.errors import ModelError
+
+_T = TypeVar("_T")
 
 FOOT_FRAMES = {"left": "l_sole", "right": "r_sole"}
 FOOT_BODIES = {"left": "l_ankle", "right": "r_ankle"}
@@ -34,7 +37,7 @@ SOLE_CENTRE_OFFSET_M = {"left": np.array([0.030, 0.00562]), "right": np.array([0
 GRAVITY_MPS2 = 9.81
 
 
-def both_sides(table: Mapping[str, float]) -> dict[str, float]:
+def both_sides(table: Mapping[str, _T]) -> dict[str, _T]:
     """Expand a per-motor table keyed without side to joint names.
 
     Expand a per-motor table keyed without side (``"HipRoll"``) to joint names

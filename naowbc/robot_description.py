@@ -58,7 +58,9 @@ __all__ = [
 
 
 class ProfileError(NaowbcError):
-    """A bad profile name, key or value. ``key_path`` is relative to the overrides mapping
+    """A bad profile name, key or value.
+
+    A bad profile name, key or value. ``key_path`` is relative to the overrides mapping
     (``"pt2.LKneePitch.T"``), so a scenario loader can prefix its own path.
     """
 
@@ -74,7 +76,9 @@ class ProfileError(NaowbcError):
 
 @dataclass(frozen=True)
 class PT2Target:
-    """A joint's measured position response (B-Human's PT2 model, docs/nao-hardware.md §5.2):
+    """A joint's measured position response (B-Human's PT2 model).
+
+    A joint's measured position response (B-Human's PT2 model, docs/nao-hardware.md §5.2):
     ``T² ÿ + 2 D T ẏ + y = K u`` with ``|ẏ| <= V``; ``T`` in s, ``V`` in rad/s.
     """
 
@@ -116,7 +120,9 @@ _UPPER_V = {
 
 @dataclass(frozen=True)
 class Motor:
-    """A joint's DC motor and gearbox, joint side (see :mod:`naowbc.actuators`):
+    """A joint's DC motor and gearbox, joint side.
+
+    A joint's DC motor and gearbox, joint side (see :mod:`naowbc.actuators`):
     no-load speed ω_0 [rad/s], stall torque τ_s [N·m], gearbox Coulomb friction [N·m]
     and viscous friction [N·m·s/rad].
     """
@@ -137,7 +143,9 @@ COULOMB_FRACTION_OF_STALL = 0.01
 
 
 def _motor(no_load_rpm: float, stall_mnm: float, gear_ratio: float) -> Motor:
-    """Joint-side figures of a motor (datasheet no-load speed in rpm and stall torque in
+    """Joint-side figures of a motor behind a gear ratio.
+
+    Joint-side figures of a motor (datasheet no-load speed in rpm and stall torque in
     mN·m) behind a gear ratio: ω_0 = rpm · 2π/60 / ratio, τ_s = stall · ratio, gearbox
     efficiency ignored (§4.2's own arithmetic).
     """
@@ -153,8 +161,15 @@ def _motor(no_load_rpm: float, stall_mnm: float, gear_ratio: float) -> Motor:
 _LEG_A, _LEG_B, _ARM_A, _ARM_B, _WRIST = 201.3, 130.85, 150.27, 173.22, 50.61
 
 
-def _motor_table(leg, arm, shoulder_pitch, wrist) -> Mapping[str, Motor]:
-    """Per joint, from the (rpm, mN·m) of the leg, head/arm, shoulder-pitch and wrist
+def _motor_table(
+    leg: tuple[float, float],
+    arm: tuple[float, float],
+    shoulder_pitch: tuple[float, float],
+    wrist: tuple[float, float],
+) -> Mapping[str, Motor]:
+    """Per joint, the motors' joint-side figures.
+
+    Per joint, from the (rpm, mN·m) of the leg, head/arm, shoulder-pitch and wrist
     motors.
     """
     per_motor = {
@@ -454,7 +469,9 @@ def _merge_pt2(profile: str, table: Mapping[str, PT2Target], value: Any) -> dict
 
 
 def servo_delays_s(profile: NaoProfile, joint_names: Sequence[str]) -> np.ndarray:
-    """Per joint (s): how far a joint lags a command moving at constant speed — the
+    """Per joint (s): how far a joint lags a command moving at constant speed.
+
+    Per joint (s): how far a joint lags a command moving at constant speed — the
     command latency, ``latency_cycles · cycle_s``, plus the ramp lag of its PT2 fit,
     ``2 D T`` (``T² ÿ + 2 D T ẏ + y = u`` follows ``u = v t`` at ``y = v (t − 2 D T)``).
     """

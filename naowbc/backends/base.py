@@ -24,7 +24,9 @@ FOOT_SIDES = ("left", "right")
 
 @dataclass(frozen=True, eq=False)
 class ExternalForce:
-    """A push: the world-frame force ``force_world`` (3,) in N on the body (link) ``body``,
+    """A push: a world-frame force on a body, at a point of it or at its centre of mass.
+
+    A push: the world-frame force ``force_world`` (3,) in N on the body (link) ``body``,
     applied at ``point_body`` (3,), m in the body's (link) frame, or at the body's centre of
     mass when None.
     """
@@ -36,7 +38,9 @@ class ExternalForce:
 
 @dataclass(frozen=True, eq=False)
 class PhysicsSteps:
-    """Ground truth at the end of every physics step since the previous observation (one
+    """Ground truth at the end of every physics step since the previous observation.
+
+    Ground truth at the end of every physics step since the previous observation (one
     sample at a reset), so that a fall is seen at the physics step where it happens, not
     only at the last step of a control cycle.
 
@@ -94,7 +98,9 @@ class Observation:
 
 
 class Backend(abc.ABC):
-    """A robot the runner can reset and step (docs/design.md §6): one contract for simulated
+    """A robot the runner can reset and step: one contract for simulated and real robots.
+
+    A robot the runner can reset and step (docs/design.md §6): one contract for simulated
     and real robots. Use as a context manager to close it.
 
     A backend declares what it is (:attr:`info`: actuation, control period, physics step,
@@ -113,6 +119,8 @@ class Backend(abc.ABC):
     @abc.abstractmethod
     def reset(self, q: np.ndarray, v: np.ndarray) -> Observation | RobotReading:
         """Put the robot in state ``(q, v)`` at time 0 with no forces; return what it sees.
+
+        Put the robot in state ``(q, v)`` at time 0 with no forces; return what it sees.
         A real robot connects and returns its first reading; it ignores ``q, v``.
         """
 
@@ -123,7 +131,9 @@ class Backend(abc.ABC):
         duration_s: float,
         external_forces: Sequence[ExternalForce] = (),
     ) -> Observation | RobotReading:
-        """Apply ``command`` (a :class:`TorqueCommand` or a :class:`PositionCommand`, as
+        """Apply ``command`` for ``duration_s``.
+
+        Apply ``command`` (a :class:`TorqueCommand` or a :class:`PositionCommand`, as
         :attr:`info` says) for ``duration_s``.
 
         ``external_forces`` (pushes, simulation only) act for this whole step.
@@ -139,7 +149,7 @@ class Backend(abc.ABC):
     def __enter__(self) -> Backend:
         return self
 
-    def __exit__(self, *exc_info) -> None:
+    def __exit__(self, *exc_info: object) -> None:
         self.close()
 
 
@@ -188,7 +198,9 @@ class NaoSensors:
 
 @dataclass(frozen=True, eq=False)
 class PositionCommand:
-    """A low-level joint command: target ``positions`` (na,) in rad and ``stiffness`` (na,)
+    """A low-level joint command: target ``positions`` and ``stiffness``.
+
+    A low-level joint command: target ``positions`` (na,) in rad and ``stiffness`` (na,)
     in [0, 1], in :attr:`NaoModel.joint_names` order (the RHipYawPitch entries are ignored
     by a NAO: the hip yaw-pitch motor follows LHipYawPitch).
     """
@@ -199,7 +211,9 @@ class PositionCommand:
 
 @dataclass(frozen=True, eq=False)
 class TorqueCommand:
-    """Joint torques ``torques`` (na,) in N·m, in :attr:`NaoModel.joint_names` order, held
+    """Joint torques ``torques`` (na,) in N·m, held for the step.
+
+    Joint torques ``torques`` (na,) in N·m, in :attr:`NaoModel.joint_names` order, held
     for the step (a torque-controlled robot: the paper's Sec. VI).
     """
 
@@ -210,7 +224,9 @@ Command = TorqueCommand | PositionCommand
 
 
 def command_arrays(command: object, na: int, who: str) -> tuple[np.ndarray, np.ndarray]:
-    """The positions and stiffness of a :class:`PositionCommand` for ``na`` joints, as float
+    """The positions and stiffness of a :class:`PositionCommand` for ``na`` joints.
+
+    The positions and stiffness of a :class:`PositionCommand` for ``na`` joints, as float
     arrays (copies); a :class:`NaowbcError` naming ``who`` (what refuses it) otherwise.
     """
     if not isinstance(command, PositionCommand):
@@ -230,7 +246,9 @@ def command_arrays(command: object, na: int, who: str) -> tuple[np.ndarray, np.n
 
 @dataclass(frozen=True)
 class BackendInfo:
-    """What a backend declares, so that the runner picks its loop from capabilities, never
+    """What a backend declares, so that the runner picks its loop from capabilities.
+
+    What a backend declares, so that the runner picks its loop from capabilities, never
     from a type name.
 
     - ``actuation``: ``"torque"`` (takes :class:`TorqueCommand`) or ``"position"``
@@ -252,7 +270,9 @@ class BackendInfo:
 
 @dataclass(frozen=True, eq=False)
 class RobotReading:
-    """What a robot without ground truth reports each cycle: its sensors, and the
+    """What a robot without ground truth reports each cycle.
+
+    What a robot without ground truth reports each cycle: its sensors, and the
     warnings (``"temperature LKneePitch hot"``, ``"battery 12 %"``) seen this cycle.
     """
 
@@ -263,7 +283,9 @@ class RobotReading:
 
 @dataclass(frozen=True, eq=False, kw_only=True)
 class EmulatedObservation(Observation):
-    """An :class:`Observation` whose base fields are ground truth (for metrics) plus
+    """An :class:`Observation` of ground truth plus the robot's own ``sensors``.
+
+    An :class:`Observation` whose base fields are ground truth (for metrics) plus
     ``sensors``: what the robot itself reports (the only thing a controller may use).
     """
 

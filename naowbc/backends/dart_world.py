@@ -1,4 +1,6 @@
-"""The DART world both simulated backends share (docs/design.md §6), by composition: the
+"""The DART world both simulated backends share.
+
+The DART world both simulated backends share (docs/design.md §6), by composition: the
 ``dart`` backend drives its robot with torque motors, the ``emulated`` one with position
 servos; the world is the same.
 
@@ -110,7 +112,10 @@ class DartWorld:
         self.joint_dofs = self.state_map.dart_joint_indices
         self.bodies = {b.getName(): b for b in self.skeleton.getBodyNodes()}
         self.root_body = self.skeleton.getRootBodyNode()
-        self._steps: list[tuple[float, float, float, tuple[str, ...]]] = []
+        # (time, torso up z, CoM z, non-foot contacts, joint velocities, joint torques)
+        self._steps: list[
+            tuple[float, float, float, tuple[str, ...], np.ndarray, np.ndarray]
+        ] = []
         self._foot_index = {FOOT_BODIES[side]: i for i, side in enumerate(FOOT_SIDES)}
         self._sole_offsets = self._sole_offsets_in_foot_bodies()
         # Collision shape node -> owner ("ground", "ball" or a robot body name). Keyed by the
@@ -118,7 +123,7 @@ class DartWorld:
         # shape node while one is alive (this dict keeps them alive), which makes
         # classifying a contact a hash look-up (0.4 us) instead of a getName() call (3 us).
         # _owner_by_name is the fallback should a binding ever return a fresh wrapper.
-        self._shape_owner: dict[object, str] = {}
+        self._shape_owner: dict[dart.dynamics.ShapeFrame, str] = {}
         skeletons = [("ground", self.ground), ("robot", self.skeleton)]
         if self.ball is not None:
             skeletons.append(("ball", self.ball))
@@ -132,7 +137,7 @@ class DartWorld:
 
     # --- construction --------------------------------------------------------------------
 
-    def _set_friction(self, shape_node) -> None:
+    def _set_friction(self, shape_node: dart.dynamics.ShapeNode) -> None:
         aspect = shape_node.getDynamicsAspect() or shape_node.createDynamicsAspect()
         aspect.setFrictionCoeff(self.friction)
         aspect.setRestitutionCoeff(0.0)
@@ -207,10 +212,13 @@ class DartWorld:
 
     @property
     def time_s(self) -> float:
+        """The simulated time since the reset, s."""
         return self.n_steps * self._dt
 
     def reset(self, q: np.ndarray, v: np.ndarray) -> Observation:
-        """Put the robot in state ``(q, v)`` (the controller model's convention) and the
+        """Put the robot in state ``(q, v)`` and the ball at its start, at time 0, no forces.
+
+        Put the robot in state ``(q, v)`` (the controller model's convention) and the
         ball at its start, at time 0, no forces; contact flags from a geometric query.
         """
         q = np.asarray(q, dtype=float)
@@ -246,8 +254,12 @@ class DartWorld:
         self.record_physics_step(result.getContacts(), np.zeros(self.nao.na))
         return self.observe(result.getContacts(), with_forces=False)
 
-    def advance(self, pushes) -> None:
-        """One physics step with ``pushes`` (from :meth:`resolve_pushes`) acting on it; the
+    def advance(
+        self, pushes: Sequence[tuple[dart.dynamics.BodyNode, np.ndarray, np.ndarray]]
+    ) -> None:
+        """One physics step with ``pushes`` acting on it.
+
+        One physics step with ``pushes`` (from :meth:`resolve_pushes`) acting on it; the
         robot's joint commands or forces must be set before.
         """
         for body, force, point in pushes:
@@ -256,18 +268,21 @@ class DartWorld:
         self.world.step()  # also clears the forces set before (resetCommand=True)
         self.n_steps += 1
 
-    def last_contacts(self):
+    def last_contacts(self) -> list[dart.collision.Contact]:
         """The contacts of the last physics step."""
         return self.world.getLastCollisionResult().getContacts()
 
     def _damp_ball(self) -> None:
-        """The ball's rolling resistance: F = −k_lin m v at the centre and τ = −k_ang I ω,
+        """The ball's rolling resistance.
+
+        The ball's rolling resistance: F = −k_lin m v at the centre and τ = −k_ang I ω,
         with the continuous rates ``k = −ln(1 − c)`` of the Webots fractions (see
         :func:`damping_rate`), as DART's (implicit) damping of the ball's free-joint
         velocities. The sphere is isotropic, so the damping is the same in any frame. A
         solid sphere rolling without slip slows at ``λ = (k_lin + 2/5 k_ang) / (7/5)``,
         exponentially: 0.477 /s with the Webots SPL ball values (0.17, 0.7).
         """
+        assert self.ball is not None  # called only with a ball
         body = self.ball.getBodyNode(0)
         joint = self.ball.getRootJoint()
         k_lin, k_ang = (damping_rate(c) for c in self._ball_damping)
@@ -278,8 +293,12 @@ class DartWorld:
 
     # --- truth and observations -----------------------------------------------------------
 
-    def record_physics_step(self, contacts, joint_torques: np.ndarray) -> None:
-        """Append this physics step's truth (:class:`PhysicsSteps`): about 20 us (measured
+    def record_physics_step(
+        self, contacts: Sequence[dart.collision.Contact], joint_torques: np.ndarray
+    ) -> None:
+        """Append this physics step's truth (:class:`PhysicsSteps`).
+
+        Append this physics step's truth (:class:`PhysicsSteps`): about 20 us (measured
         with four contacts), against 115-180 us for the step itself.
         """
         others = tuple(sorted(self._non_foot_bodies(contacts)))
@@ -298,7 +317,7 @@ class DartWorld:
             np.array(torques),
         )  # fmt: skip
 
-    def _non_foot_bodies(self, contacts) -> set[str]:
+    def _non_foot_bodies(self, contacts: Sequence[dart.collision.Contact]) -> set[str]:
         """Robot bodies other than the feet in ground contact."""
         bodies: set[str] = set()
         for contact in contacts:
@@ -309,9 +328,11 @@ class DartWorld:
                 bodies.add(body)
         return bodies
 
-    def resolve_pushes(self, external_forces: Sequence[ExternalForce]):
+    def resolve_pushes(
+        self, external_forces: Sequence[ExternalForce]
+    ) -> list[tuple[dart.dynamics.BodyNode, np.ndarray, np.ndarray]]:
         """(body node, force, application point in body coordinates) per push."""
-        pushes = []
+        pushes: list[tuple[dart.dynamics.BodyNode, np.ndarray, np.ndarray]] = []
         for push in external_forces:
             name = push.body
             body = self.bodies.get(name)
@@ -331,6 +352,7 @@ class DartWorld:
         return pushes
 
     def check_divergence(self) -> None:
+        """Raise :class:`DivergenceError` for a non-finite state or a speed over ``MAX_SPEED``."""
         positions = self.skeleton.getPositions()
         velocities = self.skeleton.getVelocities()
         if not (np.isfinite(positions).all() and np.isfinite(velocities).all()):
@@ -343,7 +365,13 @@ class DartWorld:
                 f"(m/s or rad/s) at t = {self.time_s:.4f} s"
             )
 
-    def observe(self, contacts, with_forces: bool) -> Observation:
+    def observe(
+        self, contacts: Sequence[dart.collision.Contact], with_forces: bool
+    ) -> Observation:
+        """The observation now, from the last physics step's ``contacts``.
+
+        Contact flags always; the contacts' wrenches only ``with_forces`` (zero otherwise).
+        """
         q, v = self.state_map.from_dart(self.skeleton.getPositions(), self.skeleton.getVelocities())
         sole_origins = np.array(
             [
@@ -401,13 +429,15 @@ class DartWorld:
             physics_steps=steps,
         )
 
-    def _owner(self, shape_frame) -> str | None:
+    def _owner(self, shape_frame: dart.dynamics.ShapeFrame) -> str | None:
         owner = self._shape_owner.get(shape_frame)
         return owner if owner is not None else self._owner_by_name.get(shape_frame.getName())
 
 
 def damping_rate(fraction_per_s: float) -> float:
-    """The continuous decay rate (1/s) of Webots' ``Damping``: a body losing the fraction
+    """The continuous decay rate (1/s) of Webots' ``Damping``.
+
+    The continuous decay rate (1/s) of Webots' ``Damping``: a body losing the fraction
     ``c`` of its speed per second, ``v(t + 1 s) = (1 − c) v(t)``, obeys ``v̇ = −k v`` with
     ``k = −ln(1 − c)`` (0.186 /s for c = 0.17, 1.20 /s for c = 0.7).
     """
@@ -415,7 +445,9 @@ def damping_rate(fraction_per_s: float) -> float:
 
 
 def _cop(wrench_origin: np.ndarray) -> np.ndarray:
-    """CoP on the ground plane z = 0 from the total contact wrench ``[F, M]`` about the
+    """CoP on the ground plane z = 0 from the total contact wrench ``[F, M]``.
+
+    CoP on the ground plane z = 0 from the total contact wrench ``[F, M]`` about the
     world origin (world axes): ``p = (-M_y / F_z, M_x / F_z, 0)`` is where the moment has
     no x, y components. NaN when the feet carry (almost) no vertical force.
     """
@@ -426,7 +458,9 @@ def _cop(wrench_origin: np.ndarray) -> np.ndarray:
 
 
 class OnDartWorld:
-    """What a backend built on a :class:`DartWorld` (``self.sim``) shows of it, for tests
+    """What a backend built on a :class:`DartWorld` (``self.sim``) shows of it.
+
+    What a backend built on a :class:`DartWorld` (``self.sim``) shows of it, for tests
     and tools: the DART world, the robot's skeleton, the ball, the state map, the time.
     """
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import msgpack
 import numpy as np
@@ -121,7 +122,7 @@ def _packer() -> msgpack.Packer:
     return msgpack.Packer(use_single_float=True, use_bin_type=True)
 
 
-def _finite_floats(name: str, values, length: int) -> list[float]:
+def _finite_floats(name: str, values: Sequence[float] | np.ndarray, length: int) -> list[float]:
     array = np.asarray(values, dtype=float)
     if array.shape != (length,):
         raise NaowbcError(f"LoLA {name} needs {length} values, got shape {array.shape}")
@@ -141,7 +142,9 @@ def encode_command(
     stiffness: Sequence[float] | np.ndarray,
     leds: Mapping[str, Sequence[float]] | None = None,
 ) -> bytes:
-    """One answer map: ``Position`` and ``Stiffness`` (25 each, :data:`LOLA_JOINTS` order)
+    """One answer map: ``Position``, ``Stiffness`` and every LED array.
+
+    One answer map: ``Position`` and ``Stiffness`` (25 each, :data:`LOLA_JOINTS` order)
     and every LED array of :data:`LED_LENGTHS` (``leds`` overrides some; the rest are off),
     floats as float32. Raises :class:`NaowbcError` instead of sending a non-finite value or
     a stiffness outside [0, 1]: the last check before the wire.
@@ -162,10 +165,12 @@ def encode_command(
 
 
 def encode_sensors(frame: Mapping[str, Sequence]) -> bytes:
-    """One sensor map as LoLA sends it: floats as float32, ``Status`` as integers,
+    """One sensor map as LoLA sends it.
+
+    One sensor map as LoLA sends it: floats as float32, ``Status`` as integers,
     ``RobotConfig`` as strings. Values are written as given (a server may inject NaN).
     """
-    body = {}
+    body: dict[str, list[str] | list[int] | list[float]] = {}
     for key, values in frame.items():
         if key == "RobotConfig":
             body[key] = [str(v) for v in values]
@@ -191,6 +196,7 @@ class MessageReader:
         self._consumed = 0  # the stream offset after the last complete message
 
     def feed(self, data: bytes) -> None:
+        """Append ``data`` to the stream (a fault if no message completes in 256 KiB)."""
         try:
             self._unpacker.feed(data)
         except msgpack.BufferFull as exc:
@@ -198,6 +204,7 @@ class MessageReader:
         self._fed += len(data)
 
     def messages(self) -> Iterator[object]:
+        """The complete messages fed so far, each once (bytes that are not MessagePack: a fault)."""
         while True:
             try:
                 message = next(self._unpacker)
@@ -211,6 +218,7 @@ class MessageReader:
 
     @property
     def pending(self) -> bool:
+        """Whether a message has begun but not ended."""
         return self._consumed < self._fed
 
 
@@ -230,7 +238,9 @@ def _numbers(message: Mapping, key: str, length: int) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class LolaFrame:
-    """One decoded sensor map, arrays in LoLA's order and units (docs/nao-hardware.md
+    """One decoded sensor map, arrays in LoLA's order and units.
+
+    One decoded sensor map, arrays in LoLA's order and units (docs/nao-hardware.md
     §8.2); ``current``, ``sonar`` and ``robot_config`` are None when absent.
     """
 
@@ -250,7 +260,9 @@ class LolaFrame:
 
 
 def decode_sensors(message: object) -> LolaFrame:
-    """Check and convert one sensor map. A message that is not a map, or an array of the
+    """Check and convert one sensor map.
+
+    Check and convert one sensor map. A message that is not a map, or an array of the
     wrong length or type, raises :class:`RobotFault` ``malformed``; a missing category
     ``missing_key``. Values are passed through as sent (NaN included: judging values is
     the safety layer's job).
@@ -265,7 +277,8 @@ def decode_sensors(message: object) -> LolaFrame:
     status = arrays.pop("Status")
     if not np.all(np.isfinite(status) & (status == np.round(status))):
         raise RobotFault("malformed", f"Status must hold integers, got {status.tolist()}")
-    optional = {}
+    # LolaFrame's optional fields: current, sonar (arrays), robot_config (a tuple of str)
+    optional: dict[str, Any] = {}
     for key in ("Current", "Sonar"):
         if key in message:
             optional[key.lower()] = _numbers(message, key, SENSOR_LENGTHS[key])
@@ -288,7 +301,9 @@ def decode_sensors(message: object) -> LolaFrame:
 
 
 def decode_command(message: object) -> tuple[np.ndarray, np.ndarray]:
-    """``(positions, stiffness)`` (25 each) of one answer map (the server's side). Raises
+    """``(positions, stiffness)`` (25 each) of one answer map (the server's side).
+
+    ``(positions, stiffness)`` (25 each) of one answer map (the server's side). Raises
     :class:`NaowbcError` for a map without them; values are returned as sent.
     """
     if not isinstance(message, dict):
@@ -303,7 +318,9 @@ def decode_command(message: object) -> tuple[np.ndarray, np.ndarray]:
 
 
 class JointMap:
-    """Between a model's joints (``joint_names``, any subset of NAO's, with RHipYawPitch)
+    """Between a model's joints and LoLA's 25 slots.
+
+    Between a model's joints (``joint_names``, any subset of NAO's, with RHipYawPitch)
     and LoLA's 25 slots (docs/nao-hardware.md §2.3, §8.2).
 
     Sensors: each model joint reads its LoLA slot; RHipYawPitch reads LHipYawPitch (one
@@ -353,7 +370,9 @@ class JointMap:
     def to_lola(
         self, positions: np.ndarray, stiffness: np.ndarray, measured: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
-        """LoLA's ``Position`` and ``Stiffness`` (25,) for a command in model order;
+        """LoLA's ``Position`` and ``Stiffness`` (25,) for a command in model order.
+
+        LoLA's ``Position`` and ``Stiffness`` (25,) for a command in model order;
         ``measured`` is the latest LoLA ``Position`` (25,), sent back for free slots.
         """
         positions = np.asarray(positions, dtype=float)

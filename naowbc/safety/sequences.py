@@ -119,7 +119,9 @@ def tilt_of_accelerometer(accel_mps2: np.ndarray) -> float:
 
 
 def upright_to_start(sensors: NaoSensors) -> str | None:
-    """None when the torso is upright enough to start (|AngleX|, |AngleY| and the
+    """None when the torso is upright enough to start, else why not.
+
+    None when the torso is upright enough to start (|AngleX|, |AngleY| and the
     accelerometer's tilt below :data:`UPRIGHT_TILT_RAD`, its norm within
     :data:`UPRIGHT_ACCEL_TOLERANCE` of g), else why not.
     """
@@ -143,7 +145,9 @@ def upright_to_start(sensors: NaoSensors) -> str | None:
 
 
 def beyond_fall_tilt(sensors: NaoSensors) -> str | None:
-    """The direction (``"forward"``, ``"backward"``, ``"left"``, ``"right"``) in which the
+    """The direction in which the torso's angles are past the fall thresholds, or None.
+
+    The direction (``"forward"``, ``"backward"``, ``"left"``, ``"right"``) in which the
     torso's on-board angles are past the fall thresholds, the most exceeded one; None if
     none is.
     """
@@ -154,12 +158,14 @@ def beyond_fall_tilt(sensors: NaoSensors) -> str | None:
         "right": roll / FALL_ROLL_RAD,  # AngleX > 0: the torso's top moves to −y
         "left": -roll / FALL_ROLL_RAD,
     }
-    direction = max(excess, key=excess.get)
+    direction = max(excess, key=excess.__getitem__)
     return direction if excess[direction] > 1.0 else None
 
 
 def falling(sensors: NaoSensors) -> str | None:
-    """The direction of a fall: the tilt past its threshold (:func:`beyond_fall_tilt`) and
+    """The direction of a fall, or None.
+
+    The direction of a fall: the tilt past its threshold (:func:`beyond_fall_tilt`) and
     still growing faster than :data:`FALL_MIN_RATE_RAD_S` (gyro x is the roll rate, y the
     pitch rate), or past :data:`FALLEN_TILT_RAD` (fallen); None otherwise (a robot leaning
     past a threshold and not moving further is not falling).
@@ -177,7 +183,9 @@ def falling(sensors: NaoSensors) -> str | None:
 
 
 class ChestButtonHold:
-    """``update(pressed, time_s)`` is True once the chest button has been held for
+    """A chest-button hold detector.
+
+    ``update(pressed, time_s)`` is True once the chest button has been held for
     :data:`CHEST_BUTTON_HOLD_S` without release.
     """
 
@@ -186,6 +194,7 @@ class ChestButtonHold:
         self._since: float | None = None
 
     def update(self, pressed: bool, time_s: float) -> bool:
+        """Take the button's state at ``time_s``; True once it has been held long enough."""
         if not pressed:
             self._since = None
             return False
@@ -208,7 +217,9 @@ def start_ramp(
     period_s: float,
     start_stiffness: np.ndarray | float = 0.0,
 ) -> list[PositionCommand]:
-    """The start: the measured positions held while stiffness ramps linearly from
+    """The start: the measured positions held while stiffness ramps up.
+
+    The start: the measured positions held while stiffness ramps linearly from
     ``start_stiffness`` (the first command; 0 for a limp robot) to ``target_stiffness``
     (the last), over ``ramp_s``. ``ramp_s = 0``: no ramp, one command at the target.
     """
@@ -225,7 +236,9 @@ def start_ramp(
 def interpolate(
     start: np.ndarray, goal: np.ndarray, stiffness: np.ndarray, duration_s: float, period_s: float
 ) -> list[PositionCommand]:
-    """From ``start`` to ``goal`` along a cosine blend (zero speed at both ends) over
+    """From ``start`` to ``goal`` along a cosine blend over ``duration_s``.
+
+    From ``start`` to ``goal`` along a cosine blend (zero speed at both ends) over
     ``duration_s``, at constant ``stiffness``; the last command is ``goal``.
     """
     n = _cycles(duration_s, period_s)
@@ -241,7 +254,9 @@ def interpolate(
 def ramp_stiffness(
     positions: np.ndarray, start: np.ndarray, end: float, duration_s: float, period_s: float
 ) -> list[PositionCommand]:
-    """``positions`` held while each joint's stiffness goes linearly from ``start`` to
+    """``positions`` held while each joint's stiffness ramps linearly.
+
+    ``positions`` held while each joint's stiffness goes linearly from ``start`` to
     ``end`` over ``duration_s``; the last command is at ``end``.
     """
     n = _cycles(duration_s, period_s)
@@ -260,7 +275,9 @@ def stop_sequence(
     stop_stiffness: float,
     stop_ramp_s: float,
 ) -> list[PositionCommand]:
-    """The stop: from the last command to :data:`CROUCH` over ``crouch_s`` at the
+    """The stop: crouch, then ramp the stiffness down.
+
+    The stop: from the last command to :data:`CROUCH` over ``crouch_s`` at the
     stiffness the robot had, then stiffness → ``stop_stiffness`` over ``stop_ramp_s``.
     """
     crouch = posture(CROUCH, limits)
@@ -270,7 +287,9 @@ def stop_sequence(
 
 
 def fall_command(direction: str, early: bool, limits: JointLimits) -> PositionCommand:
-    """The protective posture for a fall in ``direction`` at the fall stiffness of its
+    """The protective posture for a fall in ``direction``.
+
+    The protective posture for a fall in ``direction`` at the fall stiffness of its
     phase (:data:`FALL_STIFFNESS`, early or late).
     """
     positions = posture(FALL_POSTURES[direction], limits)
