@@ -1,4 +1,6 @@
-"""The ``emulated`` backend: the DART world of the ``dart`` backend
+"""The ``emulated`` backend: the DART world, with the robot a NAO as a controller meets it.
+
+The ``emulated`` backend: the DART world of the ``dart`` backend
 (:class:`~naowbc.backends.dart_world.DartWorld`, by composition), but the robot is a NAO as
 a controller meets it (docs/design.md §6). Numbers come from a :class:`NaoProfile`
 (:mod:`naowbc.robot_description`, every value with its source).
@@ -175,7 +177,9 @@ MIN_FOOT_FORCE_N = 1e-6
 
 @dataclass(frozen=True)
 class PlantError:
-    """Bounds of the plant's differences from the nominal model: each link's mass is
+    """Bounds of the plant's differences from the nominal model.
+
+    Bounds of the plant's differences from the nominal model: each link's mass is
     scaled by ``1 + u`` with ``|u| <= mass_fraction`` (its inertia about the CoM with it),
     its CoM moves by up to ``com_offset_m`` along each of its axes, and each encoder reads
     its joint plus a constant offset of up to ``encoder_offset_rad``; all uniform, drawn
@@ -310,7 +314,7 @@ class EmulatedBackend(OnDartWorld, Backend):
 
         self.fixed_base = bool(fixed_base)
         self._joint_dofs_all = np.arange(6, n_dofs)  # all but the root's
-        self._pushes = []
+        self._pushes: list[tuple[dart.dynamics.BodyNode, np.ndarray, np.ndarray]] = []
         if self.fixed_base:
             self.skeleton.getRootJoint().setActuatorType(dart.dynamics.ActuatorType.LOCKED)
         self._rng: np.random.Generator | None = None
@@ -319,7 +323,9 @@ class EmulatedBackend(OnDartWorld, Backend):
         self._encoder_offsets = self._perturb_plant(self.plant_error)
 
     def plant_model(self) -> NaoModel:
-        """The controller's model with the plant's (perturbed) link inertias: ground truth
+        """The controller's model with the plant's (perturbed) link inertias.
+
+        The controller's model with the plant's (perturbed) link inertias: ground truth
         for metrics of mass-dependent quantities (CoM, CP, centroidal momentum). Each DART
         body's inertia, moved from its link frame into its Pinocchio joint's, summed per
         joint (a locked child's with its parent, as the reduced model does).
@@ -339,7 +345,9 @@ class EmulatedBackend(OnDartWorld, Backend):
         return dataclasses.replace(self.nao, model=model, total_mass_kg=mass)
 
     def _perturb_plant(self, error: PlantError) -> np.ndarray:
-        """Scale and shift every link's mass and CoM in the DART plant; return the encoder
+        """Scale and shift every link's mass and CoM in the DART plant; return the encoder offsets.
+
+        Scale and shift every link's mass and CoM in the DART plant; return the encoder
         offsets (na,). Drawn from a stream of the seed of its own (the sensor noise keeps
         its stream), so the same seed gives the same plant.
         """
@@ -372,7 +380,9 @@ class EmulatedBackend(OnDartWorld, Backend):
 
     @property
     def info(self) -> BackendInfo:
-        """Position actuation at the profile's cycle; the profile's gyro; ground truth unless
+        """Position actuation at the profile's cycle, the profile's gyro, ground truth by default.
+
+        Position actuation at the profile's cycle; the profile's gyro; ground truth unless
         built with ``ground_truth=False``.
         """
         return BackendInfo(
@@ -395,7 +405,9 @@ class EmulatedBackend(OnDartWorld, Backend):
 
     @property
     def applied_command(self) -> PositionCommand:
-        """The command the controller's joints' servos follow now (after latency, limits and
+        """The command the controller's joints' servos follow now.
+
+        The command the controller's joints' servos follow now (after latency, limits and
         hip coupling).
         """
         u, s = self._applied
@@ -452,7 +464,9 @@ class EmulatedBackend(OnDartWorld, Backend):
         duration_s: float | None = None,
         external_forces: Sequence[ExternalForce] = (),
     ) -> EmulatedObservation | RobotReading:
-        """Advance exactly one low-level cycle (``duration_s``, if given, must be the
+        """Advance exactly one low-level cycle.
+
+        Advance exactly one low-level cycle (``duration_s``, if given, must be the
         profile's cycle). ``command``, a :class:`PositionCommand`, acts from the next cycle
         (after ``latency_cycles``); this cycle runs the command latched earlier.
         ``external_forces`` (pushes, as on the ``dart`` backend) act for this cycle.
@@ -527,7 +541,9 @@ class EmulatedBackend(OnDartWorld, Backend):
         return self._with_sensors(obs, specific_force, dt=self.profile.cycle_s)
 
     def _accel_step(self, gravity: np.ndarray) -> np.ndarray:
-        """The accelerometer point's specific force over the last physics step, torso
+        """The accelerometer point's specific force over the last physics step, torso frame.
+
+        The accelerometer point's specific force over the last physics step, torso
         frame; remembers the point's velocity for the next.
         """
         point_velocity = np.asarray(self._torso.getLinearVelocity(self._accel_offset))
@@ -540,7 +556,9 @@ class EmulatedBackend(OnDartWorld, Backend):
     # --- servos ----------------------------------------------------------------------------
 
     def _position_loop_gains(self) -> PositionLoopGains:
-        """``servo_law: pd``: each plant joint's stiffness ``K = τ_s / e_sat``, its
+        """``servo_law: pd``: each plant joint's stiffness, unloaded inertia and damping.
+
+        ``servo_law: pd``: each plant joint's stiffness ``K = τ_s / e_sat``, its
         unloaded inertia ``J`` (the diagonal of DART's mass matrix with the torso welded,
         at the zero posture, before any plant error: the nominal robot) and damping
         ``B = 2 ζ √(K J)``.
@@ -551,8 +569,12 @@ class EmulatedBackend(OnDartWorld, Backend):
         self.skeleton.setPositions(positions)
         return position_loop_gains(self.profile, self.servos, inertia)
 
-    def _position_loop_step(self, u, s, q, qd, limit):
-        """One physics step of ``servo_law: pd``; returns (reference y, the drive train's
+    def _position_loop_step(
+        self, u: np.ndarray, s: np.ndarray, q: np.ndarray, qd: np.ndarray, limit: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """One physics step of ``servo_law: pd``.
+
+        One physics step of ``servo_law: pd``; returns (reference y, the drive train's
         torque, the motor's torque) per plant joint.
         """
         h, idx, gains = self.physics_dt, self._plant_dofs, self._pd_gains
@@ -606,8 +628,10 @@ class EmulatedBackend(OnDartWorld, Backend):
         self.sim.record_physics_step(self.sim.last_contacts(), motor[: self.nao.na])
         return motor_side, tau, motor
 
-    def _latch(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
-        """Validate a command; return (positions clipped to the limits, stiffness), with the
+    def _latch(self, command: Command) -> tuple[np.ndarray, np.ndarray]:
+        """Validate a command; return (positions clipped to the limits, stiffness).
+
+        Validate a command; return (positions clipped to the limits, stiffness), with the
         right hip yaw-pitch following the left one.
         """
         positions, stiffness = command_arrays(
@@ -616,9 +640,9 @@ class EmulatedBackend(OnDartWorld, Backend):
         if not np.isfinite(positions).all():
             bad = [self.nao.joint_names[i] for i in np.flatnonzero(~np.isfinite(positions))]
             raise NaowbcError(f"non-finite position command on {', '.join(bad)}")
-        bad = np.flatnonzero(~((stiffness >= 0.0) & (stiffness <= 1.0)))
-        if bad.size:
-            names = ", ".join(f"{self.nao.joint_names[i]} = {float(stiffness[i])!r}" for i in bad)
+        out = np.flatnonzero(~((stiffness >= 0.0) & (stiffness <= 1.0)))
+        if out.size:
+            names = ", ".join(f"{self.nao.joint_names[i]} = {float(stiffness[i])!r}" for i in out)
             raise NaowbcError(f"stiffness must be in [0, 1]: {names}")
         # the plant's command: the locked joints' servos hold their angles at stiffness 1
         positions = np.concatenate([positions, self._locked_angles])
@@ -628,7 +652,9 @@ class EmulatedBackend(OnDartWorld, Backend):
         return np.clip(positions, self._lower, self._upper), stiffness
 
     def _gearbox_friction(self, qd: np.ndarray) -> np.ndarray:
-        """The gearbox's kinetic friction on joints moving at ``qd``: ``−τ_c sign(q̇) − d q̇``
+        """The gearbox's kinetic friction on joints moving at ``qd``.
+
+        The gearbox's kinetic friction on joints moving at ``qd``: ``−τ_c sign(q̇) − d q̇``
         (0 on a joint at rest, below 1e-6 rad/s).
         """
         motors = self.servos.motors
@@ -639,7 +665,9 @@ class EmulatedBackend(OnDartWorld, Backend):
         left, right = self._plant_hyp
         self._ref_y[right], self._ref_v[right] = self._ref_y[left], self._ref_v[left]
 
-    def _servo_targets(self, u, s, q, qd):
+    def _servo_targets(
+        self, u: np.ndarray, s: np.ndarray, q: np.ndarray, qd: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
         """``(y, ẏ)`` of every joint's servo reference for this physics step (at its end)."""
         sv, h = self.servos, self.physics_dt
         y, yd = self._ref_y, self._ref_v
@@ -670,6 +698,7 @@ class EmulatedBackend(OnDartWorld, Backend):
         self, obs: Observation, specific_force: np.ndarray, dt: float
     ) -> EmulatedObservation | RobotReading:
         profile, rng = self.profile, self._rng
+        assert rng is not None  # set by reset
         if dt > 0.0:
             walk = profile.gyro_bias_walk * math.sqrt(dt) * rng.standard_normal(3)
             self._gyro_bias = self._gyro_bias + walk

@@ -1,4 +1,6 @@
-"""The ``naoqi`` backend: a NAO V4/V5 driven through NAOqi's DCM and ALMemory, over libqi
+"""The ``naoqi`` backend: a NAO V4/V5 driven through NAOqi's DCM and ALMemory, over libqi.
+
+The ``naoqi`` backend: a NAO V4/V5 driven through NAOqi's DCM and ALMemory, over libqi
 (the ``qi`` package, the ``naoqi`` extra). docs/nao-hardware.md §8.1 (the DCM), §8.3 (this
 client: keys, timing, faults).
 
@@ -41,7 +43,8 @@ import uuid
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from types import ModuleType
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -49,14 +52,20 @@ from naowbc.backends.base import (
     FOOT_SIDES,
     Backend,
     BackendInfo,
+    Command,
     ExternalForce,
     NaoSensors,
-    PositionCommand,
     RobotReading,
     command_arrays,
 )
 from naowbc.errors import NaowbcError, RobotFault
 from naowbc.model import NaoModel
+
+if TYPE_CHECKING:
+    # the naoqi extra, imported at run time by import_qi: sessions and services are qi
+    # Objects (their methods are the remote ones), calls with _async=True return Futures
+    from qi.qi_python import Future as QiFuture
+    from qi.qi_python import Object as QiObject
 
 __all__ = [
     "DCM_TIME_KEY",
@@ -85,7 +94,7 @@ CHARGE_WARNING = 0.2  # warn below 20 % battery
 LOST_CONNECTION_MESSAGES = ("service removed", "not connected", "disconnected", "socket")
 
 
-def import_qi():
+def import_qi() -> ModuleType:
     """The ``qi`` module, or a :class:`NaowbcError` saying how to install it."""
     try:
         import qi
@@ -103,7 +112,9 @@ def import_qi():
 
 
 def joint_key(joint: str, what: str) -> str:
-    """The ALMemory key of a joint's ``what``: ``"Position/Sensor"``, ``"Position/Actuator"``,
+    """The ALMemory key of a joint's ``what``.
+
+    The ALMemory key of a joint's ``what``: ``"Position/Sensor"``, ``"Position/Actuator"``,
     ``"Hardness/Actuator"``, ``"Temperature/Sensor"`` (value), ``"Temperature/Status"``.
     """
     if what == "Temperature/Status":
@@ -112,7 +123,9 @@ def joint_key(joint: str, what: str) -> str:
 
 
 def device_key(name: str) -> str:
-    """``Device/SubDeviceList/<name>/Sensor/Value`` (an inertial, FSR, button or battery
+    """``Device/SubDeviceList/<name>/Sensor/Value``.
+
+    ``Device/SubDeviceList/<name>/Sensor/Value`` (an inertial, FSR, button or battery
     sensor).
     """
     return f"{PREFIX}{name}/Sensor/Value"
@@ -148,6 +161,7 @@ class SensorKeys:
     has_yaw_gyro: bool
 
     def block(self, name: str) -> slice:
+        """The slice of :attr:`keys` that holds the block ``name``."""
         n, g = len(self.joints), 3 if self.has_yaw_gyro else 2
         sizes = {
             "positions": n,
@@ -172,7 +186,9 @@ class SensorKeys:
 
 
 def sensor_keys(joint_names: Sequence[str], has_yaw_gyro: bool = True) -> SensorKeys:
-    """The ALMemory keys of everything :class:`NaoSensors` holds (docs/nao-hardware.md §8.3),
+    """The ALMemory keys of everything :class:`NaoSensors` holds, for a model's ``joint_names``.
+
+    The ALMemory keys of everything :class:`NaoSensors` holds (docs/nao-hardware.md §8.3),
     for a model's ``joint_names``; V4 (``has_yaw_gyro=False``) has no GyroscopeZ key.
     """
     joints = driven_joints(joint_names)
@@ -209,7 +225,9 @@ def _numbers(keys: SensorKeys, values: Any) -> np.ndarray:
 def decode_reading(
     keys: SensorKeys, values: Any, joint_names: Sequence[str], accel_sign: float = 1.0
 ) -> tuple[int, NaoSensors]:
-    """``(DCM time in ms, sensors)`` of one ``getListData`` reply, values as read (NaN,
+    """``(DCM time in ms, sensors)`` of one ``getListData`` reply.
+
+    ``(DCM time in ms, sensors)`` of one ``getListData`` reply, values as read (NaN,
     out-of-range and stale values pass); ``time_s`` is the DCM time in s (the caller makes
     it relative). RHipYawPitch gets LHipYawPitch's readings. RobotFault ``malformed`` if
     the reply is not a list of numbers of the right length.
@@ -312,8 +330,9 @@ class NaoqiBackend(Backend):
         token = uuid.uuid4().hex[:12]
         # one owner tag per client: the served robot refuses a second one (§8.3)
         self.aliases = (f"naowbc/{token}/positions", f"naowbc/{token}/stiffness")
-        self._session = None
-        self._memory = self._dcm = None
+        self._session: QiObject | None = None
+        self._memory: QiObject | None = None  # the ALMemory and DCM services
+        self._dcm: QiObject | None = None
         self._disconnected = False
         self._t0_ms: int | None = None
         self._last_ms: int | None = None
@@ -328,6 +347,7 @@ class NaoqiBackend(Backend):
 
     @property
     def info(self) -> BackendInfo:
+        """See :attr:`Backend.info`."""
         return BackendInfo(
             actuation="position",
             control_period_s=CONTROL_PERIOD_S,
@@ -338,14 +358,18 @@ class NaoqiBackend(Backend):
 
     @property
     def physics_dt(self) -> float:
+        """The DCM cycle, s."""
         return CONTROL_PERIOD_S  # a real robot has no physics step: its cycle stands in
 
     @property
     def control_period_s(self) -> float:
+        """The DCM cycle, s."""
         return CONTROL_PERIOD_S
 
     def reset(self, q: np.ndarray | None = None, v: np.ndarray | None = None) -> RobotReading:
-        """Connect, make the command aliases, read the first sensors (``q``, ``v`` are
+        """Connect, make the command aliases, read the first sensors.
+
+        Connect, make the command aliases, read the first sensors (``q``, ``v`` are
         ignored: a real robot is where it is). Sends no command.
         """
         self.close()
@@ -382,7 +406,7 @@ class NaoqiBackend(Backend):
 
     def step(
         self,
-        command: PositionCommand,
+        command: Command,
         duration_s: float = CONTROL_PERIOD_S,
         external_forces: Sequence[ExternalForce] = (),
     ) -> RobotReading:
@@ -394,6 +418,7 @@ class NaoqiBackend(Backend):
         if external_forces:
             raise NaowbcError("a real robot takes no simulated external forces")
         self._check_connected()
+        assert self._dcm is not None  # connected (reset)
         positions, stiffness = self._wire_values(command)
         date = self._call(self._dcm.getTime(self.command_delay_ms, _async=True), "DCM.getTime")
         if isinstance(date, bool) or not isinstance(date, int):
@@ -409,7 +434,9 @@ class NaoqiBackend(Backend):
         return self._wait_next_cycle()
 
     def close(self) -> None:
-        """Release the aliases (the served robot's controller lock) and disconnect. The DCM
+        """Release the aliases (the served robot's controller lock) and disconnect.
+
+        Release the aliases (the served robot's controller lock) and disconnect. The DCM
         keeps the last command (§8.1): stop the robot (stiffness down) before closing.
         """
         session, self._session = self._session, None
@@ -429,7 +456,9 @@ class NaoqiBackend(Backend):
     # --- transport ---------------------------------------------------------------------
 
     def _probe(self) -> None:
-        """A plain TCP connection first: with Pinocchio loaded before libqi (both bring
+        """A plain TCP connection first, so that a robot that is not there is seen before libqi.
+
+        A plain TCP connection first: with Pinocchio loaded before libqi (both bring
         their own Boost), freeing a qi session whose connect failed hangs the process
         (docs/nao-hardware.md §8.3), so a robot that is not there must be seen before a
         session exists.
@@ -443,21 +472,22 @@ class NaoqiBackend(Backend):
                 "connection", f"cannot connect to NAOqi at {self.url}: {exc}"
             ) from None
 
-    def _on_disconnected(self, reason=None) -> None:
+    def _on_disconnected(self, reason: object = None) -> None:
         self._disconnected = True
 
     def _check_connected(self) -> None:
         if self._disconnected or self._session is None or not self._session.isConnected():
             raise RobotFault("connection", f"the session to {self.url} was disconnected")
 
-    def _service(self, name: str):
+    def _service(self, name: str) -> QiObject:
+        assert self._session is not None  # connected (reset)
         try:
             future = self._session.service(name, _async=True)
             return future.value(int(1000 * self.connect_timeout_s))
         except RuntimeError as exc:
             raise RobotFault("connection", f"NAOqi at {self.url} has no {name}: {exc}") from None
 
-    def _call(self, future, what: str):
+    def _call(self, future: QiFuture, what: str) -> Any:  # a remote call's answer: anything
         """A call's answer, or the RobotFault its failure means."""
         try:
             return future.value(max(1, int(1000 * self.watchdog_s)))
@@ -480,13 +510,16 @@ class NaoqiBackend(Backend):
 
     def _read(self) -> tuple[int, NaoSensors]:
         self.polls += 1
+        assert self._memory is not None  # connected (reset)
         values = self._call(
             self._memory.getListData(list(self.keys.keys), _async=True), "ALMemory.getListData"
         )
         return decode_reading(self.keys, values, self.nao.joint_names, self.accel_sign)
 
     def _wait_next_cycle(self) -> RobotReading:
-        """Read until ``DCM/Time`` advances: the first read when the next cycle's data is
+        """Read until ``DCM/Time`` advances.
+
+        Read until ``DCM/Time`` advances: the first read when the next cycle's data is
         due, retries every ``RETRY_S``, a RobotFault ``watchdog`` after ``watchdog_s``.
 
         When data is due comes from the DCM clock: ``lag`` is the usual delay between a
@@ -495,6 +528,7 @@ class NaoqiBackend(Backend):
         the read from the previous reading's arrival instead lets every read slip by a
         round trip until a cycle is skipped.)
         """
+        assert self._last_ms is not None  # set by reset
         deadline = self._last_new_wall + self.watchdog_s
         due_ms = self._last_ms + 1000 * CONTROL_PERIOD_S + self._lag_ms
         pause = due_ms / 1000.0 - time.monotonic()
@@ -524,7 +558,9 @@ class NaoqiBackend(Backend):
         return self._reading(dcm_ms, sensors, missed)
 
     def _track_lag(self, dcm_ms: int, now: float) -> None:
-        """``lag``: the lower quartile of the last 50 arrival lags (local clock minus DCM
+        """``lag``: the lower quartile of the last 50 arrival lags.
+
+        ``lag``: the lower quartile of the last 50 arrival lags (local clock minus DCM
         clock, ms). The minimum would be the earliest a reading ever came, so that with a
         jittery cycle most reads would come too early and be repeated.
         """
@@ -532,12 +568,15 @@ class NaoqiBackend(Backend):
         self._lag_ms = float(np.percentile(self._lags, 25))
 
     def _reading(self, dcm_ms: int, sensors: NaoSensors, missed: int) -> RobotReading:
+        assert self._t0_ms is not None  # set by reset
         time_s = (dcm_ms - self._t0_ms) / 1000.0
         sensors = dataclasses.replace(sensors, time_s=time_s)
         return RobotReading(time_s, sensors, _warnings(sensors, self.nao.joint_names, missed))
 
-    def _wire_values(self, command: PositionCommand) -> tuple[np.ndarray, np.ndarray]:
-        """The command's values for the aliases; never anything non-finite (checked here,
+    def _wire_values(self, command: Command) -> tuple[np.ndarray, np.ndarray]:
+        """The command's values for the aliases, checked at the wire.
+
+        The command's values for the aliases; never anything non-finite (checked here,
         at the wire), stiffness in [0, 1].
         """
         positions, stiffness = command_arrays(command, self.nao.na, "the DCM")
@@ -564,7 +603,9 @@ def _alias_keys(made: Any) -> list:
 
 
 def _time_separate(alias: str, date_ms: int, values: np.ndarray) -> list:
-    """``[alias, "ClearAll", "time-separate", 0, [date], [[v] per actuator]]`` (§8.1),
+    """One DCM ``setAlias`` command with plain Python floats.
+
+    ``[alias, "ClearAll", "time-separate", 0, [date], [[v] per actuator]]`` (§8.1),
     with plain Python floats (qi sends them as doubles; a real DCM converts to ALValue).
     """
     assert np.isfinite(values).all(), "non-finite value at the wire"

@@ -1,4 +1,6 @@
-"""``SafeRobot``: the safety layer between every controller and every robot
+"""``SafeRobot``: the safety layer between every controller and every robot.
+
+``SafeRobot``: the safety layer between every controller and every robot
 (docs/design.md §6, docs/nao-hardware.md §12).
 
 It wraps any backend that follows the contract of :mod:`naowbc.backends.base` and is a
@@ -36,16 +38,19 @@ from naowbc.actuators import JointMotors
 from naowbc.backends.base import (
     Backend,
     BackendInfo,
+    Command,
     ExternalForce,
     NaoSensors,
+    Observation,
     PositionCommand,
+    RobotReading,
     TorqueCommand,
 )
 from naowbc.errors import DivergenceError, NaowbcError, RobotFault
 from naowbc.model import NaoModel
 from naowbc.safety.checks import FrozenDetector, inspect
 from naowbc.safety.config import STIFFNESS_TOLERANCE, SafetyConfig, joint_limits
-from naowbc.safety.sanitize import hold, sanitize, sanitize_torque
+from naowbc.safety.sanitize import Sanitized, hold, sanitize, sanitize_torque
 from naowbc.safety.sequences import (
     ChestButtonHold,
     beyond_fall_tilt,
@@ -59,13 +64,17 @@ from naowbc.safety.sequences import (
 
 
 class NonFiniteCommand(DivergenceError):
-    """The controller produced a non-finite command (the controller diverged: exit code
+    """The controller produced a non-finite command.
+
+    The controller produced a non-finite command (the controller diverged: exit code
     3). It was not sent; the robot was stopped first.
     """
 
 
 class StopRequested(NaowbcError):
     """The chest button was held for 3 s: the robot was stopped through the stop sequence.
+
+    The chest button was held for 3 s: the robot was stopped through the stop sequence.
     Exit code 130, as a Ctrl-C.
     """
 
@@ -74,7 +83,9 @@ class StopRequested(NaowbcError):
 
 @dataclass(frozen=True)
 class SafetyEvent:
-    """What the safety layer did or saw. ``kind``: ``start_ramp``, ``clamped``,
+    """What the safety layer did or saw.
+
+    What the safety layer did or saw. ``kind``: ``start_ramp``, ``clamped``,
     ``step_limited``, ``stiffness_clamped``, ``non_finite_command``, ``warning``, ``fault``,
     ``fall_protection``, ``chest_button``, ``stop_sequence``, ``ramp_down``,
     ``interrupted``, ``stop_aborted``. ``cycles``: how many consecutive cycles it lasted
@@ -87,8 +98,10 @@ class SafetyEvent:
     cycles: int = 1
 
 
-def sensors_of(reading) -> NaoSensors:
-    """The :class:`NaoSensors` of a reading (a ``RobotReading`` or an emulated
+def sensors_of(reading: object) -> NaoSensors:
+    """The :class:`NaoSensors` of a reading.
+
+    The :class:`NaoSensors` of a reading (a ``RobotReading`` or an emulated
     observation).
     """
     sensors = getattr(reading, "sensors", None)
@@ -155,6 +168,7 @@ class SafeRobot(Backend):
 
     @property
     def info(self) -> BackendInfo:
+        """The wrapped backend's :class:`BackendInfo`."""
         return self._info
 
     @property
@@ -169,15 +183,21 @@ class SafeRobot(Backend):
 
     @property
     def safe_to_leave(self) -> bool:
-        """Nothing is left to do for a supervisor: the robot was stopped (or never
+        """Nothing is left to do for a supervisor: the robot was stopped.
+
+        Nothing is left to do for a supervisor: the robot was stopped (or never
         started, or is limp). A runner tells its supervisor "done" only when this holds.
         """
         if self.state in ("idle", "stopped"):
             return True
         return self.position and self._sensors is not None and not self._stiff()
 
-    def reset(self, q: np.ndarray, v: np.ndarray, start: bool = True):
-        """Reset (connect to) the robot and, with ``start``, run the start sequence; return
+    def reset(
+        self, q: np.ndarray, v: np.ndarray, start: bool = True
+    ) -> Observation | RobotReading:
+        """Reset (connect to) the robot and, with ``start``, run the start sequence.
+
+        Reset (connect to) the robot and, with ``start``, run the start sequence; return
         the last reading. ``start=False`` takes over a robot as it is (the supervisor): the
         measured positions and stiffness become the last command, nothing is sent.
         """
@@ -240,7 +260,8 @@ class SafeRobot(Backend):
         command: PositionCommand | TorqueCommand,
         duration_s: float,
         external_forces: Sequence[ExternalForce] = (),
-    ):
+    ) -> Observation | RobotReading:
+        """Send ``command``, sanitized, for ``duration_s``; return the checked reading."""
         if self.state not in ("running", "fall_protection"):
             raise NaowbcError(f"safety: the robot is {self.state}; reset it before stepping")
         if not self.position:
@@ -252,7 +273,9 @@ class SafeRobot(Backend):
             raise
 
     def close(self) -> None:
-        """Stop the robot (stop sequence if upright and stiff, ramp-down if stiff and not
+        """Stop the robot, then close the backend.
+
+        Stop the robot (stop sequence if upright and stiff, ramp-down if stiff and not
         upright), then close the backend. Idempotent.
         """
         if self._closed:
@@ -281,7 +304,7 @@ class SafeRobot(Backend):
         if self.on_event is not None:
             self.on_event(event)
 
-    def _check(self, reading) -> NaoSensors:
+    def _check(self, reading: object) -> NaoSensors:
         """Check a reading: record its warnings (new ones only), raise its first fault."""
         sensors = sensors_of(reading)
         findings = inspect(sensors, self.limits, self._info.has_yaw_gyro)
@@ -294,7 +317,12 @@ class SafeRobot(Backend):
         self._frozen.update(sensors)
         return sensors
 
-    def _send(self, command: PositionCommand, duration_s: float | None = None, forces=()):
+    def _send(
+        self,
+        command: Command,
+        duration_s: float | None = None,
+        forces: Sequence[ExternalForce] = (),
+    ) -> Sanitized:
         """Sanitize ``command`` against the last one sent, send it, return the reading."""
         measured = self._sensors.joint_positions if self._sensors is not None else None
         measured = self._last_sent.positions if measured is None else measured
@@ -310,7 +338,12 @@ class SafeRobot(Backend):
         self._reading = self.backend.step(result.command, period, forces)
         return result
 
-    def _send_checked(self, command: PositionCommand, duration_s=None, forces=()):
+    def _send_checked(
+        self,
+        command: PositionCommand,
+        duration_s: float | None = None,
+        forces: Sequence[ExternalForce] = (),
+    ) -> Observation | RobotReading:
         """:meth:`_send` and check the reading; a fault stops the robot, then raises."""
         self._send(command, duration_s, forces)
         try:
@@ -321,7 +354,9 @@ class SafeRobot(Backend):
             raise
         return self._reading
 
-    def _step_position(self, command, duration_s, forces):
+    def _step_position(
+        self, command: Command, duration_s: float, forces: Sequence[ExternalForce]
+    ) -> Observation | RobotReading:
         if self.state == "fall_protection":
             elapsed = float(self._sensors.time_s) - self._fall_start_s
             command = fall_command(
@@ -368,7 +403,9 @@ class SafeRobot(Backend):
         )
         return True
 
-    def _step_torque(self, command, duration_s, forces):
+    def _step_torque(
+        self, command: Command, duration_s: float, forces: Sequence[ExternalForce]
+    ) -> Observation | RobotReading:
         safe, bad = sanitize_torque(command, self._last_sent, self.motors.stall_torque_nm)
         if bad:
             names = ", ".join(self.nao.joint_names[i] for i in bad)
@@ -387,7 +424,9 @@ class SafeRobot(Backend):
         return bool(np.max(sent) > level or np.max(measured) > level)
 
     def _stop(self, why: str) -> None:
-        """The stop sequence (upright), a ramp-down in place (not upright), or nothing
+        """The stop sequence (upright), a ramp-down in place (not upright), or nothing.
+
+        The stop sequence (upright), a ramp-down in place (not upright), or nothing
         (not stiff). Faults while stopping are recorded, not raised: the commands do not
         depend on the readings, and the fault that led here is the one to report.
         """
