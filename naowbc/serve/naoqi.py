@@ -1,4 +1,6 @@
-"""``naowbc serve naoqi``: the emulated NAO served as NAOqi's ``ALMemory`` and ``DCM`` in a
+"""``naowbc serve naoqi``: the emulated NAO served as NAOqi's ``ALMemory`` and ``DCM``.
+
+``naowbc serve naoqi``: the emulated NAO served as NAOqi's ``ALMemory`` and ``DCM`` in a
 real libqi session, listening on loopback (docs/nao-hardware.md §8.1, §8.3).
 
 The robot is an :class:`~naowbc.backends.emulated.EmulatedBackend` (profile ``v5`` or
@@ -51,7 +53,7 @@ import threading
 import time
 import traceback
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
@@ -69,6 +71,9 @@ from naowbc.backends.naoqi import (
     joint_key,
 )
 from naowbc.errors import NaowbcError
+
+if TYPE_CHECKING:
+    from naowbc.backends.emulated import EmulatedBackend, EmulatedObservation
 
 __all__ = ["FAULTS", "ServedNao", "serve_naoqi"]
 
@@ -92,9 +97,10 @@ FAULTS = {
 DEFAULT_FAULT_KEY = joint_key("LKneePitch", "Position/Sensor")
 
 
-def _emulated_cycle(backend, command: PositionCommand):
+def _emulated_cycle(backend: EmulatedBackend, command: PositionCommand) -> EmulatedObservation:
     """One cycle of the emulated robot under ``command``."""
-    return backend.step(command, backend.info.control_period_s)
+    # the served robot has ground truth: its steps return EmulatedObservation
+    return cast("EmulatedObservation", backend.step(command, backend.info.control_period_s))
 
 
 class TimedActuator:
@@ -164,7 +170,8 @@ class ServedNao:
         self.period_s = self.backend.profile.cycle_s
         self.has_yaw_gyro = self.backend.profile.has_yaw_gyro
         q = standing_configuration(self.nao, "double")
-        obs = self.backend.reset(q, np.zeros(self.nao.nv))
+        # the served robot has ground truth: its reset returns an EmulatedObservation
+        obs = cast("EmulatedObservation", self.backend.reset(q, np.zeros(self.nao.nv)))
         self.lower, self.upper = self.nao.position_limits
         self.lock = threading.RLock()
         self._start = time.monotonic()
@@ -197,6 +204,7 @@ class ServedNao:
     # --- clock and cycle ---------------------------------------------------------------
 
     def dcm_time(self) -> int:
+        """The DCM clock now, ms."""
         return DCM_TIME_START_MS + int(1000.0 * (time.monotonic() - self._start))
 
     def cycle(self) -> None:
@@ -226,7 +234,9 @@ class ServedNao:
             self.cycle_ms_max = max(self.cycle_ms_max, 1000.0 * (time.monotonic() - started))
 
     def run(self, stop: threading.Event) -> None:
-        """Cycle every ``period_s`` of wall time until ``stop`` (a late cycle runs at once;
+        """Cycle every ``period_s`` of wall time until ``stop``.
+
+        Cycle every ``period_s`` of wall time until ``stop`` (a late cycle runs at once;
         more than a cycle late, the schedule restarts from now).
         """
         deadline = time.monotonic()
@@ -249,7 +259,7 @@ class ServedNao:
         for key, actuator in self.actuators.items():
             self.memory[key] = float(actuator.value)
 
-    def _publish(self, obs, now: int) -> None:
+    def _publish(self, obs: EmulatedObservation, now: int) -> None:
         s = obs.sensors
         m = self.memory
         if "frozen" not in self.faults or DCM_TIME_KEY not in m:
@@ -285,7 +295,7 @@ class ServedNao:
                 m[joint_key(key, "Temperature/Status")] = 2
                 m[joint_key(key, "Temperature/Sensor")] = 75.0
 
-    def _record_truth(self, obs) -> None:
+    def _record_truth(self, obs: EmulatedObservation) -> None:
         t = self.truth_values
         steps = obs.physics_steps
         up = float(steps.torso_up_z.min()) if steps is not None else math.nan
@@ -300,6 +310,7 @@ class ServedNao:
     # --- ALMemory ----------------------------------------------------------------------
 
     def get(self, key: Any, what: str) -> Any:
+        """ALMemory's value of ``key``; a RuntimeError naming ``what`` (the call) if none."""
         try:
             return self.memory[key]
         except (KeyError, TypeError):
@@ -308,6 +319,7 @@ class ServedNao:
     # --- DCM ---------------------------------------------------------------------------
 
     def create_alias(self, request: Any) -> list:
+        """``DCM.createAlias([name, [keys]])``: ``[name, keys]``, unknown keys as ``""``."""
         if not (
             isinstance(request, (list, tuple))
             and len(request) == 2
@@ -329,6 +341,7 @@ class ServedNao:
         return [name, known]
 
     def set_alias(self, command: Any) -> None:
+        """``DCM.setAlias``: buffer the command's timed values (and record it)."""
         wall = time.monotonic() - self._start
         with self.lock:
             record = [wall, self.dcm_time(), "", "", [], [], [], False, ""]
@@ -355,7 +368,9 @@ class ServedNao:
         self.owner, self.owner_seen = tag, now
 
     def _parse_set_alias(self, command: Any, record: list) -> tuple[str, str, list]:
-        """``(alias, update type, [[(time, value), ...] per actuator])``; RuntimeError with
+        """Parse a ``setAlias`` command.
+
+        ``(alias, update type, [[(time, value), ...] per actuator])``; RuntimeError with
         what is wrong and what is allowed. Fills ``record`` as far as it can.
         """
 
@@ -412,6 +427,7 @@ class ServedNao:
     # --- faults and truth --------------------------------------------------------------
 
     def inject(self, kind: Any, key: Any = "") -> None:
+        """Inject the fault ``kind`` (one of :data:`FAULTS`), on ``key`` where it takes one."""
         if kind not in FAULTS:
             raise RuntimeError(f"injectFault: kind {kind!r}: one of {', '.join(FAULTS)}")
         if kind == "temperature":
@@ -426,6 +442,7 @@ class ServedNao:
             self.closing.set()
 
     def truth(self) -> dict:
+        """The ground truth so far, the cycle counts, the error and the active faults."""
         with self.lock:
             return {
                 **self.truth_values,
@@ -445,23 +462,23 @@ class _ALMemory:
     def __init__(self, robot: ServedNao) -> None:
         self._robot = robot
 
-    def getData(self, key):  # noqa: N802 - NAOqi's names
+    def getData(self, key: Any) -> Any:  # noqa: N802 - NAOqi's names
         with self._robot.lock:
             return self._robot.get(key, "getData")
 
-    def getListData(self, keys):  # noqa: N802
+    def getListData(self, keys: Any) -> list[Any]:  # noqa: N802
         if not isinstance(keys, (list, tuple)):
             raise RuntimeError(f"ALMemory::getListData: expected a list of keys, got {keys!r}")
         with self._robot.lock:
             return [self._robot.get(k, "getListData") for k in keys]
 
-    def insertData(self, key, value):  # noqa: N802
+    def insertData(self, key: Any, value: Any) -> None:  # noqa: N802
         if not isinstance(key, str):
             raise RuntimeError(f"ALMemory::insertData: the key must be a string, got {key!r}")
         with self._robot.lock:
             self._robot.memory[key] = value
 
-    def getDataList(self, substring):  # noqa: N802
+    def getDataList(self, substring: Any) -> list[str]:  # noqa: N802
         with self._robot.lock:
             return sorted(k for k in self._robot.memory if str(substring) in k)
 
@@ -470,15 +487,15 @@ class _DCM:
     def __init__(self, robot: ServedNao) -> None:
         self._robot = robot
 
-    def getTime(self, offset):  # noqa: N802
+    def getTime(self, offset: Any) -> int:  # noqa: N802
         if not (isinstance(offset, int) and not isinstance(offset, bool)):
             raise RuntimeError(f"DCM::getTime: the offset must be an int (ms), got {offset!r}")
         return self._robot.dcm_time() + offset
 
-    def createAlias(self, request):  # noqa: N802
+    def createAlias(self, request: Any) -> list:  # noqa: N802
         return self._robot.create_alias(request)
 
-    def setAlias(self, command):  # noqa: N802
+    def setAlias(self, command: Any) -> None:  # noqa: N802
         self._robot.set_alias(command)
 
 
@@ -486,21 +503,21 @@ class _Emulator:
     def __init__(self, robot: ServedNao) -> None:
         self._robot = robot
 
-    def truth(self):
+    def truth(self) -> dict:
         return self._robot.truth()
 
-    def commands(self, start):
+    def commands(self, start: Any) -> list[list]:
         with self._robot.lock:
             return [list(r) for r in self._robot.records[int(start) :]]
 
-    def injectFault(self, kind, key):  # noqa: N802
+    def injectFault(self, kind: Any, key: Any) -> None:  # noqa: N802
         self._robot.inject(kind, key)
 
-    def clearFaults(self):  # noqa: N802
+    def clearFaults(self) -> None:  # noqa: N802
         with self._robot.lock:
             self._robot.faults.clear()
 
-    def jointLimits(self):  # noqa: N802
+    def jointLimits(self) -> dict[str, list[float]]:  # noqa: N802
         r = self._robot
         return {
             j: [float(r.lower[r.nao.joint_index(j)]), float(r.upper[r.nao.joint_index(j)])]
@@ -515,7 +532,9 @@ def serve_naoqi(
     on_ready: Callable[[str], None] | None = None,
     stop: threading.Event | None = None,
 ) -> None:
-    """Serve the emulated robot at ``listen_url`` (a loopback ``tcp://127.0.0.1:PORT``;
+    """Serve the emulated robot at ``listen_url`` until stopped.
+
+    Serve the emulated robot at ``listen_url`` (a loopback ``tcp://127.0.0.1:PORT``;
     port 0 picks a free one) until ``stop`` is set, SIGINT/SIGTERM, or the
     ``close_session`` fault. ``on_ready(endpoint)`` is called once it listens (default:
     print ``listening on <endpoint>`` on stdout).
@@ -554,7 +573,9 @@ def serve_naoqi(
 
 
 def measure_round_trips(url: str, calls: int = 500) -> dict[str, float]:
-    """Round trips to a served (or real) NAOqi at ``url``, ms, p50 and p99 over ``calls``
+    """Round trips to a served (or real) NAOqi at ``url``, ms, p50 and p99.
+
+    Round trips to a served (or real) NAOqi at ``url``, ms, p50 and p99 over ``calls``
     calls each: ``getListData`` of every sensor key of the full model, ``setAlias`` of the
     23 joint positions (time-separate, one date), and one cycle's worth of calls back to
     back (``getTime``, ``setAlias``, ``getListData``), paced at 10 ms like a controller.
@@ -608,6 +629,7 @@ if __name__ == "__main__":  # pragma: no cover - `python -m naowbc.serve.naoqi [
 
     command = [sys.executable, "-m", "naowbc.cli", "serve", "naoqi", "--listen"]
     server = subprocess.Popen([*command, "tcp://127.0.0.1:0"], stdout=subprocess.PIPE, text=True)
+    assert server.stdout is not None  # stdout=PIPE
     try:
         line = server.stdout.readline()
         found = re.search(r"listening on (tcp://\S+)", line)
