@@ -629,8 +629,8 @@ if __name__ == "__main__":  # pragma: no cover - `python -m naowbc.serve.naoqi [
 
     command = [sys.executable, "-m", "naowbc.cli", "serve", "naoqi", "--listen"]
     server = subprocess.Popen([*command, "tcp://127.0.0.1:0"], stdout=subprocess.PIPE, text=True)
-    assert server.stdout is not None  # stdout=PIPE
     try:
+        assert server.stdout is not None  # stdout=PIPE
         line = server.stdout.readline()
         found = re.search(r"listening on (tcp://\S+)", line)
         if not found:
