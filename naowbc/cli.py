@@ -15,13 +15,21 @@ import dataclasses
 import json
 import sys
 import traceback
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import click
 
 from naowbc import __version__
 from naowbc.errors import NaowbcError, ScenarioError
+
+if TYPE_CHECKING:
+    from naowbc.safety.robot import SafetyEvent
+    from naowbc.scenario import Scenario
+    from naowbc.serve.lola import LolaServer
+
+_F = TypeVar("_F", bound=Callable[..., Any])
 
 __all__ = ["main"]
 
@@ -128,7 +136,7 @@ def schema() -> None:
     click.echo(json.dumps(scenario_json_schema(), indent=2))
 
 
-def _run_options(fn):
+def _run_options(fn: _F) -> _F:
     """Options shared by ``run`` and ``compare``."""
     opts = [
         click.option("--out", type=click.Path(file_okay=False, path_type=Path),
@@ -146,10 +154,10 @@ def _run_options(fn):
     return fn
 
 
-def _json_line(obj) -> str:
+def _json_line(obj: Mapping[str, object] | list[Mapping[str, object]]) -> str:
     """JSON with NaN as null (strict JSON for scripts)."""
 
-    def clean(v):
+    def clean(v: object) -> object:
         if isinstance(v, float) and v != v:
             return None
         if hasattr(v, "item"):
@@ -174,8 +182,19 @@ STATUS_EXIT = {"ok": 0, "fell": 0, "diverged": 3, "robot_fault": 4, "interrupted
     "zero-stiffness holds (position backends). Writes no run folder.",
 )
 @_run_options
-def run(scenario, variant, check, out, seed, duration, no_recording, as_json) -> None:
-    """Run SCENARIO (YAML) on its backend and write results/<name>/<time>-<variant>-<id>/
+def run(
+    scenario: str,
+    variant: str | None,
+    check: bool,
+    out: Path,
+    seed: int | None,
+    duration: float | None,
+    no_recording: bool,
+    as_json: bool,
+) -> None:
+    """Run SCENARIO (YAML) on its backend and write its run folder.
+
+    Run SCENARIO (YAML) on its backend and write results/<name>/<time>-<variant>-<id>/
     with metrics.csv, timeseries.parquet, recording.rrd, scenario.yaml, manifest.json.
 
     A fall is a result (exit 0); a diverged simulation exits 3, a robot fault 4 (the folder
@@ -233,7 +252,7 @@ _SAY_SAFETY = ("start_ramp", "warning", "fault", "fall_protection", "chest_butto
                "stop_sequence", "ramp_down", "stop_aborted", "non_finite_command")  # fmt: skip
 
 
-def _say_safety(event) -> None:
+def _say_safety(event: SafetyEvent) -> None:
     if event.kind in _SAY_SAFETY:
         click.echo(f"safety: {event.kind}: {event.message}", err=True)
 
@@ -244,8 +263,18 @@ def _say_safety(event) -> None:
 @click.option("--variant", "variants", multiple=True,
               help="A variant of the (single) scenario; repeat for each.")  # fmt: skip
 @_run_options
-def compare(scenarios, variants, out, seed, duration, no_recording, as_json) -> None:
-    """Run several variants of one scenario, or several scenario files, and show their
+def compare(
+    scenarios: tuple[str, ...],
+    variants: tuple[str, ...],
+    out: Path,
+    seed: int | None,
+    duration: float | None,
+    no_recording: bool,
+    as_json: bool,
+) -> None:
+    """Run several variants of one scenario, or several scenario files, side by side.
+
+    Run several variants of one scenario, or several scenario files, and show their
     metrics side by side. Writes each run folder plus comparison.csv and comparison.png
     (CP and CAM desired vs actual, one column per run, falls marked, as the paper's Fig. 4).
 
@@ -271,7 +300,7 @@ def compare(scenarios, variants, out, seed, duration, no_recording, as_json) -> 
         raise click.UsageError("compare needs at least two runs (files or --variant)")
     bars = []
 
-    def on_run(i, sc):
+    def on_run(i: int, sc: Scenario) -> Callable[[float], None] | None:
         bar = sim_progress(sc.duration, f"[{i + 1}/{len(resolved)}] {run_label(sc)}")
         bars.append(bar)
         return bar.__enter__()
@@ -350,9 +379,22 @@ def compare(scenarios, variants, out, seed, duration, no_recording, as_json) -> 
 @click.option("--seed", type=int, default=None, help="Override the scenario's seed.")
 @click.option("--duration", type=float, default=None,
               help="Override the scenario's duration (s).")  # fmt: skip
-def map_command(scenario, variants, directions, tolerance_n, max_force_n, workers, engine,
-                ray_address, out, seed, duration) -> None:  # fmt: skip
-    """Map where each variant of SCENARIO keeps its balance: for each of N horizontal push
+def map_command(
+    scenario: str,
+    variants: tuple[str, ...],
+    directions: int,
+    tolerance_n: float,
+    max_force_n: float,
+    workers: int | None,
+    engine: str,
+    ray_address: str | None,
+    out: Path | None,
+    seed: int | None,
+    duration: float | None,
+) -> None:
+    """Map where each variant of SCENARIO keeps its balance.
+
+    Map where each variant of SCENARIO keeps its balance: for each of N horizontal push
     directions, the largest force it stands, by bisection to --tolerance-n. The push is the
     scenario's first push, turned to the direction and scaled (body, point, start and
     duration kept); the search starts at its magnitude and grows by 1.5x until a fall.
@@ -422,8 +464,16 @@ def map_command(scenario, variants, directions, tolerance_n, max_force_n, worker
     help="Write the baseline's spread section from the --save-run files in this folder "
     "(no simulation).",
 )
-def regress(scenarios, baseline, update, save_run_path, spread_dir) -> None:
-    """Run the suite listed in BASELINE (or only its entries for SCENARIOS) and compare
+def regress(
+    scenarios: tuple[str, ...],
+    baseline: Path,
+    update: bool,
+    save_run_path: Path | None,
+    spread_dir: Path | None,
+) -> None:
+    """Run the suite listed in BASELINE and compare each run's metrics with the stored ones.
+
+    Run the suite listed in BASELINE (or only its entries for SCENARIOS) and compare
     each run's metrics with the stored ones. Exit 1 and a table of what moved on a
     regression; --update rewrites the stored results instead.
 
@@ -486,7 +536,9 @@ def regress(scenarios, baseline, update, save_run_path, spread_dir) -> None:
 @click.option("--repeats", default=2000, show_default=True, help="Ticks timed per case.")
 @click.option("--json", "as_json", is_flag=True, help="Print the figures as one JSON object.")
 def bench(repeats: int, as_json: bool) -> None:
-    """Benchmark one WBOSC tick (com_height > capture_point > cam > posture) on the reduced
+    """Benchmark one WBOSC tick on the reduced model in single and double support.
+
+    Benchmark one WBOSC tick (com_height > capture_point > cam > posture) on the reduced
     model in single and double support: median and p99 in microseconds per component
     (robot_state = Pinocchio quantities, contact = constrained dynamics and Φ,
     tasks = task terms, wbosc = prioritized torque recursion, tick = all of it); then one
@@ -513,7 +565,9 @@ def bench(repeats: int, as_json: bool) -> None:
 
 @main.group(short_help="Serve an emulated robot over a real low-level protocol.")
 def serve() -> None:
-    """Serve the emulated NAO over a robot's own protocol on a local socket, to test a
+    """Serve the emulated NAO over a robot's own protocol on a local socket.
+
+    Serve the emulated NAO over a robot's own protocol on a local socket, to test a
     hardware backend without hardware. Ctrl-C stops the server (exit 0).
     """
 
@@ -541,8 +595,12 @@ def serve() -> None:
     type=click.Path(dir_okay=False),
     help="At stop, write the commands received and the robot's truth (.npz).",
 )
-def serve_lola_command(socket_path: str, profile: str, seed: int, record_path) -> None:
-    """Serve the emulated NAO6 (standing, stiff) over LoLA: a sensor map every 12 ms,
+def serve_lola_command(
+    socket_path: str, profile: str, seed: int, record_path: str | None
+) -> None:
+    """Serve the emulated NAO6 (standing, stiff) over LoLA.
+
+    Serve the emulated NAO6 (standing, stiff) over LoLA: a sensor map every 12 ms,
     the newest command applied each cycle, one client at a time, the robot kept alive
     between clients.
 
@@ -552,7 +610,7 @@ def serve_lola_command(socket_path: str, profile: str, seed: int, record_path) -
     """
     from naowbc.serve.lola import serve_lola
 
-    def ready(server) -> None:
+    def ready(server: LolaServer) -> None:
         click.echo(f"serving the emulated NAO ({profile}) over LoLA on {socket_path}")
         sys.stdout.flush()
 
@@ -580,7 +638,9 @@ def serve_lola_command(socket_path: str, profile: str, seed: int, record_path) -
 )
 @click.option("--seed", type=int, default=0, show_default=True, help="Sensor-noise seed.")
 def serve_naoqi_command(listen_url: str, profile: str, seed: int) -> None:
-    """Serve the emulated NAO (standing, stiff) as ALMemory and DCM services in a libqi
+    """Serve the emulated NAO (standing, stiff) as ALMemory and DCM services in a libqi session.
+
+    Serve the emulated NAO (standing, stiff) as ALMemory and DCM services in a libqi
     session: a DCM cycle every 10 ms, timed commands through aliases, one controller at a
     time (docs/nao-hardware.md §8.3). Prints the endpoint it listens on.
 
