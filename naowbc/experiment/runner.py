@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,6 +24,7 @@ import pandas as pd
 
 from naowbc.actuators import JointMotors
 from naowbc.backends.base import (
+    Backend,
     BackendInfo,
     ExternalForce,
     Observation,
@@ -37,7 +38,7 @@ from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.references import References
 from naowbc.control.robot_state import RobotState, compute_robot_state
 from naowbc.control.stance import standing_configuration
-from naowbc.control.tasks import CapturePointTask, Task
+from naowbc.control.tasks import CapturePointTask, Task, TaskTerms
 from naowbc.errors import DivergenceError, NaowbcError, RobotFault
 from naowbc.experiment import timeseries as tsc
 from naowbc.experiment.behaviour import Balance, Kick, OneFootStand
@@ -93,6 +94,7 @@ def build_tasks(scenario: Scenario) -> list[Task]:
 
 
 def build_model(scenario: Scenario) -> NaoModel:
+    """The controller's model of ``scenario``: its URDF, the controller's joints locked."""
     return load_model(scenario.urdf_path, scenario.controller.locked_joints, scenario.locked_angles)
 
 
@@ -102,7 +104,9 @@ def robot_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
 
 
 def controller_robot(scenario: Scenario) -> NaoProfile:
-    """The robot description the controller assumes (docs/design.md §6): ``backend.profile``
+    """The robot description the controller assumes.
+
+    The robot description the controller assumes (docs/design.md §6): ``backend.profile``
     with ``controller.robot_overrides``. ``backend.profile_overrides`` changes the robot
     (the plant) only, never this.
     """
@@ -110,7 +114,10 @@ def controller_robot(scenario: Scenario) -> NaoProfile:
     return profile_with_overrides(scenario.backend.profile, overrides)
 
 
-def make_behaviour(scenario: Scenario, initial: RobotState, controller: WboscController):
+def make_behaviour(
+    scenario: Scenario, initial: RobotState, controller: WboscController
+) -> Kick | OneFootStand | Balance:
+    """The scenario's behaviour: its kick, its one-foot stand, or else balance."""
     com_spec = scenario.task_spec(ComHeightSpec)
     com_height = None if com_spec is None else com_spec.height
     task_names = [t.name for t in controller.tasks]
@@ -134,7 +141,9 @@ def torso_tilt_deg(rotation_world: np.ndarray) -> float:
 
 @dataclass(frozen=True, eq=False)
 class DriverStep:
-    """One control tick's output: the WBOSC tick, the torque it asked for, the command the
+    """One control tick's output.
+
+    One control tick's output: the WBOSC tick, the torque it asked for, the command the
     backend gets, and extra logged columns.
     """
 
@@ -145,7 +154,9 @@ class DriverStep:
 
 
 class TorqueDriver:
-    """DART's fully torque-controlled NAO (the paper's Sec. VI): the WBOSC sees the true
+    """DART's fully torque-controlled NAO (the paper's Sec. VI).
+
+    DART's fully torque-controlled NAO (the paper's Sec. VI): the WBOSC sees the true
     state and its torque, saturated in the motors' envelope at the joints' speeds, is
     applied for one tick.
     """
@@ -154,7 +165,8 @@ class TorqueDriver:
         self.controller = controller
         self.motors = motors
 
-    def compute(self, obs: Observation, refs) -> DriverStep:
+    def compute(self, obs: Observation, refs: References) -> DriverStep:
+        """One tick on the true state of ``obs``: the WBOSC torque for ``refs``, saturated."""
         tick, torque = self.controller.tick_blended(obs.q, obs.v, refs)
         if not np.all(np.isfinite(torque)):
             raise DivergenceError(f"non-finite controller torque at t = {obs.time_s:.3f} s")
@@ -165,19 +177,30 @@ class TorqueDriver:
                           {"saturated_joints": (saturated_joints, saturated)})  # fmt: skip
 
     def truth(self, obs: Observation, step: DriverStep) -> RobotState:
+        """The state the controller saw: the true one."""
         return step.tick.state  # the controller saw the true state
 
-    def apply(self, backend, step: DriverStep, dt: float, forces) -> Observation:
+    def apply(
+        self, backend: Backend, step: DriverStep, dt: float, forces: Sequence[ExternalForce]
+    ) -> Observation:
+        """Send ``step``'s command to ``backend`` for ``dt`` with ``forces``; the observation."""
         return backend.step(step.command, dt, forces)
 
 
 class PositionDriver:
-    """A position-controlled NAO (the paper's Sec. VII): sensors → estimator → virtual
+    """A position-controlled NAO (the paper's Sec. VII).
+
+    A position-controlled NAO (the paper's Sec. VII): sensors → estimator → virtual
     model → WBOSC → joint positions. Ground truth is used for metrics only.
     """
 
     def __init__(
-        self, nao, controller, scenario: Scenario, q0, info: BackendInfo | None = None
+        self,
+        nao: NaoModel,
+        controller: WboscController,
+        scenario: Scenario,
+        q0: np.ndarray,
+        info: BackendInfo | None = None,
     ) -> None:
         from naowbc.control.ekf import EkfParams
         from naowbc.control.nao_loop import LoopConfig, PositionControlLoop
@@ -211,7 +234,8 @@ class PositionDriver:
             "est": tsc.ESTIMATE.columns + tsc.TRUTH.columns,
         }
 
-    def compute(self, obs, refs) -> DriverStep:
+    def compute(self, obs: Observation | RobotReading, refs: References) -> DriverStep:
+        """One tick from the robot's sensors in ``obs``: the position command for ``refs``."""
         sensors = obs.sensors
         out = self.loop.tick(sensors.joint_positions, sensors.gyro_rad_s, sensors.fsr_kg,
                              sensors.angle_xy_rad, refs)  # fmt: skip
@@ -231,15 +255,21 @@ class PositionDriver:
         return DriverStep(out.control, out.control.torque, command, extra)
 
     def measure_on(self, plant: NaoModel) -> None:
-        """Take the ground truth's mass-dependent quantities with ``plant``'s inertias (the
+        """Take the ground truth's mass-dependent quantities with ``plant``'s inertias.
+
+        Take the ground truth's mass-dependent quantities with ``plant``'s inertias (the
         emulated robot's, which may differ from the controller's model).
         """
         self._plant, self._data = plant, plant.create_data()
 
     def truth(self, obs: Observation, step: DriverStep) -> RobotState:
+        """The true state of ``obs`` (the plant's inertias, :meth:`measure_on`)."""
         return compute_robot_state(self._plant, self._data, obs.q, obs.v)
 
-    def apply(self, backend, step: DriverStep, dt: float, forces) -> Observation:
+    def apply(
+        self, backend: Backend, step: DriverStep, dt: float, forces: Sequence[ExternalForce]
+    ) -> Observation:
+        """Send ``step``'s command to ``backend`` for ``dt`` with ``forces``; the observation."""
         return backend.step(step.command, dt, forces)
 
 
@@ -248,7 +278,9 @@ def simulate(
     progress: Callable[[float], None] | None = None,
     on_event: Callable[[SafetyEvent], None] | None = None,
 ) -> RunOutcome:
-    """Run ``scenario`` to the end (or a fall, divergence, robot fault or Ctrl-C) and return
+    """Run ``scenario`` to the end (or a fall, divergence, robot fault or Ctrl-C).
+
+    Run ``scenario`` to the end (or a fall, divergence, robot fault or Ctrl-C) and return
     the log.
 
     The loop follows what the backend declares (:class:`BackendInfo`, docs/design.md §6),
@@ -371,7 +403,9 @@ CONTACT_FSR_KG = 0.5
 
 
 class _Estimate:
-    """A robot without ground truth (docs/design.md §3, ``metrics_source = estimate``):
+    """A robot without ground truth: what the metrics and the recording take instead.
+
+    A robot without ground truth (docs/design.md §3, ``metrics_source = estimate``):
     what the metrics and the recording take in place of the truth, from the controller's
     belief. The state is the WBOSC's input (the virtual model, its base oriented by the
     EKF or the on-board angles); foot contacts and the CoP come from the FSRs at the
@@ -414,7 +448,7 @@ class _Estimate:
             cop_world=cop,
         )
 
-    def record(self, log, reading: RobotReading, step: DriverStep) -> None:
+    def record(self, log: tsc.TimeSeriesLog, reading: RobotReading, step: DriverStep) -> None:
         """The sensors and the command sent, per tick."""
         sensors, c = reading.sensors, self._cols
         log.put("gyro", sensors.gyro_rad_s, c["gyro"])
@@ -427,8 +461,12 @@ class _Estimate:
             log.put("cmd_stiffness", command.stiffness, c["cmd_stiffness"])
 
 
-def _estimated_fall(belief: RobotState, com_start_z: float, time_s: float):
-    """The fall criteria (docs/design.md §3) on the controller's belief: the estimated torso
+def _estimated_fall(
+    belief: RobotState, com_start_z: float, time_s: float
+) -> tuple[float, str] | None:
+    """The fall criteria on the controller's belief.
+
+    The fall criteria (docs/design.md §3) on the controller's belief: the estimated torso
     tilt and CoM height (a non-foot contact cannot be seen without ground truth).
     """
     tilt = torso_tilt_deg(belief.torso_rotation_world)
@@ -453,7 +491,9 @@ def _active_pushes(scenario: Scenario, t: float) -> tuple[ExternalForce, ...]:
 
 
 def _first_fall(obs: Observation, com_start_z: float) -> tuple[float, str] | None:
-    """The first physics step since the last observation that meets a fall criterion
+    """The first physics step since the last observation that meets a fall criterion.
+
+    The first physics step since the last observation that meets a fall criterion
     (docs/design.md §3), as (its time, why), or None.
     """
     steps = obs.physics_steps
@@ -474,8 +514,10 @@ def _first_fall(obs: Observation, com_start_z: float) -> tuple[float, str] | Non
 
 def _true_task_terms(
     controller: WboscController, tick: ControlTick, truth: RobotState, refs: References
-):
-    """The tick's operational tasks evaluated on the true state (the controller's own terms
+) -> tuple[TaskTerms, ...]:
+    """The tick's operational tasks evaluated on the true state.
+
+    The tick's operational tasks evaluated on the true state (the controller's own terms
     when it saw the true state), so that every task metric is the robot's, not the
     controller's belief.
     """
@@ -487,7 +529,9 @@ def _true_task_terms(
 
 
 class _MotorMonitor:
-    """Per tick, the worst joint speed as a fraction of its no-load speed and the worst
+    """Per tick, the worst joint speed ratio and torque envelope excess.
+
+    Per tick, the worst joint speed as a fraction of its no-load speed and the worst
     torque's excess over the envelope (N·m), over the physics steps since the last tick,
     against the robot version's real motors (whatever the simulation's actuators).
     """
@@ -496,7 +540,8 @@ class _MotorMonitor:
         self.motors = motors
         self._last_speed: np.ndarray | None = None  # the previous step's end speeds
 
-    def record(self, log, obs: Observation) -> None:
+    def record(self, log: tsc.TimeSeriesLog, obs: Observation) -> None:
+        """Log the speed ratio and the envelope excess of ``obs``'s physics steps."""
         steps = obs.physics_steps
         speed_ratio, excess = 0.0, 0.0
         for tau, v in zip(steps.joint_torques, steps.joint_velocities, strict=True):
@@ -508,7 +553,7 @@ class _MotorMonitor:
         log.put(tsc.ENVELOPE_EXCESS.name, excess)
 
 
-def _row_columns(joints) -> dict[str, tuple[str, ...]]:
+def _row_columns(joints: Sequence[str]) -> dict[str, tuple[str, ...]]:
     """The column names of a run's blocks, fixed once."""
     return {
         "base": tsc.BASE_POSITION.columns + tsc.BASE_ORIENTATION.columns,
@@ -522,8 +567,21 @@ def _row_columns(joints) -> dict[str, tuple[str, ...]]:
     }  # fmt: skip
 
 
-def _record(log, t, obs, truth, step, true_terms, joints, forces, phase, tick_ms) -> None:
-    """One row: ground truth (``truth``, ``obs``, ``true_terms``: the tasks on the true
+def _record(
+    log: tsc.TimeSeriesLog,
+    t: float,
+    obs: Observation,
+    truth: RobotState,
+    step: DriverStep,
+    true_terms: tuple[TaskTerms, ...],
+    joints: Sequence[str],
+    forces: Sequence[ExternalForce],
+    phase: str,
+    tick_ms: float,
+) -> None:
+    """One row of the log: ground truth for metrics and the controller's belief.
+
+    One row: ground truth (``truth``, ``obs``, ``true_terms``: the tasks on the true
     state) for metrics; where the controller saw another state (the virtual model's on a
     position-controlled robot), its view of each task as its ``belief`` columns.
     """
