@@ -1,4 +1,6 @@
-"""NAO's DC motors: the torque-speed envelope, gearbox friction in DART, the motor tables of
+"""NAO's DC motors: envelope, gearbox friction, motor tables, a joint at its speed limit.
+
+NAO's DC motors: the torque-speed envelope, gearbox friction in DART, the motor tables of
 the profiles, and the controller holding a joint at its speed limit.
 """
 
@@ -31,7 +33,9 @@ def one_motor(stall=2.0, no_load=5.0, coulomb=0.0, viscous=0.0) -> JointMotors:
 
 
 def test_the_envelope_is_the_line_through_stall_and_no_load_with_a_current_limit():
-    """τ_s = 2 N·m, ω_0 = 5 rad/s: upper(ω) = 2 − 0.4 ω on [0, 10] (stall at rest, 0 at the
+    """The torque-speed envelope of a motor with τ_s = 2 N·m, ω_0 = 5 rad/s, exactly.
+
+    τ_s = 2 N·m, ω_0 = 5 rad/s: upper(ω) = 2 − 0.4 ω on [0, 10] (stall at rest, 0 at the
     no-load speed, −stall at twice it), the current limit ±2 elsewhere; lower(ω) is its
     mirror image. The numbers are exact (binary-exact inputs).
     """
@@ -53,7 +57,9 @@ def test_the_envelope_is_the_line_through_stall_and_no_load_with_a_current_limit
 
 
 def test_profile_motors_are_the_fact_sheet_figures():
-    """NAO6 (docs/nao-hardware.md §4.2): legs 4.53 / 6.96 rad/s and 13.08 / 8.51 N·m; V5 (§4.3 [U]):
+    """The joint-side motor figures of NAO6 and V5, as the fact sheet rounds them.
+
+    NAO6 (docs/nao-hardware.md §4.2): legs 4.53 / 6.96 rad/s and 13.08 / 8.51 N·m; V5 (§4.3 [U]):
     4.32 / 6.64 rad/s and 13.69 / 8.90 N·m; friction 1 % of stall, as much again
     viscously at the no-load speed [U]. Rounded as the fact sheet rounds (0.01).
     """
@@ -100,7 +106,9 @@ def yaw_inertia(nao) -> float:
 
 
 def test_a_motor_spins_its_joint_up_to_the_envelope_s_free_speed(head):
-    """HeadYaw commanded far beyond its stall torque: the motor gives τ_s − b ω, friction
+    """HeadYaw commanded far beyond its stall torque spins up to its free speed.
+
+    HeadYaw commanded far beyond its stall torque: the motor gives τ_s − b ω, friction
     takes τ_c + d ω, so the head spins up with time constant I / (b + d) (~4 ms) to the
     free speed (τ_s − τ_c) / (b + d) = 7.31 rad/s for V5, 0.98 of the no-load speed.
     DART's step: the damping b + d implicit, then the friction impulse, up to τ_c dt, on
@@ -139,7 +147,9 @@ def test_a_motor_spins_its_joint_up_to_the_envelope_s_free_speed(head):
 
 
 def test_gearbox_friction_holds_a_joint_below_coulomb_and_takes_its_share_above(head):
-    """HeadYaw from rest under a constant torque τ. At τ = τ_c / 2 it does not move
+    """HeadYaw from rest under a constant torque: gearbox friction in DART.
+
+    HeadYaw from rest under a constant torque τ. At τ = τ_c / 2 it does not move
     (< 1e-4 rad in 0.2 s: DART's friction constraint starts once the joint has moved, one
     step of τ dt² / I ≈ 1e-5 rad), where without friction it would turn by τ t² / (2 I).
     At τ = 2 τ_c it turns as I θ̈ = τ − τ_c − d θ̇ says: θ = ω∞ (t − T (1 − e^(−t/T)))
@@ -166,7 +176,9 @@ def test_gearbox_friction_holds_a_joint_below_coulomb_and_takes_its_share_above(
 
 
 def test_the_controller_holds_a_joint_at_its_speed_limit(nao):
-    """LShoulderPitch moving at its speed limit with a posture target that would speed it
+    """LShoulderPitch at its speed limit: the controller holds it.
+
+    LShoulderPitch moving at its speed limit with a posture target that would speed it
     up further: the controller holds it (zero acceleration, checked by the independent KKT
     forward dynamics) instead of asking a torque the motor no longer has; moving the other
     way, or below the limit, it is free.

@@ -1,4 +1,6 @@
-"""One backend contract (docs/design.md §6, issue 12): what every backend declares, the one
+"""One backend contract for every backend.
+
+One backend contract (docs/design.md §6, issue 12): what every backend declares, the one
 ``step(command, duration_s, external_forces)``, the registry, the robot description kept
 apart from the plant, a run without ground truth, robot faults (exit 4) and ``--check``.
 """

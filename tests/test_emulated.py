@@ -158,7 +158,9 @@ def test_cycle_must_be_whole_physics_steps(nao, q_stand):
 
 @pytest.mark.parametrize("latency", [1, 2])
 def test_a_command_acts_after_the_latency(nao, q_stand, latency):
-    """Two identical robots; one gets a knee step at cycle k. Physics is deterministic, so
+    """A command acts exactly ``latency`` cycles later.
+
+    Two identical robots; one gets a knee step at cycle k. Physics is deterministic, so
     the two are bit-identical until the step acts, from cycle k + latency on.
     """
     robots = [bench(nao, q_stand, gravity=False, latency_cycles=latency) for _ in range(2)]
@@ -200,7 +202,9 @@ def sampled_step(backend, q, joint, delta, cycles=20, stiffness=1.0):
 
 @pytest.mark.parametrize("joint", ["LKneePitch", "RHipRoll", "LHipPitch", "HeadYaw"])
 def test_unloaded_joint_follows_its_pt2_fit(nao, q_stand, joint):
-    """A 0.05 rad step of an unloaded joint (torso welded, no gravity, other joints held)
+    """A 0.05 rad step of an unloaded joint against its continuous PT2.
+
+    A 0.05 rad step of an unloaded joint (torso welded, no gravity, other joints held)
     against the continuous PT2 it was fitted with (docs/nao-hardware.md §5.2). The reference is
     stepped exactly; what remains is the tracking error from the coupling with the other held
     joints (finite holding stiffness): 0.9 ms at most on t63, 0.3 points of overshoot.
@@ -243,7 +247,9 @@ def test_pt2_helpers_against_numerical_integration():
 
 
 def test_a_long_step_cruises_at_the_motor_s_free_speed(nao, q_stand):
-    """A 1.2 rad knee step: the PT2 alone would peak near 30 rad/s; its reference is capped
+    """A 1.2 rad knee step: the joint cruises at its motor's speed.
+
+    A 1.2 rad knee step: the PT2 alone would peak near 30 rad/s; its reference is capped
     at B-Human's V (7.25 rad/s), but the V5 knee motor's no-load speed is only 6.64 rad/s
     (facts §7.2 [U]): the servo's torque meets its envelope and the joint cruises at the
     free speed (τ_s − τ_c) / (b + d) = 6.51 rad/s where motor and friction balance (to
@@ -270,7 +276,9 @@ def test_a_long_step_cruises_at_the_motor_s_free_speed(nao, q_stand):
 
 
 def test_stiffness_is_a_torque_limit(nao, q_stand):
-    """A 0.3 rad hip-roll step at stiffness 0.3: the drive train's torque saturates at
+    """A 0.3 rad hip-roll step at stiffness 0.3: the torque saturates.
+
+    A 0.3 rad hip-roll step at stiffness 0.3: the drive train's torque saturates at
     exactly 0.3 τ_stall plus the gearbox's Coulomb friction the moving joint drags (never
     more), and the joint gets there later than at stiffness 1. (The step stays clear of
     the −0.79 rad end stop: a joint at its stop records the stop's reaction too.)
@@ -307,7 +315,9 @@ def test_stiffness_is_a_torque_limit(nao, q_stand):
 
 
 def test_recorded_torques_are_what_the_physics_applied(nao, q_stand):
-    """Inverse dynamics of the recorded motion (torso welded, gravity on) gives back the
+    """Inverse dynamics of the recorded motion gives back the recorded servo torques.
+
+    Inverse dynamics of the recorded motion (torso welded, gravity on) gives back the
     recorded servo torques, in linear and saturated steps alike: DART's semi-implicit
     Euler is ``M(q_k) (v_{k+1} − v_k) / h + b(q_k, v_k) = τ_k`` exactly (round-off only,
     1e-7 of the largest torque).
@@ -342,7 +352,9 @@ def test_recorded_torques_are_what_the_physics_applied(nao, q_stand):
 
 
 def kinetic_friction(backend, qd):
-    """The gearbox friction −τ_c sign(q̇) − d q̇ of the controller's joints moving at
+    """The gearbox friction of the controller's joints moving at ``qd``.
+
+    The gearbox friction −τ_c sign(q̇) − d q̇ of the controller's joints moving at
     ``qd`` (0 at rest), from the profile's motors.
     """
     motors = joint_motors(backend.profile, backend.nao.joint_names)
@@ -351,7 +363,9 @@ def kinetic_friction(backend, qd):
 
 
 def test_servo_torques_of_a_one_legged_robot_are_its_statics(nao):
-    """Standing still on the left foot: the recorded servo torques are the static joint
+    """Standing still on the left foot: the servo torques are the static joint torques.
+
+    Standing still on the left foot: the recorded servo torques are the static joint
     torques of the robot on that foot (Pinocchio: the sole wrench from the floating-base
     rows of g(q), then τ = g_j − J_jᵀ f), so they are what the physics applied. Tolerance
     0.05 N·m: the robot is not perfectly still (it sways by ~1e-4 rad), against loads of
@@ -375,7 +389,9 @@ def test_servo_torques_of_a_one_legged_robot_are_its_statics(nao):
 
 
 def test_an_overloaded_servo_pushes_at_its_limit_and_yields(nao, q_stand):
-    """An arm held out horizontally (torso welded), then its shoulder's stiffness cut to
+    """An arm held out horizontally, its shoulder's stiffness then cut below its load.
+
+    An arm held out horizontally (torso welded), then its shoulder's stiffness cut to
     half its gravity load: for the next 60 ms (the arm stays within 30° of horizontal, so
     gravity's torque, ∝ cos of that angle, stays above the limit) every physics step
     records exactly the limit plus the gearbox's friction against the sag (Coulomb plus
@@ -408,7 +424,9 @@ def test_an_overloaded_servo_pushes_at_its_limit_and_yields(nao, q_stand):
 
 
 def test_stiffness_zero_leaves_the_joint_free(nao, q_stand):
-    """The lower leg hangs from a bent knee: at stiffness 0 no servo torque at all, only
+    """The lower leg hanging from a bent knee, at stiffness 0 and 1.
+
+    The lower leg hangs from a bent knee: at stiffness 0 no servo torque at all, only
     the gearbox's friction (at most its Coulomb friction plus the viscous d ω), and it
     swings down under gravity; at stiffness 1 it holds (within the ~1° sag).
     """
@@ -433,7 +451,9 @@ def test_stiffness_zero_leaves_the_joint_free(nao, q_stand):
 
 
 def test_hip_yaw_pitch_is_one_motor(nao, q_stand):
-    """Only LHipYawPitch's command counts: two robots that differ only in their
+    """Only LHipYawPitch's command counts.
+
+    Only LHipYawPitch's command counts: two robots that differ only in their
     RHipYawPitch command move identically; both joints follow the left command; the right
     encoder reads the left one.
     """
@@ -541,7 +561,9 @@ def test_v4_has_no_yaw_gyro(nao, q_stand):
 
 
 def test_gyro_reads_the_body_rate_of_a_tumbling_robot(nao, q_stand):
-    """Free fall with an initial spin about a non-principal axis: the body rate changes
+    """Free fall with an initial spin: the gyro follows the body rate.
+
+    Free fall with an initial spin about a non-principal axis: the body rate changes
     (Euler's equations), the gyro follows it within 5 σ (no bias here).
     """
     backend = make(nao, q_stand, gyro_bias_initial_sigma=0.0, gyro_bias_walk=0.0)
@@ -560,7 +582,9 @@ def test_gyro_reads_the_body_rate_of_a_tumbling_robot(nao, q_stand):
 
 @pytest.mark.parametrize("rpy", [(0.0, 0.0, 0.0), (0.2, 0.3, 0.5)])
 def test_accelerometer_and_angles_at_rest(nao, q_stand, rpy):
-    """A welded torso, upright or tilted: the accelerometer's mean is Rᵀ (0, 0, +g) (the
+    """A welded torso, upright or tilted: the accelerometer and AngleX/AngleY.
+
+    A welded torso, upright or tilted: the accelerometer's mean is Rᵀ (0, 0, +g) (the
     specific force; +9.81 on z upright); AngleX/AngleY are the roll and pitch (within
     0.005 rad: the filter averages the accelerometer noise over its 1 s).
     """
@@ -590,7 +614,9 @@ def test_accelerometer_in_free_fall_reads_zero(nao, q_stand):
 
 
 def test_angle_filter_drifts_by_time_constant_times_bias(nao, q_stand):
-    """The complementary filter's steady error under a constant gyro bias b is exactly τ b
+    """The complementary filter's steady error under a constant gyro bias b is exactly τ b.
+
+    The complementary filter's steady error under a constant gyro bias b is exactly τ b
     (e = α (e + dt b) → e = α dt b / (1 − α) = τ b); noise off to see it alone.
     """
     tau = 0.2
@@ -657,7 +683,9 @@ def sole_frame_cop(nao, obs, side):
 
 @pytest.mark.parametrize("support", ["double", "left"])
 def test_fsr_of_a_standing_robot(nao, q_stand, support):
-    """Standing still on the servos: each foot's cells sum to its vertical load / g and
+    """Standing still on the servos: the FSR cells give each foot's load and CoP.
+
+    Standing still on the servos: each foot's cells sum to its vertical load / g and
     their CoP is the foot's CoP, within the noise of four cells (σ_total = 2 σ; CoP noise
     about σ · 5 cm / 2.6 kg ≈ 0.2 mm) on one foot, where every cell carries load. With both
     feet down only the loads are checked: the rigid servos leave the split of the load
@@ -749,7 +777,9 @@ def test_same_seed_same_sensors(nao, q_stand):
 
 @pytest.mark.parametrize("name", ["v5", "v6"])
 def test_servos_hold_a_standing_robot(nao, q_stand, name, capsys):
-    """The standing posture commanded at stiffness 1 for 2 s: the robot stays up, its
+    """The standing posture commanded at stiffness 1 for 2 s: the robot stays up.
+
+    The standing posture commanded at stiffness 1 for 2 s: the robot stays up, its
     torso within 1 cm of its height and 3° of upright, the joints within their ~1.5° sag.
     """
     backend = make(nao, q_stand, profile=name)
@@ -788,7 +818,9 @@ def test_pushes_and_the_ball_reach_the_world(nao, q_stand):
 
 
 def test_servo_delay_is_latency_plus_the_pt2_ramp_lag(nao, q_stand):
-    """An unloaded knee commanded along a 1 rad/s ramp: once the PT2 transient has died
+    """An unloaded knee on a 1 rad/s ramp runs ``servo_delays_s`` behind it.
+
+    An unloaded knee commanded along a 1 rad/s ramp: once the PT2 transient has died
     (0.3 s, > 10 T), the joint runs the ramp ``servo_delays_s`` behind. The command is held
     over each 10 ms cycle (a staircase, on average half a cycle behind the ramp it
     samples), so the lag is compared with that added; 1 ms of tolerance.
@@ -812,7 +844,9 @@ def test_servo_delay_is_latency_plus_the_pt2_ramp_lag(nao, q_stand):
 
 
 def test_servo_torques_stay_inside_the_motor_envelope(nao, q_stand):
-    """A fast 1 rad hip-roll step (torso welded, gravity on): at every physics step the
+    """A fast 1 rad hip-roll step: the motor's torque stays inside its envelope.
+
+    A fast 1 rad hip-roll step (torso welded, gravity on): at every physics step the
     motor's share of the recorded torque lies inside its envelope at that step's start
     speed (widened by the gearbox's Coulomb friction on a step that starts at rest, whose
     stiction we cannot tell from the motor's torque), and near the top speed the
@@ -844,7 +878,9 @@ def _links(backend):
 
 
 def test_plant_error_is_drawn_from_the_seed_within_its_bounds(nao, q_stand):
-    """plant_error: every link's mass within ±5 % and CoM within ±5 mm per axis of the
+    """plant_error: the bounds of the perturbed plant, and its seed.
+
+    plant_error: every link's mass within ±5 % and CoM within ±5 mm per axis of the
     nominal model's, every encoder offset within ±0.01 rad; the same seed gives the same
     plant, another seed another; no error leaves the nominal plant. The encoders read
     the truth plus the offset (to the 12-bit rounding, half a count). The controller's
@@ -879,7 +915,9 @@ def test_plant_error_is_drawn_from_the_seed_within_its_bounds(nao, q_stand):
 
 
 def test_the_plant_model_carries_the_plant_s_masses(nao, q_stand):
-    """Ground truth under plant error: the plant model's inertias are the DART plant's
+    """Ground truth under plant error: the plant model's inertias are the DART plant's.
+
+    Ground truth under plant error: the plant model's inertias are the DART plant's
     (its total mass and CoM at the reset state are DART's to 1e-12), and without plant
     error it is the nominal model (every joint's inertia to 1e-15).
     """
@@ -902,7 +940,9 @@ def test_the_plant_model_carries_the_plant_s_masses(nao, q_stand):
 
 
 def test_the_controller_s_locked_joints_are_held_by_their_own_servos(q_stand):
-    """A controller that locks the hip yaw-pitch joints and the left elbow (as the emulated
+    """Joints the controller locks are servos in the plant.
+
+    A controller that locks the hip yaw-pitch joints and the left elbow (as the emulated
     scenarios do): in the plant those joints are servos, not welds. Standing on the stand
     with gravity they hold their locked angles as the PT2 servos do (within 1e-3 rad: the
     elbow carries its forearm), both hip yaw-pitch joints stay one motor (equal angles),
@@ -960,7 +1000,9 @@ def test_the_torque_law_s_unloaded_step_matches_the_pt2_fit(nao, q_stand, joint)
 
 
 def test_a_loaded_joint_deflects_by_its_load_over_its_stiffness(nao):
-    """Standing still on the left foot under ``servo_law: pd``: each stance joint sits off
+    """Standing still on the left foot under ``servo_law: pd``: the stance joints' offsets.
+
+    Standing still on the left foot under ``servo_law: pd``: each stance joint sits off
     its reference by −τ/K, τ the static joint torque of the robot on that foot (Pinocchio,
     as in the statics test above) and K = τ_s / servo_saturation_error_rad, within the
     Coulomb friction's share (±τ_c / K: a joint at rest may be held partly by stiction)
@@ -996,7 +1038,9 @@ def test_a_loaded_joint_deflects_by_its_load_over_its_stiffness(nao):
 
 
 def test_the_torque_law_needs_more_than_the_stiction_to_move_a_joint(nao, q_stand):
-    """Gearbox friction under ``servo_law: pd`` (DART's Coulomb friction constraint): a
+    """Gearbox friction under ``servo_law: pd``.
+
+    Gearbox friction under ``servo_law: pd`` (DART's Coulomb friction constraint): a
     limp (stiffness 0) shoulder roll on the stand, no gravity, pushed by a torque just below its
     Coulomb friction τ_c (1 % of its stall torque, [U]) does not move in 50 ms, and just
     above it turns (measured: 0 and 0.37 mrad).
@@ -1022,7 +1066,9 @@ def test_the_torque_law_needs_more_than_the_stiction_to_move_a_joint(nao, q_stan
 
 
 def test_a_left_hip_yaw_pitch_command_moves_both_hips_on_an_unlocked_controller(nao, q_stand):
-    """One motor, both laws: on a controller that locks neither hip yaw-pitch joint, a
+    """One motor, both laws: the hip yaw-pitch follows LHipYawPitch's command.
+
+    One motor, both laws: on a controller that locks neither hip yaw-pitch joint, a
     LHipYawPitch step moves LHipYawPitch and RHipYawPitch identically, and the
     RHipYawPitch command and stiffness change nothing (bit for bit). The plant drives the
     two joints by two servos on one command, so "identically" is to their tracking error:
@@ -1049,7 +1095,9 @@ def test_a_left_hip_yaw_pitch_command_moves_both_hips_on_an_unlocked_controller(
 
 
 def test_gear_backlash_is_a_dead_band_between_motor_side_and_joint(nao, q_stand):
-    """``gear_backlash_rad`` (``servo_law: pd``): a joint on the stand (no gravity) driven
+    """``gear_backlash_rad`` (``servo_law: pd``): the joint trails or leads by the dead band.
+
+    ``gear_backlash_rad`` (``servo_law: pd``): a joint on the stand (no gravity) driven
     up and down a 0.1 rad ramp at 0.5 rad/s: on the way up the joint trails the motor side
     (the servo reference, ``targets``) by half the dead band, on the way down it leads by
     as much, so the motor side minus the joint differs by the whole band between the two

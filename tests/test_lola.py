@@ -1,4 +1,6 @@
-"""The ``lola`` backend against LoLA servers the tests start themselves: the codec and the
+"""The ``lola`` backend against LoLA servers the tests start themselves.
+
+The ``lola`` backend against LoLA servers the tests start themselves: the codec and the
 joint map, the emulated NAO6 served over real LoLA (threads, and a separate process for
 the closed loop), and every transport fault (docs/nao-hardware.md §8.2).
 """
@@ -63,7 +65,9 @@ def sample_frame(seed: int = 0) -> dict:
 
 
 def float_markers(data: bytes) -> list[int]:
-    """The type bytes of every float in a MessagePack map of arrays (a walker for the
+    """The type bytes of every float in a MessagePack map of arrays.
+
+    The type bytes of every float in a MessagePack map of arrays (a walker for the
     subset LoLA uses: fixmap, fixstr/str8, fixarray/array16, floats, small ints).
     """
     markers, i = [], 0
@@ -359,7 +363,9 @@ def test_no_robot_and_no_first_message_are_faults(nao, sock_path):
     ],
 )
 def test_sensor_values_pass_through_for_the_safety_layer(nao, sock_path, fault, check):
-    """NaN, out-of-range and hot readings are not transport faults: they reach the
+    """NaN, out-of-range and hot readings are not transport faults.
+
+    NaN, out-of-range and hot readings are not transport faults: they reach the
     reading as sent (the safety layer judges them).
     """
     with served(sock_path, fault=Fault(fault, after_frames=2, joint="LKneePitch")):
