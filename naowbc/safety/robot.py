@@ -159,7 +159,7 @@ class SafeRobot(Backend):
         self._fall_start_s = 0.0
         self._last_sent: PositionCommand | TorqueCommand | None = None
         self._sensors: NaoSensors | None = None
-        self._reading = None
+        self._reading: Observation | RobotReading | None = None
         self._button = ChestButtonHold()
         self._warnings: frozenset[str] = frozenset()
         self._closed = False
@@ -324,6 +324,7 @@ class SafeRobot(Backend):
         forces: Sequence[ExternalForce] = (),
     ) -> Sanitized:
         """Sanitize ``command`` against the last one sent, send it, return the reading."""
+        assert isinstance(self._last_sent, PositionCommand)  # position controlled, after reset
         measured = self._sensors.joint_positions if self._sensors is not None else None
         measured = self._last_sent.positions if measured is None else measured
         result = sanitize(command, self._last_sent, measured, self.limits)
@@ -352,12 +353,14 @@ class SafeRobot(Backend):
             self._record("fault", str(fault))
             self._stop("fault")
             raise
+        assert self._reading is not None  # set by reset
         return self._reading
 
     def _step_position(
         self, command: Command, duration_s: float, forces: Sequence[ExternalForce]
     ) -> Observation | RobotReading:
         if self.state == "fall_protection":
+            assert self._sensors is not None and self.fall_direction is not None  # a fall seen
             elapsed = float(self._sensors.time_s) - self._fall_start_s
             command = fall_command(
                 self.fall_direction, elapsed < self.config.fall_early_s, self.limits
@@ -384,6 +387,7 @@ class SafeRobot(Backend):
             self._record("chest_button", "chest button held 3 s: stopping")
             self._stop("chest button")
             raise StopRequested("the chest button was held for 3 s: the robot was stopped")
+        assert self._reading is not None  # set by reset
         return self._reading
 
     def _detect_fall(self, sensors: NaoSensors) -> bool:
@@ -406,7 +410,9 @@ class SafeRobot(Backend):
     def _step_torque(
         self, command: Command, duration_s: float, forces: Sequence[ExternalForce]
     ) -> Observation | RobotReading:
+        assert isinstance(self._last_sent, TorqueCommand)  # torque controlled, after reset
         safe, bad = sanitize_torque(command, self._last_sent, self.motors.stall_torque_nm)
+        assert isinstance(command, TorqueCommand)  # sanitize_torque refuses any other
         if bad:
             names = ", ".join(self.nao.joint_names[i] for i in bad)
             self._record("non_finite_command", names)
@@ -418,7 +424,9 @@ class SafeRobot(Backend):
         return self._reading
 
     def _stiff(self) -> bool:
-        sent = self._last_sent.stiffness if self._last_sent is not None else np.zeros(1)
+        last = self._last_sent
+        assert not isinstance(last, TorqueCommand)  # only a position-controlled robot is stiff
+        sent = last.stiffness if last is not None else np.zeros(1)
         measured = self._sensors.stiffness if self._sensors is not None else sent
         level = self.config.stop_stiffness + STIFFNESS_TOLERANCE
         return bool(np.max(sent) > level or np.max(measured) > level)
@@ -433,6 +441,7 @@ class SafeRobot(Backend):
         if self.state in ("stopped", "stopping", "faulted", "idle") or self._sensors is None:
             return
         config, last = self.config, self._last_sent
+        assert isinstance(last, PositionCommand)  # set by reset with the sensors
         if not self._stiff():
             self.state = "stopped"
             return

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from naowbc.backends.base import PositionCommand, TorqueCommand, command_arrays
+from naowbc.backends.base import Command, PositionCommand, TorqueCommand, command_arrays
 from naowbc.errors import NaowbcError
 from naowbc.safety.config import JointLimits
 
@@ -47,7 +47,7 @@ def _names(limits: JointLimits, mask: np.ndarray) -> tuple[str, ...]:
     return tuple(limits.joint_names[i] for i in np.flatnonzero(mask))
 
 
-def _arrays(command: PositionCommand, n: int) -> tuple[np.ndarray, np.ndarray]:
+def _arrays(command: Command, n: int) -> tuple[np.ndarray, np.ndarray]:
     return command_arrays(command, n, "safety")
 
 
@@ -70,7 +70,7 @@ def hold(previous: PositionCommand, measured: np.ndarray, limits: JointLimits) -
 
 
 def sanitize(
-    command: PositionCommand,
+    command: Command,
     previous: PositionCommand,
     measured: np.ndarray,
     limits: JointLimits,
@@ -111,7 +111,7 @@ def sanitize(
 
 
 def sanitize_torque(
-    command: TorqueCommand, previous: TorqueCommand, stall_torque_nm: np.ndarray
+    command: Command, previous: TorqueCommand, stall_torque_nm: np.ndarray
 ) -> tuple[TorqueCommand, tuple[int, ...]]:
     """A torque command, sanitized: non-finite values held, the rest clamped.
 
