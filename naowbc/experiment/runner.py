@@ -18,6 +18,7 @@ import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 import pandas as pd
@@ -26,8 +27,10 @@ from naowbc.actuators import JointMotors
 from naowbc.backends.base import (
     Backend,
     BackendInfo,
+    Command,
     ExternalForce,
     Observation,
+    PhysicsSteps,
     PositionCommand,
     RobotReading,
     TorqueCommand,
@@ -52,6 +55,9 @@ from naowbc.robot_description import (
 )
 from naowbc.safety import SafeRobot, SafetyEvent, StopRequested
 from naowbc.scenario import CapturePointSpec, ComHeightSpec, Scenario
+
+if TYPE_CHECKING:
+    from naowbc.backends.emulated import EmulatedObservation
 
 FALL_TILT_DEG = 45.0  # docs/design.md §3 fall criteria
 FALL_COM_HEIGHT_FRACTION = 0.6
@@ -124,7 +130,9 @@ def make_behaviour(
     if scenario.kick is not None:
         return Kick(initial, scenario.kick, task_names, com_height)
     if scenario.one_foot is not None:
-        return OneFootStand(initial, scenario.one_foot, task_names, com_height)
+        # a OneFootStand is built from a OneFootSpec: it overrides every step of Kick that
+        # reads the kick-only keys (naowbc.experiment.behaviour)
+        return OneFootStand(initial, scenario.one_foot, task_names, com_height)  # type: ignore[arg-type]
     cp_spec = scenario.task_spec(CapturePointSpec)
     return Balance(
         initial,
@@ -149,7 +157,7 @@ class DriverStep:
 
     tick: ControlTick
     torque: np.ndarray
-    command: object
+    command: Command
     extra: dict[str, tuple[tuple[str, ...], np.ndarray]]
 
 
@@ -165,8 +173,9 @@ class TorqueDriver:
         self.controller = controller
         self.motors = motors
 
-    def compute(self, obs: Observation, refs: References) -> DriverStep:
+    def compute(self, obs: Observation | RobotReading, refs: References) -> DriverStep:
         """One tick on the true state of ``obs``: the WBOSC torque for ``refs``, saturated."""
+        obs = cast(Observation, obs)  # a torque-controlled robot (DART) has ground truth
         tick, torque = self.controller.tick_blended(obs.q, obs.v, refs)
         if not np.all(np.isfinite(torque)):
             raise DivergenceError(f"non-finite controller torque at t = {obs.time_s:.3f} s")
@@ -182,7 +191,7 @@ class TorqueDriver:
 
     def apply(
         self, backend: Backend, step: DriverStep, dt: float, forces: Sequence[ExternalForce]
-    ) -> Observation:
+    ) -> Observation | RobotReading:
         """Send ``step``'s command to ``backend`` for ``dt`` with ``forces``; the observation."""
         return backend.step(step.command, dt, forces)
 
@@ -236,7 +245,8 @@ class PositionDriver:
 
     def compute(self, obs: Observation | RobotReading, refs: References) -> DriverStep:
         """One tick from the robot's sensors in ``obs``: the position command for ``refs``."""
-        sensors = obs.sensors
+        # a position-controlled robot reports its sensors (with ground truth: EmulatedObservation)
+        sensors = cast("EmulatedObservation | RobotReading", obs).sensors
         out = self.loop.tick(sensors.joint_positions, sensors.gyro_rad_s, sensors.fsr_kg,
                              sensors.angle_xy_rad, refs)  # fmt: skip
 
@@ -268,7 +278,7 @@ class PositionDriver:
 
     def apply(
         self, backend: Backend, step: DriverStep, dt: float, forces: Sequence[ExternalForce]
-    ) -> Observation:
+    ) -> Observation | RobotReading:
         """Send ``step``'s command to ``backend`` for ``dt`` with ``forces``; the observation."""
         return backend.step(step.command, dt, forces)
 
@@ -330,7 +340,8 @@ def simulate(
             )
             estimate = None if info.has_ground_truth else _Estimate(nao)
             if position_controlled and info.has_ground_truth and hasattr(backend, "plant_model"):
-                driver.measure_on(backend.plant_model())  # a simulated plant's own inertias
+                # a simulated plant's own inertias (position_controlled: a PositionDriver)
+                cast(PositionDriver, driver).measure_on(backend.plant_model())
             motor_monitor = _MotorMonitor(robot_motors(scenario, nao))
             com_start_z = float(initial_state.com_world[2])
             controller_state = initial_state  # what the controller saw last tick
@@ -342,17 +353,18 @@ def simulate(
                 step = driver.compute(obs, refs)
                 tick_ms = (time.perf_counter() - t0) * 1e3
                 controller_state = step.tick.state
+                seen: Observation
                 if estimate is None:
-                    truth = driver.truth(obs, step)
-                    seen = obs
+                    seen = cast(Observation, obs)  # a backend with ground truth
+                    truth = driver.truth(seen, step)
                 else:  # no ground truth: the controller's belief, named as an estimate
                     truth = step.tick.state
-                    seen = estimate.observation(obs, truth)
+                    seen = estimate.observation(cast(RobotReading, obs), truth)
                 true_terms = _true_task_terms(controller, step.tick, truth, refs)
                 forces = _active_pushes(scenario, t)
                 _record(log, t, seen, truth, step, true_terms, joints, forces, refs.phase, tick_ms)
                 if estimate is not None:
-                    estimate.record(log, obs, step)
+                    estimate.record(log, cast(RobotReading, obs), step)
                 if seen.physics_steps is not None:
                     motor_monitor.record(log, seen)
                 log.rows += 1
@@ -496,7 +508,7 @@ def _first_fall(obs: Observation, com_start_z: float) -> tuple[float, str] | Non
     The first physics step since the last observation that meets a fall criterion
     (docs/design.md §3), as (its time, why), or None.
     """
-    steps = obs.physics_steps
+    steps = cast(PhysicsSteps, obs.physics_steps)  # a backend with ground truth reports them
     cos_tilt = math.cos(math.radians(FALL_TILT_DEG))
     for k in range(len(steps.time_s)):
         if steps.torso_up_z[k] < cos_tilt:
@@ -542,7 +554,7 @@ class _MotorMonitor:
 
     def record(self, log: tsc.TimeSeriesLog, obs: Observation) -> None:
         """Log the speed ratio and the envelope excess of ``obs``'s physics steps."""
-        steps = obs.physics_steps
+        steps = cast(PhysicsSteps, obs.physics_steps)  # recorded only when reported
         speed_ratio, excess = 0.0, 0.0
         for tau, v in zip(steps.joint_torques, steps.joint_velocities, strict=True):
             start = v if self._last_speed is None else self._last_speed
@@ -623,7 +635,7 @@ def _record(
         log.put(key, np.concatenate(values), cols)
     if obs.ball_position is not None:
         log.put("ball", obs.ball_position, n["ball"])
-    for name, (columns, values) in step.extra.items():
-        log.put(name, values, columns)
+    for name, (columns, extra) in step.extra.items():
+        log.put(name, extra, columns)
     log.put_text(tsc.PHASE.name, phase)
     log.put(tsc.TICK_MS.name, tick_ms)

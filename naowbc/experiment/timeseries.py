@@ -206,6 +206,9 @@ class TimeSeriesLog:
     slice assignment (per-column writes cost more than the physics step).
     """
 
+    #: the column names of a run's blocks, set by the runner at its first row
+    names: dict[str, tuple[str, ...]]
+
     def __init__(self, n: int) -> None:
         self.n = n
         self.rows = 0
