@@ -119,12 +119,7 @@ class WboscController:
         ``state`` with ``feet`` in contact, each on its own target in ``targets``.
         """
         tasks = self.tasks if active is None else [t for t in self.tasks if t.name in active]
-        # each task's evaluate takes what its own target() returns, a pairing mypy cannot follow
-        # across the Task union
-        return tuple(
-            task.evaluate(state, task.target(targets, feet))  # type: ignore[arg-type]
-            for task in tasks
-        )
+        return tuple(task.evaluate(state, task.target(targets, feet)) for task in tasks)
 
     def _driven_into_limits(self, q: np.ndarray, v: np.ndarray, v_dot: np.ndarray) -> np.ndarray:
         """Joints at a position or speed limit whose acceleration points through it."""

@@ -64,6 +64,10 @@ Robots without a yaw gyro (NAO V4): :class:`YawRateFilter` estimates the IMU-fra
 rate from a kinematic measurement and the EKF uses it as the gyro's z reading.
 
 Pure numpy; no I/O.
+
+Why this module is long (~550 lines): the filter's equations (eq. 31-51) are written out
+with their Jacobians beside the code that uses them, so that they can be checked line by
+line against the paper.
 """
 
 from __future__ import annotations

@@ -14,6 +14,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from typing import Any, Protocol
 
 import numpy as np
 import pinocchio as pin
@@ -312,4 +313,25 @@ def _joint_selection(nv: int) -> tuple[np.ndarray, np.ndarray]:
     return u, zero
 
 
-Task = ComHeightTask | CapturePointTask | CamTask | FlywheelCamTask | FootPoseTask | PostureTask
+class Task(Protocol):
+    """What the controller needs of a task.
+
+    A name, its target among a tick's targets, and its terms at a state. Any class with
+    these is a task (the ones above, or a user's own, written in Python); none registers
+    anywhere here.
+
+    ``evaluate`` takes what the task's own ``target`` returns (its typed target).
+    """
+
+    @property
+    def name(self) -> str:
+        """The task's name (unique in a stack; the time series' ``task_<name>_*``)."""
+        ...
+
+    def target(self, targets: Targets, feet: tuple[str, ...]) -> Any:
+        """This task's target among ``targets`` with ``feet`` in contact, or None."""
+        ...
+
+    def evaluate(self, s: RobotState, target: Any) -> TaskTerms:
+        """The task's terms at ``s`` on ``target``."""
+        ...

@@ -28,6 +28,10 @@ colour keys; the side panels start collapsed.
 Everything temporal goes through ``send_columns`` (columnar, one call per entity), so a
 10 s run records in a fraction of a second. Uses the rerun-sdk 0.41 API
 (``rr.RecordingStream``, ``rr.TimeColumn(duration=...)``, ``Archetype.columns(...)``).
+
+Why this module is long (~870 lines): the blueprint and one small function per thing
+logged (robot, markers, ball, phase, pushes, and each tab's plots) share one writer and
+one colour scheme; each function is short, the module is the recording's one place.
 """
 
 from __future__ import annotations
