@@ -228,9 +228,9 @@ def run(scenario, variant, check, out, seed, duration, no_recording, as_json) ->
 
 
 # What the safety layer did on a robot that a user must see as it happens (clamps and step
-# limits are many and go to the manifest only).
-_SAY_SAFETY = ("start_ramp", "warning", "fault", "fall_protection", "chest_button",
-               "stop_sequence", "ramp_down", "stop_aborted", "non_finite_command")  # fmt: skip
+# limits are many and go to the manifest only; a fault is the run's one closing line).
+_SAY_SAFETY = ("start_ramp", "warning", "fall_protection", "chest_button", "stop_sequence",
+               "ramp_down", "stop_aborted", "non_finite_command")  # fmt: skip
 
 
 def _say_safety(event) -> None:
