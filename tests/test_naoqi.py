@@ -283,7 +283,9 @@ def test_reset_reads_the_standing_robot(robot, nao):
         left, right = nao.joint_index("LHipYawPitch"), nao.joint_index("RHipYawPitch")
         assert s.joint_positions[left] == s.joint_positions[right]
         second = backend.step(hold(reading), 0.010)
-        assert second.time_s >= 0.010
+        # the next DCM cycle: DCM/Time is whole milliseconds of the served robot's wall-clock
+        # cycle, so a cycle paced a little early reads 9 ms (seen once on a loaded machine)
+        assert second.time_s >= 0.010 - 0.001
 
 
 @pytest.mark.parametrize(
