@@ -20,11 +20,10 @@ quote, with the interpreter's speed printed to compare machines.
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
 
-from naowbc.bench import REDUCED_LOCK, python_pass_ns
+from naowbc.bench import REDUCED_LOCK, python_pass_ns, timed_us
 from naowbc.control.controller import WboscController
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.stance import standing_configuration
@@ -42,17 +41,6 @@ from naowbc.paths import models_dir
 SUPPORT = "left"
 WEIGHTS = (1e3, 1e2, 1e1, 1.0)  # TSID's stand-in for the priorities, highest first
 FRICTION = 0.7
-
-
-def _timed(fn, repeats: int, warmup: int) -> np.ndarray:
-    for _ in range(warmup):
-        fn()
-    out = np.empty(repeats)
-    for i in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        out[i] = time.perf_counter() - t0
-    return out * 1e6
 
 
 def _sample(tsid, n: int, acceleration: np.ndarray):
@@ -164,7 +152,7 @@ def main() -> None:
           f"na = {nao.na}, {args.repeats} ticks each")  # fmt: skip
     print(f'interpreter: python -m timeit "pass" = {python_pass_ns():.1f} ns per loop')
     warmup = max(args.repeats // 10, 10)
-    ours = _timed(lambda: controller.tick(q, v, feet, targets), args.repeats, warmup)
+    ours = timed_us(lambda: controller.tick(q, v, feet, targets), args.repeats, warmup)
     print(f"naowbc tick: p50 {np.median(ours):8.1f} us, p99 {np.percentile(ours, 99):8.1f} us")
     try:
         import tsid
@@ -183,7 +171,7 @@ def main() -> None:
             f"be built ({type(exc).__name__}: {exc}); naowbc timed alone."
         )
         return
-    theirs = _timed(tick, args.repeats, warmup)
+    theirs = timed_us(tick, args.repeats, warmup)
     print(f"TSID tick:   p50 {np.median(theirs):8.1f} us, p99 {np.percentile(theirs, 99):8.1f} us"
           f"  (tsid {getattr(tsid, '__version__', '?')})")  # fmt: skip
     print(f"naowbc / TSID, p50: {np.median(ours) / np.median(theirs):.2f}  "

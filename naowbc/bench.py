@@ -49,7 +49,10 @@ REDUCED_LOCK = ("LWristYaw", "RWristYaw")
 COMPONENTS = ("robot_state", "contact", "tasks", "wbosc", "tick")
 
 
-def _timed(fn: Callable[[], object], repeats: int) -> np.ndarray:
+def timed_us(fn: Callable[[], object], repeats: int, warmup: int = 0) -> np.ndarray:
+    """Wall time of each of ``repeats`` calls of ``fn`` in µs, after ``warmup`` calls."""
+    for _ in range(warmup):
+        fn()
     out = np.empty(repeats)
     for i in range(repeats):
         t0 = time.perf_counter()
@@ -85,8 +88,8 @@ def bench_tick(support: str, repeats: int = 2000, warmup: int = 200) -> dict[str
         "tick": lambda: controller.tick(q, v, feet, targets),
     }
     for fn in parts.values():
-        _timed(fn, warmup)
-    return {name: _timed(fn, repeats) for name, fn in parts.items()}
+        timed_us(fn, warmup)
+    return {name: timed_us(fn, repeats) for name, fn in parts.items()}
 
 
 LOOP_COMPONENTS = ("ekf", "wbosc_tick", "virtual_model", "loop_tick")
@@ -137,8 +140,8 @@ def bench_loop(repeats: int = 500, warmup: int = 50, frozen: bool = True) -> dic
         "loop_tick": lambda: loop.tick(joints, gyro, fsr, angles, refs),
     }
     for fn in parts.values():
-        _timed(fn, warmup)
-    return {name: _timed(fn, repeats) for name, fn in parts.items()}
+        timed_us(fn, warmup)
+    return {name: timed_us(fn, repeats) for name, fn in parts.items()}
 
 
 SIMULATION_COMPONENTS = ("dart_physics_step", "emulated_cycle")
@@ -170,7 +173,7 @@ def bench_simulation(repeats: int) -> dict[str, np.ndarray]:
         samples = []
         for _ in range(max(repeats // 200, 3)):  # short runs from standing: no fall yet
             backend.reset(q, np.zeros(nao.nv))
-            samples.append(_timed(step, 100))
+            samples.append(timed_us(step, 100))
         out[name] = np.concatenate(samples)
     return out
 
