@@ -595,9 +595,7 @@ def serve() -> None:
     type=click.Path(dir_okay=False),
     help="At stop, write the commands received and the robot's truth (.npz).",
 )
-def serve_lola_command(
-    socket_path: str, profile: str, seed: int, record_path: str | None
-) -> None:
+def serve_lola_command(socket_path: str, profile: str, seed: int, record_path: str | None) -> None:
     """Serve the emulated NAO6 (standing, stiff) over LoLA.
 
     Serve the emulated NAO6 (standing, stiff) over LoLA: a sensor map every 12 ms,

@@ -113,9 +113,7 @@ class DartWorld:
         self.bodies = {b.getName(): b for b in self.skeleton.getBodyNodes()}
         self.root_body = self.skeleton.getRootBodyNode()
         # (time, torso up z, CoM z, non-foot contacts, joint velocities, joint torques)
-        self._steps: list[
-            tuple[float, float, float, tuple[str, ...], np.ndarray, np.ndarray]
-        ] = []
+        self._steps: list[tuple[float, float, float, tuple[str, ...], np.ndarray, np.ndarray]] = []
         self._foot_index = {FOOT_BODIES[side]: i for i, side in enumerate(FOOT_SIDES)}
         self._sole_offsets = self._sole_offsets_in_foot_bodies()
         # Collision shape node -> owner ("ground", "ball" or a robot body name). Keyed by the
@@ -365,9 +363,7 @@ class DartWorld:
                 f"(m/s or rad/s) at t = {self.time_s:.4f} s"
             )
 
-    def observe(
-        self, contacts: Sequence[dart.collision.Contact], with_forces: bool
-    ) -> Observation:
+    def observe(self, contacts: Sequence[dart.collision.Contact], with_forces: bool) -> Observation:
         """The observation now, from the last physics step's ``contacts``.
 
         Contact flags always; the contacts' wrenches only ``with_forces`` (zero otherwise).

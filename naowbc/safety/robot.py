@@ -192,9 +192,7 @@ class SafeRobot(Backend):
             return True
         return self.position and self._sensors is not None and not self._stiff()
 
-    def reset(
-        self, q: np.ndarray, v: np.ndarray, start: bool = True
-    ) -> Observation | RobotReading:
+    def reset(self, q: np.ndarray, v: np.ndarray, start: bool = True) -> Observation | RobotReading:
         """Reset (connect to) the robot and, with ``start``, run the start sequence.
 
         Reset (connect to) the robot and, with ``start``, run the start sequence; return
