@@ -85,6 +85,21 @@ def run(backend, cmd, cycles):
     return [backend.step(cmd) for _ in range(cycles)]
 
 
+def stance_statics_nm(nao, q: np.ndarray, foot: str) -> np.ndarray:
+    """The joint torques that hold a robot at rest at ``q`` on ``foot`` alone.
+
+    The foot's wrench balances gravity on the floating base (the first 6 rows of g(q)),
+    then τ = g_j − J_jᵀ f.
+    """
+    model, data = nao.model, nao.create_data()
+    g = pin.computeGeneralizedGravity(model, data, q)
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    jac = pin.getFrameJacobian(model, data, nao.frame_id(FOOT_FRAMES[foot]), pin.LOCAL)
+    wrench = np.linalg.solve(jac[:, :6].T, g[:6])
+    return g[6:] - jac[:, 6:].T @ wrench
+
+
 # --- profiles -------------------------------------------------------------------------
 
 
@@ -377,13 +392,7 @@ def test_servo_torques_of_a_one_legged_robot_are_its_statics(nao):
     backend.reset(q0, np.zeros(nao.nv))
     run(backend, command(nao, q0), 60)
     obs = backend.step(command(nao, q0))
-    model, data = nao.model, nao.create_data()
-    g = pin.computeGeneralizedGravity(model, data, obs.q)
-    pin.computeJointJacobians(model, data, obs.q)
-    pin.updateFramePlacements(model, data)
-    jac = pin.getFrameJacobian(model, data, nao.frame_id(FOOT_FRAMES["left"]), pin.LOCAL)
-    wrench = np.linalg.solve(jac[:, :6].T, g[:6])
-    statics = g[6:] - jac[:, 6:].T @ wrench
+    statics = stance_statics_nm(nao, obs.q, "left")
     assert np.abs(statics).max() > 2.0  # a real load: hip roll ~2.9 N·m
     np.testing.assert_allclose(backend.last_cycle.torques[-1], statics, atol=0.05)
 
@@ -1016,13 +1025,7 @@ def test_a_loaded_joint_deflects_by_its_load_over_its_stiffness(nao):
     backend.reset(q0, np.zeros(nao.nv))
     run(backend, command(nao, q0), 150)
     obs = backend.step(command(nao, q0))
-    model, data = nao.model, nao.create_data()
-    g = pin.computeGeneralizedGravity(model, data, obs.q)
-    pin.computeJointJacobians(model, data, obs.q)
-    pin.updateFramePlacements(model, data)
-    jac = pin.getFrameJacobian(model, data, nao.frame_id(FOOT_FRAMES["left"]), pin.LOCAL)
-    wrench = np.linalg.solve(jac[:, :6].T, g[:6])
-    statics = g[6:] - jac[:, 6:].T @ wrench
+    statics = stance_statics_nm(nao, obs.q, "left")
     gains = backend._pd_gains
     motors = backend.servos.motors
     reference = backend.last_cycle.targets[-1]
