@@ -45,7 +45,7 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, cast
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -59,9 +59,10 @@ from naowbc.backends.lola_protocol import (
     torso_tilt_rad,
 )
 from naowbc.errors import NaowbcError, RobotFault
+from naowbc.serve import emulated_cycle
 
 if TYPE_CHECKING:
-    from naowbc.backends.emulated import EmulatedBackend, EmulatedObservation
+    pass
 
 __all__ = [
     "CHUNKING",
@@ -144,12 +145,6 @@ class _Client:
     carry: bytes = b""  # straddle: the tail of the previous frame
     held: bytes = b""  # join: a frame waiting for the next one
     frozen: bytes | None = None
-
-
-def _emulated_step(backend: EmulatedBackend, command: PositionCommand) -> EmulatedObservation:
-    """One cycle of the emulated robot under ``command``."""
-    # the server's emulated robot has ground truth: its steps return EmulatedObservation
-    return cast("EmulatedObservation", backend.step(command, backend.info.control_period_s))
 
 
 class LolaServer:
@@ -421,7 +416,7 @@ class LolaServer:
     # --- the robot -------------------------------------------------------------------------
 
     def _cycle(self) -> None:
-        self._obs = _emulated_step(self.backend, self._command)
+        self._obs = emulated_cycle(self.backend, self._command)
         q = self._obs.q
         self.truth.append((self._obs.time_s, torso_tilt_rad(q[3:7]), bool(self._obs.fell)))
 

@@ -71,9 +71,10 @@ from naowbc.backends.naoqi import (
     joint_key,
 )
 from naowbc.errors import NaowbcError
+from naowbc.serve import emulated_cycle
 
 if TYPE_CHECKING:
-    from naowbc.backends.emulated import EmulatedBackend, EmulatedObservation
+    from naowbc.backends.emulated import EmulatedObservation
 
 __all__ = ["FAULTS", "ServedNao", "serve_naoqi"]
 
@@ -95,12 +96,6 @@ FAULTS = {
     "temperature": "the joint's temperature status reads 2 (75 °C)",
 }
 DEFAULT_FAULT_KEY = joint_key("LKneePitch", "Position/Sensor")
-
-
-def _emulated_cycle(backend: EmulatedBackend, command: PositionCommand) -> EmulatedObservation:
-    """One cycle of the emulated robot under ``command``."""
-    # the served robot has ground truth: its steps return EmulatedObservation
-    return cast("EmulatedObservation", backend.step(command, backend.info.control_period_s))
 
 
 class TimedActuator:
@@ -222,7 +217,7 @@ class ServedNao:
                 values[pk], values[hk] = positions[i], stiffness[i]
             left, right = self.nao.joint_index(LEADER), self.nao.joint_index(FOLLOWER)
             positions[right], stiffness[right] = positions[left], stiffness[left]
-        obs = _emulated_cycle(self.backend, PositionCommand(positions, stiffness))
+        obs = emulated_cycle(self.backend, PositionCommand(positions, stiffness))
         with self.lock:
             self._record_truth(obs)
             if "time_stops" not in self.faults:
