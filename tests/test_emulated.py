@@ -860,26 +860,28 @@ def test_servo_delay_is_latency_plus_the_pt2_ramp_lag(law, nao, q_stand):
     assert lag == pytest.approx(expected, abs=1e-3)
 
 
+@pytest.mark.parametrize("backlash_rad", [0.0, None])
 @pytest.mark.parametrize("law", SERVO_LAWS)
-def test_servo_torques_stay_inside_the_motor_envelope(law, nao, q_stand):
+def test_servo_torques_stay_inside_the_motor_envelope(law, backlash_rad, nao, q_stand):
     """A fast 1 rad hip-roll step: the motor's torque stays inside its envelope.
 
-    A fast 1 rad hip-roll step (torso welded, gravity on): at every physics step the
-    motor's share of the recorded torque lies inside its envelope at a speed of the step,
-    its start or its end speed (the rigid servo bounds it at the start speed, the torque
-    law at the end speed, implicitly; ``JointMotors.envelope_excess_nm``'s rule), widened
-    by the gearbox's Coulomb friction on a step that starts at rest (whose stiction we
-    cannot tell from the motor's torque), and near the top speed the envelope, not the
-    stall torque, is what bounds it. Without gear backlash: the torque law bounds its
-    torque at the end speed it predicts, and with the default 0.1° of play the prediction
-    misses (a foot's gear engaging and letting go as the hip swings it): measured up to
-    0.30 N·m outside the envelope at the step's real speeds. Without the play the miss is
-    the prediction's residual (the joints' friction taken from the last step): measured
-    3.9e-5 N·m, held to 1e-3 (the rigid servos: 1e-9, round-off).
+    A fast 1 rad hip-roll step (torso welded, gravity on), without gear play and with the
+    default 0.1°: at every physics step the motor's share of the recorded torque lies
+    inside its envelope at a speed of the step, its start or its end speed (the rigid
+    servo bounds it at the start speed, the torque law at the end speed, implicitly;
+    ``JointMotors.envelope_excess_nm``'s rule), widened by the gearbox's Coulomb friction
+    on a step that starts at rest (whose stiction we cannot tell from the motor's torque),
+    and near the top speed the envelope, not the stall torque, is what bounds it. The
+    torque law predicts its end speed; where the step's real one puts the torque outside
+    (a foot's gear engaging and letting go in its play as the hip swings it), the step is
+    taken again with the torque clipped to the envelope there. Without that re-step the
+    law was measured up to 0.30 N·m outside with the play and 3.9e-5 N·m without; with it,
+    0. Held to 1e-9 N·m (round-off) for both laws.
     """
-    slack = {"constraint": 1e-9, "pd": 1e-3}[law]
+    slack = 1e-9
     index = nao.joint_index("RHipRoll")
-    backend, q, _ = bench(nao, q_stand, servo_law=law, gear_backlash_rad=0.0)
+    play = {} if backlash_rad is None else {"gear_backlash_rad": backlash_rad}
+    backend, q, _ = bench(nao, q_stand, servo_law=law, **play)
     motors = joint_motors(backend.profile, nao.joint_names)
     obs = run(backend, command(nao, q, RHipRoll=-0.6), 30)
     start = np.zeros(nao.na)

@@ -708,6 +708,19 @@ class EmulatedBackend(OnDartWorld, Backend):
                 break
             self._restore_state(saved)
             contacts = loaded
+        # The torque lies inside the envelope at the end speed the step predicted; where
+        # the step's real end speed (DART's contact and friction solve, a gear engaging in
+        # its play) leaves it outside the envelope at every speed of the step, the motor
+        # could not have given it: the step is taken again with the torque clipped there.
+        lower, upper = self._envelope_over_step(qd, self.sim.velocities[idx], limit)
+        inside = np.clip(motor, lower, upper)
+        if (inside != motor).any():
+            self._restore_state(saved)
+            motor = inside
+            self._forces[idx] = motor - motors.viscous_friction_nms * qd
+            self.skeleton.setForces(self._forces)
+            self.sim.advance(self._pushes)
+            loaded = self._loaded_ground_contacts()
         self._loaded_contacts = loaded
         self._positions, self._velocities = self.sim.positions, self.sim.velocities
         # the drive train: motor, viscous friction, and DART's Coulomb friction and end stops
@@ -715,6 +728,24 @@ class EmulatedBackend(OnDartWorld, Backend):
         tau = self._forces[idx] + impulses / h
         self.sim.record_physics_step(motor[: self.nao.na])
         return y, tau, motor
+
+    def _envelope_over_step(
+        self, start: np.ndarray, end: np.ndarray, limit: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The torques the motors can give at some speed between ``start`` and ``end``.
+
+        The union of the envelopes at the step's start and end speeds (each bound is
+        monotonic in the speed), clipped to ``±limit``:
+        :meth:`~naowbc.actuators.JointMotors.envelope_excess_nm`'s rule.
+        """
+        motors = self.servos.motors
+        (lower_0, upper_0), (lower_1, upper_1) = (
+            motors.torque_bounds(start),
+            motors.torque_bounds(end),
+        )
+        lower = np.clip(np.minimum(lower_0, lower_1), -limit, limit)
+        upper = np.clip(np.maximum(upper_0, upper_1), -limit, limit)
+        return lower, upper
 
     def _motor_torques(
         self,
