@@ -30,6 +30,10 @@
 
 namespace nb = nanobind;
 
+namespace naowbc {
+void bind_ekf(nb::module_& m);  // cpp/ekf.cpp: the compiled orientation EKF
+}  // namespace naowbc
+
 using naowbc::Core;
 using naowbc::Mat;
 using naowbc::Mat3;
@@ -672,4 +676,5 @@ NB_MODULE(_core, m) {
            nb::arg("foot_placements"), nb::arg("total_mass_kg"))
       .def("robot_state", &Core::robot_state, nb::arg("q"), nb::arg("v"),
            nb::arg("include_bias"));
+  naowbc::bind_ekf(m);
 }

@@ -1,4 +1,7 @@
-"""Type stub of the compiled core (cpp/core.cpp, cpp/model.cpp); see naowbc.control.compiled."""
+"""Type stub of the compiled core (cpp/core.cpp, cpp/model.cpp, cpp/ekf.cpp).
+
+See naowbc.control.compiled and naowbc.control.ekf.
+"""
 
 from typing import Any
 
@@ -58,3 +61,30 @@ class Core:
     def robot_state(self, q: np.ndarray, v: np.ndarray, include_bias: bool) -> State:
         """The rigid-body quantities at (q, v)."""
         ...
+
+def ekf_predict(
+    q: np.ndarray,
+    b: np.ndarray,
+    p: np.ndarray,
+    gyro: np.ndarray,
+    gyro_var: np.ndarray,
+    foot_var: float,
+    bias_var: float,
+    dt: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(q̂, P) after OrientationEkf.predict's arithmetic (cpp/ekf.cpp)."""
+    ...
+
+def ekf_update(
+    q: np.ndarray,
+    z: np.ndarray,
+    b: np.ndarray,
+    p: np.ndarray,
+    foot_imu_rotation: np.ndarray,
+    ground_normal: np.ndarray,
+    kinematic_var: float,
+    flat_var: float,
+    dt: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(q̂, ẑ, b̂, P, K, y, S) after OrientationEkf.update's arithmetic (cpp/ekf.cpp)."""
+    ...

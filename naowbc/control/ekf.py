@@ -63,7 +63,12 @@ terms of ``Q_c`` (``σ_foot²``) and ``R_c`` (``σ_flat²``) are multiplied by
 Robots without a yaw gyro (NAO V4): :class:`YawRateFilter` estimates the IMU-frame yaw
 rate from a kinematic measurement and the EKF uses it as the gyro's z reading.
 
-Pure numpy; no I/O.
+Two cores compute the filter steps, as for the WBOSC tick (:mod:`naowbc.control.controller`):
+``python``, the functions of this module (the reference), and ``compiled`` (the default),
+the same arithmetic of :meth:`OrientationEkf.predict` and :meth:`OrientationEkf.update` in
+C++ (``cpp/ekf.cpp`` in ``naowbc._core``), equal to round-off
+(``tests/test_compiled_ekf.py``). The class keeps the state, the input checks, the FSR
+switch and the yaw-rate filter on both; ``core=`` or ``$NAOWBC_CORE`` chooses. No I/O.
 
 Why this module is long (~550 lines): the filter's equations (eq. 31-51) are written out
 with their Jacobians beside the code that uses them, so that they can be checked line by
@@ -77,7 +82,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+import naowbc._core as _core
 from naowbc.control import quaternion as quat
+from naowbc.control.compiled import CORES, default_core
 
 _E_Z = np.array([0.0, 0.0, 1.0])
 _E_Z.setflags(write=False)
@@ -350,7 +357,9 @@ class OrientationEkf:
     ``q0`` (world ← IMU) and ``z0`` (world ← stance foot) are ``[w, x, y, z]``; ``b0`` is
     the gyro bias (rad/s, IMU frame, ``ω_meas = ω + b + noise``); ``P0`` the 9×9 error
     covariance of ``[δφ_q, δφ_z, δb]`` (world-frame attitude errors). Defaults: identity
-    orientations, zero bias and ``P0 = diag(0.2² I, 0.2² I, 0.05² I)``.
+    orientations, zero bias and ``P0 = diag(0.2² I, 0.2² I, 0.05² I)``. ``core``:
+    ``compiled`` or ``python``, who does the arithmetic of :meth:`predict` and
+    :meth:`update` (module docstring); None: :func:`~naowbc.control.compiled.default_core`.
     """
 
     def __init__(
@@ -360,8 +369,13 @@ class OrientationEkf:
         z0: np.ndarray | None = None,
         b0: np.ndarray | None = None,
         P0: np.ndarray | None = None,
+        *,
+        core: str | None = None,
     ) -> None:
         self.params = params or EkfParams()
+        self.core = default_core() if core is None else core
+        if self.core not in CORES:
+            raise ValueError(f"core {self.core!r}: allowed are {', '.join(CORES)}")
         self._q = quat.normalize(quat.IDENTITY if q0 is None else np.asarray(q0, dtype=float))
         self._z = quat.normalize(quat.IDENTITY if z0 is None else np.asarray(z0, dtype=float))
         self._b = np.zeros(3) if b0 is None else np.array(b0, dtype=float).reshape(3)
@@ -386,6 +400,8 @@ class OrientationEkf:
         b0: np.ndarray | None = None,
         attitude_std_rad: float = 0.2,
         bias_std_rad_s: float = 0.05,
+        *,
+        core: str | None = None,
     ) -> OrientationEkf:
         """Start from an IMU guess ``q0`` and place the stance foot through kinematics.
 
@@ -400,7 +416,7 @@ class OrientationEkf:
         p0[0:6, 0:6] = np.kron(np.ones((2, 2)), sa2 * _I3)
         p0[3:6, 3:6] += ss2 * _I3
         p0[6:9, 6:9] = bias_std_rad_s**2 * _I3
-        return cls(params, q0, z0, b0, p0)
+        return cls(params, q0, z0, b0, p0, core=core)
 
     # --- read-only views --------------------------------------------------------------
 
@@ -481,13 +497,19 @@ class OrientationEkf:
                 self._yaw.update(kinematic_yaw_rate_rad_s, dt_s)
             g = np.array([g[0], g[1], self._yaw.rate])
             gyro_var[2] = self._yaw.variance * dt_s
+        foot_var = p.foot_process_density**2 * (1.0 if self._flat else p.not_flat_variance_factor)
+        bias_var = p.gyro_bias_walk_density**2
+        if self.core == "compiled":  # the arithmetic below, in C++ (cpp/ekf.cpp ekf_predict)
+            self._q, self._p = _core.ekf_predict(
+                self._q, self._b, self._p, g, gyro_var, foot_var, bias_var, dt_s
+            )
+            return
         f = transition_matrix(self._q, self._b, g, dt_s)
         r = quat.to_rotation_matrix(self._q)
-        foot_var = p.foot_process_density**2 * (1.0 if self._flat else p.not_flat_variance_factor)
         g_c = np.zeros((9, 9))  # L Q_c Lᵀ
         g_c[0:3, 0:3] = (r * gyro_var) @ r.T
         g_c[3:6, 3:6] = foot_var * _I3
-        g_c[6:9, 6:9] = p.gyro_bias_walk_density**2 * _I3
+        g_c[6:9, 6:9] = bias_var * _I3
         pp = f @ (self._p + g_c * dt_s) @ f.T  # F P Fᵀ + F L Q_c Lᵀ Fᵀ Δt
         self._p = 0.5 * (pp + pp.T)
         self._q = predict_imu_orientation(self._q, self._b, g, dt_s)
@@ -512,15 +534,23 @@ class OrientationEkf:
         p = self.params
         self._flat = foot_is_flat(fsr_stance_kg, p)
         gn = _E_Z if ground_normal is None else _unit_vector(ground_normal, "ground_normal")
+        kinematic_var = p.kinematic_noise_density**2
+        flat_var = p.flat_foot_noise_density**2 * (
+            1.0 if self._flat else p.not_flat_variance_factor
+        )
+        if self.core == "compiled":  # the arithmetic below, in C++ (cpp/ekf.cpp ekf_update)
+            m = np.asarray(foot_imu_rotation_measured, dtype=float)
+            (self._q, self._z, self._b, self._p, self._gain, self._innovation,
+             self._innovation_cov) = _core.ekf_update(
+                self._q, self._z, self._b, self._p, m, gn, kinematic_var, flat_var, dt_s
+            )  # fmt: skip
+            return
         m = quat.normalize(np.asarray(foot_imu_rotation_measured, dtype=float))
         y = np.concatenate(
             (kinematic_innovation(self._q, self._z, m), -flat_foot_prediction(self._z, gn))
         )
         h = measurement_jacobian(self._z, gn)
-        flat_var = p.flat_foot_noise_density**2 * (
-            1.0 if self._flat else p.not_flat_variance_factor
-        )
-        r_k = np.diag([p.kinematic_noise_density**2] * 3 + [flat_var] * 2) / dt_s
+        r_k = np.diag([kinematic_var] * 3 + [flat_var] * 2) / dt_s
         pht = self._p @ h.T
         s = h @ pht + r_k
         k = np.linalg.solve(s, pht.T).T  # S symmetric

@@ -152,7 +152,8 @@ class PositionControlLoop:
         m = self._foot_imu_rotation(joints, stance)
         if self._ekf is None:  # start from the on-board tilt and the kinematic foot
             start = quat.from_roll_pitch_yaw(float(angle_xy[0]), float(angle_xy[1]), 0.0)
-            self._ekf = OrientationEkf.from_kinematics(self.config.ekf, start, m)
+            self._ekf = OrientationEkf.from_kinematics(self.config.ekf, start, m,
+                                                       core=self.controller.core)  # fmt: skip
         else:
             if stance != self._stance:
                 self._ekf.switch_stance(quat.multiply(self._ekf.imu_orientation, quat.conjugate(m)))
