@@ -15,6 +15,7 @@
 #include <nanobind/eigen/dense.h>
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
@@ -675,6 +676,10 @@ NB_MODULE(_core, m) {
            nb::arg("axes"), nb::arg("armature"), nb::arg("gravity"), nb::arg("foot_joints"),
            nb::arg("foot_placements"), nb::arg("total_mass_kg"))
       .def("robot_state", &Core::robot_state, nb::arg("q"), nb::arg("v"),
-           nb::arg("include_bias"));
+           nb::arg("include_bias"))
+      .def("sync", &Core::sync, nb::arg("q"), nb::arg("v"), nb::arg("base_rotation"),
+           nb::arg("foot"), nb::arg("anchor_rotation"), nb::arg("anchor_translation"))
+      .def("sole_rotation_in_base", &Core::sole_rotation_in_base, nb::arg("joints"),
+           nb::arg("foot"));
   naowbc::bind_ekf(m);
 }

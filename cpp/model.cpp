@@ -1,6 +1,7 @@
 // The rigid-body half of the compiled core (cpp/model.hpp): Pinocchio, header-only.
 #include "model.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 // Pinocchio 4's header layout (pyproject.toml pins pin to 4.x at build and run time)
@@ -126,6 +127,47 @@ State Core::robot_state(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const V
   minv.triangularView<Eigen::StrictlyLower>() = minv.transpose();
   s.minv = minv;
   return s;
+}
+
+namespace {
+double yaw_of(const Mat3& rotation) { return std::atan2(rotation(1, 0), rotation(0, 0)); }
+}  // namespace
+
+std::pair<Vec, Vec> Core::sync(const Eigen::Ref<const Vec>& q_in, const Eigen::Ref<const Vec>& v_in,
+                               const Mat3& base_rotation, int foot, const Mat3& anchor_rotation,
+                               const Vec3& anchor_translation) {
+  const pin::Model& model = impl_->model;
+  pin::Data& data = impl_->data;
+  const auto fid = impl_->feet[foot];
+  Vec q = q_in;
+  q.segment<4>(3) = Eigen::Quaterniond(base_rotation).coeffs();  // pin.Quaternion(R)
+  q.head<3>().setZero();
+  pin::forwardKinematics(model, data, q);
+  const Mat3 sole = pin::updateFramePlacement(model, data, fid).rotation();  // base at 0
+  // the yaw the estimator cannot observe from a flat foot: the anchor keeps the heading
+  const double yaw = yaw_of(anchor_rotation) - yaw_of(sole);
+  const Mat3 r_yaw = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  q.segment<4>(3) = Eigen::Quaterniond(Mat3(r_yaw * base_rotation)).coeffs();
+  pin::forwardKinematics(model, data, q);
+  q.head<3>() = anchor_translation - pin::updateFramePlacement(model, data, fid).translation();
+  pin::computeJointJacobians(model, data, q);
+  Mat jac = Mat::Zero(6, model.nv);
+  pin::getFrameJacobian(model, data, fid, pin::LOCAL, jac);
+  // J_b v_b + J_j v_j = 0 for the sole's twist (LU with partial pivoting, as numpy's solve)
+  Vec v = v_in;
+  const Eigen::Index na = model.nv - 6;
+  const Eigen::Matrix<double, 6, 6> base_jac = jac.leftCols<6>();
+  v.head<6>() = -base_jac.partialPivLu().solve(Vec(jac.rightCols(na) * v_in.tail(na)));
+  return {std::move(q), std::move(v)};
+}
+
+Mat3 Core::sole_rotation_in_base(const Eigen::Ref<const Vec>& joints, int foot) {
+  const pin::Model& model = impl_->model;
+  pin::Data& data = impl_->data;
+  Vec q = pin::neutral(model);
+  q.tail(model.nq - 7) = joints;
+  pin::forwardKinematics(model, data, q);
+  return pin::updateFramePlacement(model, data, impl_->feet[foot]).rotation();
 }
 
 Vec3 rotation_log(const Mat3& rotation) { return pin::log3(rotation); }

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace naowbc {
@@ -49,6 +50,15 @@ class Core {
   ~Core();
   State robot_state(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& v,
                     bool include_bias);
+  // VirtualRobot.sync (naowbc/control/virtual_model.py): (q, v) with the base rotated to
+  // base_rotation, turned about the vertical so that foot's sole has the anchor's yaw,
+  // placed so that the sole is at the anchor, and given the twist that keeps it still.
+  std::pair<Vec, Vec> sync(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const Vec>& v,
+                           const Mat3& base_rotation, int foot, const Mat3& anchor_rotation,
+                           const Vec3& anchor_translation);
+  // The rotation (base ← foot's sole) at joint positions `joints`: the sole's orientation
+  // in the world with the base at the neutral pose (PositionControlLoop._foot_imu_rotation).
+  Mat3 sole_rotation_in_base(const Eigen::Ref<const Vec>& joints, int foot);
 
  private:
   struct Impl;

@@ -61,6 +61,20 @@ class Core:
     def robot_state(self, q: np.ndarray, v: np.ndarray, include_bias: bool) -> State:
         """The rigid-body quantities at (q, v)."""
         ...
+    def sync(
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        base_rotation: np.ndarray,
+        foot: int,
+        anchor_rotation: np.ndarray,
+        anchor_translation: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """VirtualRobot.sync's new (q, v) on the rebuilt model."""
+        ...
+    def sole_rotation_in_base(self, joints: np.ndarray, foot: int) -> np.ndarray:
+        """The rotation base ← the foot's sole at these joint positions."""
+        ...
 
 def ekf_predict(
     q: np.ndarray,

@@ -10,6 +10,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from naowbc.control.compiled import CORES
 from naowbc.control.contact import contact_dynamics
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.stance import standing_configuration, support_centre_world
@@ -88,7 +89,7 @@ def test_frozen_dynamics_error_is_small_against_the_full_integration(setup):
 
 
 @pytest.mark.parametrize("feet", [("left",), ("left", "right")])
-def test_contact_feet_stay_fixed(setup, feet):
+def test_contact_feet_stay_fixed(setup, feet, core):
     nao, _, _ = setup
     q0 = standing_configuration(nao, "double" if len(feet) == 2 else "left")
     robot = VirtualRobot(nao, VirtualModelConfig(), q0)
@@ -160,3 +161,36 @@ def test_frozen_closed_form_is_the_substep_loop(setup):
     diff = pin.difference(nao.model, q, robot.q)
     assert np.abs(diff[6:]).max() < 1e-12 and np.abs(v - robot.v).max() < 1e-12
     assert np.abs(diff[:6]).max() < 1e-5
+
+
+# The compiled sync (cpp/model.cpp Core::sync) against VirtualRobot.sync's Python steps: the
+# same Pinocchio algorithms (the model rebuilt from the Python one's arrays), Eigen's
+# quaternion and a 6×6 partial-pivoting LU as numpy's; the yaw's atan2 is numpy's (SIMD)
+# against libm's, 1 ulp apart at times. Of each quantity's scale: measured ≤ 8e-17 (q) and
+# 4.4e-16 (v, the base twist through the 6×6 solve) on 400 random states; 1e-12 leaves a
+# factor of 1000 or more.
+SYNC_RTOL = 1e-12
+
+
+@pytest.mark.parametrize("stance", ["left", "right"])
+def test_the_compiled_sync_equals_the_python_sync(setup, stance):
+    nao, _, _ = setup
+    rng = np.random.default_rng(3)
+    data = nao.create_data()
+    for _ in range(20):
+        q = pin.integrate(nao.model, standing_configuration(nao, "double"),
+                          0.2 * rng.standard_normal(nao.nv))  # fmt: skip
+        v = rng.standard_normal(nao.nv)
+        pin.framesForwardKinematics(nao.model, data, q)
+        anchor = data.oMf[nao.frame_id(FOOT_FRAMES[stance])].copy()
+        anchor.translation += 0.1 * rng.standard_normal(3)
+        rotation = pin.exp3(0.3 * rng.standard_normal(3))
+        robots = [VirtualRobot(nao, VirtualModelConfig(), q, core=c) for c in CORES]
+        for robot in robots:
+            robot.v = v.copy()
+            robot.sync(rotation, stance, anchor)
+        python, compiled = robots[CORES.index("python")], robots[CORES.index("compiled")]
+        for name in ("q", "v"):
+            expected, actual = getattr(python, name), getattr(compiled, name)
+            err = np.abs(actual - expected).max()
+            assert err <= SYNC_RTOL * np.abs(expected).max(), (name, err)

@@ -157,6 +157,21 @@ class CompiledCore:
         fields["compiled"] = self._core.robot_state(q, v, include_bias)
         return state
 
+    def sync(
+        self, q: np.ndarray, v: np.ndarray, base_rotation: np.ndarray, stance: str, anchor: Any
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`~naowbc.control.virtual_model.VirtualRobot.sync`'s new ``(q, v)``, compiled.
+
+        ``anchor`` is the stance sole's ``pin.SE3``.
+        """
+        return self._core.sync(
+            q, v, base_rotation, FEET.index(stance), anchor.rotation, anchor.translation
+        )
+
+    def sole_rotation_in_base(self, joints: np.ndarray, stance: str) -> np.ndarray:
+        """The rotation base ← ``stance`` sole at the joint positions ``joints``, compiled."""
+        return self._core.sole_rotation_in_base(joints, FEET.index(stance))
+
     def tick(
         self,
         state: RobotState,

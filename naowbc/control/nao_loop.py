@@ -28,6 +28,7 @@ import numpy as np
 import pinocchio as pin
 
 from naowbc.control import quaternion as quat
+from naowbc.control.compiled import CompiledCore
 from naowbc.control.controller import ControlTick, WboscController
 from naowbc.control.ekf import EkfParams, OrientationEkf
 from naowbc.control.references import References
@@ -99,7 +100,9 @@ class PositionControlLoop:
         self.controller = controller
         self.config = config
         self.dt_s = dt_s
-        self.virtual = VirtualRobot(nao, config.virtual, q0)
+        self.virtual = VirtualRobot(nao, config.virtual, q0, core=controller.core)
+        # the compiled core's model for the encoders' kinematics (on the controller's core)
+        self._compiled = CompiledCore(nao) if controller.core == "compiled" else None
         self._data = nao.create_data()
         self._stance: str | None = None
         self._anchor: pin.SE3 | None = None
@@ -107,6 +110,7 @@ class PositionControlLoop:
         self._previous_joints: np.ndarray | None = None
         self._stiffness = np.full(nao.na, config.stiffness)
         self._lead = np.broadcast_to(np.asarray(config.command_lead_s, dtype=float), (nao.na,))
+        self._has_lead = bool(np.any(self._lead))  # the config is frozen: decided once
         self._lower, self._upper = nao.position_limits
 
     # --- estimation -----------------------------------------------------------------------
@@ -116,11 +120,14 @@ class PositionControlLoop:
         m = (stance foot ← IMU) from the encoders: the IMU is parallel to the torso, so
         it is the inverse of the sole's orientation in the torso frame.
         """
+        if self._compiled is not None:
+            return quat.from_rotation_matrix(self._compiled.sole_rotation_in_base(joints, stance).T)
         q = self.nao.neutral()
         q[7:] = joints
-        pin.framesForwardKinematics(self.nao.model, self._data, q)
-        sole = self._data.oMf[self.nao.frame_id(FOOT_FRAMES[stance])].rotation
-        return quat.from_rotation_matrix(sole.T)
+        model, data = self.nao.model, self._data
+        pin.forwardKinematics(model, data, q)  # and this one frame (not all, as framesFK)
+        sole = pin.updateFramePlacement(model, data, self.nao.frame_id(FOOT_FRAMES[stance]))
+        return quat.from_rotation_matrix(sole.rotation.T)
 
     def _kinematic_yaw_rate(self, joints: np.ndarray, rates: np.ndarray, stance: str) -> float:
         """Torso yaw rate in the world if the stance sole does not turn.
@@ -205,7 +212,7 @@ class PositionControlLoop:
             command = vm.integrate(torque, refs.blend[0].feet, self.dt_s,
                                    held_joints=tick.contact.held_joints)  # fmt: skip
         virtual_positions = command.positions
-        if np.any(self._lead):
+        if self._has_lead:
             led = np.clip(command.positions + self._lead * command.velocities, self._lower,
                           self._upper)  # fmt: skip
             command = dataclasses.replace(command, positions=led)

@@ -18,6 +18,12 @@ Synchronization with the real robot (Sec. VII-C): the joints are the copy's own 
 joints follow them through the servos); the floating-base orientation is reset from the
 orientation estimate each tick, and the base position and velocity are re-anchored so the
 stance sole stays where it was put down, with zero twist (a flat foot does not move).
+
+On the compiled core (``core=``, as for the WBOSC controller) the synchronization's
+kinematics run in C++ on the core's Pinocchio model (:meth:`CompiledCore.sync
+<naowbc.control.compiled.CompiledCore.sync>`), the same steps as :meth:`VirtualRobot.sync`
+states, without the ~20 Python-level calls; equal to round-off
+(tests/test_virtual_model.py).
 """
 
 from __future__ import annotations
@@ -27,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from naowbc.control.compiled import CORES, CompiledCore, default_core
 from naowbc.control.contact import ContactDynamics, contact_dynamics
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.errors import DivergenceError
@@ -52,11 +59,21 @@ class JointCommand:
 
 
 class VirtualRobot:
-    """The copy of the robot the WBOSC controls (Fig. 6)."""
+    """The copy of the robot the WBOSC controls (Fig. 6).
 
-    def __init__(self, nao: NaoModel, config: VirtualModelConfig, q0: np.ndarray) -> None:
+    ``core``: ``compiled`` or ``python``, who computes :meth:`sync` (module docstring);
+    None: :func:`~naowbc.control.compiled.default_core`.
+    """
+
+    def __init__(
+        self, nao: NaoModel, config: VirtualModelConfig, q0: np.ndarray, core: str | None = None
+    ) -> None:
         if config.substeps < 1:
             raise ValueError("the virtual model needs at least one substep")
+        self.core = default_core() if core is None else core
+        if self.core not in CORES:
+            raise ValueError(f"core {self.core!r}: allowed are {', '.join(CORES)}")
+        self._compiled = CompiledCore(nao) if self.core == "compiled" else None
         self.nao = nao
         self.config = config
         self.q = np.array(q0, dtype=float)
@@ -73,6 +90,10 @@ class VirtualRobot:
         ``stance`` sole is at ``anchor`` and give it the velocity that keeps that sole
         still: J_b v_b + J_j v_j = 0 for the sole's twist.
         """
+        if self._compiled is not None:  # these steps, in C++ (cpp/model.cpp Core::sync)
+            self.q, self.v = self._compiled.sync(self.q, self.v, base_rotation_world, stance,
+                                                 anchor)  # fmt: skip
+            return
         model, data = self.nao.model, self._data
         fid = self.nao.frame_id(FOOT_FRAMES[stance])
         q = self.q.copy()
