@@ -18,6 +18,10 @@ from scipy.stats import chi2
 from naowbc.control import ekf
 from naowbc.control import quaternion as quat
 
+# every filter here is built without core=, so it follows $NAOWBC_CORE, which the core
+# fixture sets: each test runs on the Python reference and on the compiled EKF
+pytestmark = pytest.mark.usefixtures("core")
+
 DT = 0.01  # NAO V5 DCM period (s)
 # Central finite differences with step 1e-6 on the error manifold: truncation O(h²)
 # ≈ 1e-12, round-off of log/exp of 1e-6 rotations O(ε/h) ≈ 1e-10.
