@@ -14,6 +14,7 @@
 
 #include <nanobind/eigen/dense.h>
 #include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -118,6 +119,26 @@ Mat3 left_jacobian(const Vec3& v) {
   return Mat3::Identity() + a * k + b * (k * k);
 }
 
+// One call's results in one heap block, which its numpy arrays view (writable, as the
+// reference's fresh arrays): nanobind would copy each small Eigen result through numpy
+// (~1 µs an array, more than the arithmetic).
+template <typename Out>
+nb::capsule owner_of(Out* out) {
+  return nb::capsule(out, [](void* p) noexcept { delete static_cast<Out*>(p); });
+}
+
+template <typename M>
+nb::object array_of(M& m, nb::handle owner) {
+  if constexpr (M::ColsAtCompileTime == 1) {
+    size_t shape[1] = {static_cast<size_t>(m.size())};
+    return nb::cast(nb::ndarray<nb::numpy, double>(m.data(), 1, shape, owner));
+  } else {
+    static_assert(M::IsRowMajor, "numpy's C order");
+    size_t shape[2] = {static_cast<size_t>(m.rows()), static_cast<size_t>(m.cols())};
+    return nb::cast(nb::ndarray<nb::numpy, double>(m.data(), 2, shape, owner));
+  }
+}
+
 // ------------------------------------------------------------------------ ekf.py
 Vec3 sole_normal(const Vec4& z) {  // _sole_normal: n = R[z] e_z
   const double w = z(0), x = z(1), y = z(2), zz = z(3);
@@ -153,9 +174,14 @@ nb::tuple ekf_predict(const Vec4& q, const Vec3& b, const Mat9& p, const Vec3& g
   g_c.block<3, 3>(3, 3) = foot_var * Mat3::Identity();
   g_c.block<3, 3>(6, 6) = bias_var * Mat3::Identity();
   const Mat9 pp = f * (p + g_c * dt) * f.transpose();
-  const Mat9 p_new = 0.5 * (pp + pp.transpose());
-  const Vec4 q_new = normalize(multiply(q, quat_exp(theta)));  // predict_imu_orientation
-  return nb::make_tuple(q_new, p_new);
+  struct Out {
+    Vec4 q;
+    Mat9 p;
+  };
+  auto* out = new Out{normalize(multiply(q, quat_exp(theta))),  // predict_imu_orientation
+                      0.5 * (pp + pp.transpose())};
+  nb::capsule owner = owner_of(out);
+  return nb::make_tuple(array_of(out->q, owner), array_of(out->p, owner));
 }
 
 // OrientationEkf.update after its checks and the FSR switch, with m (foot ← IMU):
@@ -188,12 +214,27 @@ nb::tuple ekf_update(const Vec4& q, const Vec4& z, const Vec3& b, const Mat9& p,
   const Vec9 dx = k * y;
   const Mat9 ikh = Mat9::Identity() - k * h;
   const Mat9 pp = ikh * p * ikh.transpose() + (k * r_k.asDiagonal()) * k.transpose();
-  const Mat9 p_new = 0.5 * (pp + pp.transpose());
+  struct Out {
+    Vec4 q, z;
+    Vec3 b;
+    Mat9 p;
+    Mat95 k;
+    Vec5 y;
+    Mat5 s;
+  };
   // inject: x̂ ⊞ δx (eq. 38-39)
-  const Vec4 q_new = normalize(multiply(quat_exp(dx.segment<3>(0)), q));
-  const Vec4 z_new = normalize(multiply(quat_exp(dx.segment<3>(3)), z));
-  const Vec3 b_new = b + dx.segment<3>(6);
-  return nb::make_tuple(q_new, z_new, b_new, p_new, k, y, s);
+  auto* out = new Out{normalize(multiply(quat_exp(dx.segment<3>(0)), q)),
+                      normalize(multiply(quat_exp(dx.segment<3>(3)), z)),
+                      b + dx.segment<3>(6),
+                      0.5 * (pp + pp.transpose()),
+                      k,
+                      y,
+                      s};
+  nb::capsule owner = owner_of(out);
+  return nb::make_tuple(array_of(out->q, owner), array_of(out->z, owner),
+                        array_of(out->b, owner), array_of(out->p, owner),
+                        array_of(out->k, owner), array_of(out->y, owner),
+                        array_of(out->s, owner));
 }
 
 }  // namespace

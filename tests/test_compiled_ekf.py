@@ -45,8 +45,9 @@ STEP_RTOL = 1e-11  # one call from the same state, of each quantity's scale
 SEQUENCE_RTOL = 1e-9  # whole sequences, never re-synchronized
 # The loop's outputs over N_CYCLES on both cores (EKF and WBOSC), of each one's scale: the
 # torque's round-off dominates, as in tests/test_compiled_core.py (TICK_RTOL, the same
-# size); measured ≤ 3.3e-13 (torque), 2.7e-13 (the copy's rates), 2e-15 (the torso
-# rotation estimate), 8e-17 (the commanded positions).
+# size); measured ≤ 5.4e-13 (torque), 2.6e-13 (the copy's rates), 2e-15 (the torso
+# rotation estimate), 8e-17 (the commanded positions), the virtual robot's synchronization
+# on both cores too.
 LOOP_RTOL = 1e-10
 N_SEQUENCES = 20
 N_STEPS = 150  # 1.5 s at 100 Hz each: covariance well past its transient

@@ -487,7 +487,7 @@ class OrientationEkf:
         g = np.asarray(gyro_rad_s, dtype=float)
         gyro_var = np.full(3, p.gyro_noise_density**2)
         if self._yaw is None:
-            if g.shape != (3,) or not np.all(np.isfinite(g)):
+            if g.shape != (3,) or not np.isfinite(g).all():
                 raise ValueError(f"gyro_rad_s = {g!r}: expected 3 finite rates (rad/s)")
         else:
             if g.shape not in ((2,), (3,)) or not np.all(np.isfinite(g[:2])):

@@ -157,7 +157,7 @@ class VirtualRobot:
                 state = compute_robot_state(self.nao, self._data, q, v, self.config.include_bias)
                 v = v + h * contact_dynamics(state, feet, held_joints).acceleration(tau)
                 q = pin.integrate(model, q, h * v)
-        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(v))):
+        if not (np.isfinite(q).all() and np.isfinite(v).all()):
             raise DivergenceError("the virtual robot model's state became non-finite")
         self.q, self.v = q, v
         return self.joint_command()
