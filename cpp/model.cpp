@@ -8,6 +8,7 @@
 #include <pinocchio/spatial.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/centroidal.hpp>
+#include <pinocchio/algorithm/compute-all-terms.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
@@ -30,6 +31,24 @@ pin::SE3 se3(const Mat& rows, Eigen::Index i) {
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) r(a, b) = rows(i, 3 * a + b);
   return pin::SE3(r, Vec3(rows(i, 9), rows(i, 10), rows(i, 11)));
+}
+
+// computeMinverse(model, data, q) on the placements oMi and world Jacobians J that
+// computeAllTerms left: its first pass (joint placements, J, and each body's spatial
+// inertia in world axes as the articulated inertia to start from) without redoing the
+// kinematics, then its own backward and second forward passes; the same arithmetic, so
+// the same A⁻¹ (upper triangle) bit for bit.
+void minverse(const pin::Model& model, pin::Data& data) {
+  using Backward = pin::impl::ComputeMinverseBackwardStep<double, 0, pin::JointCollectionDefaultTpl>;
+  using Forward = pin::impl::ComputeMinverseForwardStep2<double, 0, pin::JointCollectionDefaultTpl>;
+  data.Minv.triangularView<Eigen::Upper>().setZero();
+  for (pin::JointIndex i = 1; i < static_cast<pin::JointIndex>(model.njoints); ++i)
+    data.oYaba[i] = data.oMi[i].act(model.inertias[i]).matrix();
+  data.Fcrb[0].setZero();
+  for (pin::JointIndex i = static_cast<pin::JointIndex>(model.njoints) - 1; i > 0; --i)
+    Backward::run(model.joints[i], data.joints[i], Backward::ArgsType(model, data));
+  for (pin::JointIndex i = 1; i < static_cast<pin::JointIndex>(model.njoints); ++i)
+    Forward::run(model.joints[i], data.joints[i], Forward::ArgsType(model, data));
 }
 }  // namespace
 
@@ -89,10 +108,12 @@ State Core::robot_state(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const V
   s.mass_kg = impl_->mass_kg;
   s.q = q;
   s.v = v;
-  const Vec zero = Vec::Zero(nv);
-  // the drifts are data.a after forward kinematics at v̇ = 0, read before dccrba
-  pin::forwardKinematics(model, data, s.q, s.v, zero);
-  pin::computeJointJacobians(model, data);
+  // One pass of forward kinematics for everything (compute_robot_state calls Pinocchio five
+  // times, each repeating it): computeAllTerms leaves the placements oMi, the world
+  // Jacobians J (computeJointJacobians), the drifts in data.a (forwardKinematics at v̇ = 0),
+  // h = nonLinearEffects, and c, ċ, A_G, Ȧ_G, I_G (dccrba), each by the same recursion as
+  // the call it replaces; A⁻¹ then reuses its placements and Jacobians (minverse below).
+  pin::computeAllTerms(model, data, s.q, s.v);
   for (int f = 0; f < 2; ++f) {
     const auto fid = impl_->feet[f];
     const auto& placement = pin::updateFramePlacement(model, data, fid);
@@ -103,10 +124,9 @@ State Core::robot_state(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const V
     s.foot_jacobian[f] = jac;
     s.foot_drift[f] = pin::getFrameAcceleration(model, data, fid, pin::LOCAL).toVector();
   }
-  s.bias = include_bias ? Vec(pin::nonLinearEffects(model, data, s.q, s.v)) : zero;
+  s.bias = include_bias ? Vec(data.nle) : Vec::Zero(nv);
   const Mat3 base_rotation = data.oMi[1].rotation();
   const Vec3 base_position = data.oMi[1].translation();
-  pin::dccrba(model, data, s.q, s.v);
   s.com = data.com[0];
   const Mat ig = data.Ig.matrix();
   s.ig = ig;
@@ -121,10 +141,9 @@ State Core::robot_state(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const V
   s.ag = data.Ag;
   s.ag_dot_v = data.dAg * s.v;
   s.torso_rotation = base_rotation;
-  pin::computeMinverse(model, data, s.q);
-  Mat minv = data.Minv;  // Pinocchio fills the upper triangle
-  minv.triangularView<Eigen::StrictlyLower>() = minv.transpose();
-  s.minv = minv;
+  minverse(model, data);
+  s.minv = data.Minv;  // Pinocchio fills the upper triangle
+  s.minv.triangularView<Eigen::StrictlyLower>() = s.minv.transpose();
   return s;
 }
 

@@ -1,9 +1,11 @@
 """Everything one control tick needs from the rigid-body model, computed once.
 
-A tick calls Pinocchio five times (``forwardKinematics``, ``computeJointJacobians``,
-``nonLinearEffects``, ``dccrba``, ``computeMinverse``) and reads two frames; every task
-and the contact model then work from this frozen snapshot, so no quantity is computed twice
-across tasks.
+A tick calls Pinocchio twice: ``computeAllTerms`` (one pass of forward kinematics for the
+placements, the joint Jacobians, the drifts, h, and the centroidal quantities, each by the
+recursion of ``forwardKinematics``, ``computeJointJacobians``, ``nonLinearEffects`` and
+``dccrba``, which would each redo the kinematics) and ``computeMinverse``; it reads two
+frames. Every task and the contact model then work from this frozen snapshot, so no
+quantity is computed twice across tasks.
 """
 
 from __future__ import annotations
@@ -172,23 +174,26 @@ def compute_robot_state(
     virtual-model mode, Sec. VII-C).
     """
     model = nao.model
-    # Forward kinematics at v̇ = 0 leaves the drifts (zero-acceleration body accelerations)
-    # in data.a; read the frames before dccrba overwrites them.
-    pin.forwardKinematics(model, data, q, v, np.zeros(model.nv))
-    pin.computeJointJacobians(model, data)  # at the placements just computed
+    # One pass: computeAllTerms leaves the drifts (the body accelerations at v̇ = 0) in
+    # data.a, the placements and world Jacobians (what the frames need), h = data.nle
+    # (nonLinearEffects) and the centroidal quantities about the CoM (dccrba's). Read them
+    # all before computeMinverse, which overwrites data.oYcrb.
+    pin.computeAllTerms(model, data, q, v)
     upper_mask = _upper_mask(model.nv)
     feet = {
         side: _frame_state(model, data, nao.frame_id(name), v) for side, name in FOOT_FRAMES.items()
     }
-    bias = pin.nonLinearEffects(model, data, q, v).copy() if include_bias else np.zeros(model.nv)
+    bias = data.nle.copy() if include_bias else np.zeros(model.nv)
     base = data.oMi[1]
     base_rotation = base.rotation.copy()
-    pin.dccrba(model, data, q, v)
     com = data.com[0].copy()
     inertia_g = data.Ig.matrix()
     inertia_dot_ang = _centroidal_inertia_dot(
         inertia_g[3:, 3:], data.dAg, base_rotation, base.translation, v[3:6], com
     )
+    com_velocity = data.vcom[0].copy()
+    centroidal_map = data.Ag.copy()
+    centroidal_map_dot_v = data.dAg @ v
     return RobotState(
         nao=nao,
         q=q,
@@ -197,9 +202,9 @@ def compute_robot_state(
         mass_matrix_inv=_symmetrized(pin.computeMinverse(model, data, q), upper_mask),
         bias=bias,
         com_world=com,
-        com_velocity_world=data.vcom[0].copy(),
-        centroidal_map=data.Ag.copy(),
-        centroidal_map_dot_v=data.dAg @ v,
+        com_velocity_world=com_velocity,
+        centroidal_map=centroidal_map,
+        centroidal_map_dot_v=centroidal_map_dot_v,
         centroidal_inertia=inertia_g,
         centroidal_inertia_dot_ang=inertia_dot_ang,
         feet=feet,
