@@ -498,6 +498,8 @@ struct TickResult {
     Vec drift, desired_acceleration, actual, desired, error;
   };
   std::vector<TermArrays> terms;
+  State state;  // the tick's rigid-body quantities, when it computed them (Stack.tick)
+  bool own_state = false;
 };
 
 // TickResult.contact(i): the contact model's arrays in ContactDynamics's field order (J_c,
@@ -563,40 +565,83 @@ nb::object state_view(nb::handle self, int i) {
   }
 }
 
-nb::tuple tick(const State& s, const std::vector<int>& feet, const nb::list& levels, bool hold,
-               const VRef& lower, const VRef& upper, const VRef& speed_limits) {
-  std::vector<Terms> terms;
-  terms.reserve(nb::len(levels));
-  for (nb::handle level : levels) {
-    auto item = nb::borrow<nb::tuple>(level);
-    const int kind = nb::cast<int>(item[0]);
-    const Vec params = nb::cast<Vec>(item[1]);
-    if (kind == EXTERNAL) {  // a Python task's terms: [joint_space], J, drift, u
-      Terms t;
-      t.compiled = false;
-      t.joint_space = params(0) != 0.0;
-      t.jacobian = nb::cast<RMat>(item[2]);
-      t.drift = nb::cast<Vec>(item[3]);
-      t.desired_acceleration = nb::cast<Vec>(item[4]);
-      terms.push_back(std::move(t));
-    } else {
-      terms.push_back(evaluate(s, kind, params));
+// A controller's task stack (WboscController), packed once: each task's kind and its
+// parameters in evaluate's layouts, with the task's own entries (gains, foot, axes) set
+// here and the target's entries written in place each tick (read_target); the joint-limit
+// data of the held-set loop. Python tasks are EXTERNAL: their terms come with the tick.
+struct Stack {
+  Core* core;  // kept alive by the Stack's Python object
+  std::vector<int> kinds;
+  std::vector<Vec> params;
+  bool include_bias, hold;
+  Vec lower, upper, speed_limits;
+};
+
+// Copy `n` numbers of the array-like `obj` (any shape, C order) into a(at ...).
+void copy_into(nb::handle obj, Vec& a, Eigen::Index at, Eigen::Index n, const char* what) {
+  using Array = nb::ndarray<const double, nb::c_contig, nb::device::cpu>;
+  Array array;
+  if (!nb::try_cast(obj, array, true))  // a list, or an array of another dtype
+    array = nb::cast<Array>(nb::module_::import_("numpy").attr("ascontiguousarray")(obj, "f8"));
+  if (static_cast<Eigen::Index>(array.size()) != n)
+    throw std::invalid_argument(std::string(what) + " needs " + std::to_string(n) + " values");
+  std::copy(array.data(), array.data() + n, a.data() + at);
+}
+
+double number(nb::handle obj, const char* name) { return nb::cast<double>(obj.attr(name)); }
+
+// A target's values into its level's parameters (the layouts of evaluate; the fields of
+// naowbc.control.references): what _level in naowbc/control/compiled.py packed per tick.
+void read_target(int kind, nb::handle target, Vec& a, Eigen::Index na) {
+  switch (kind) {
+    case COM_HEIGHT:  // ComHeightTarget
+      a(2) = number(target, "height_m");
+      a(3) = number(target, "velocity_mps");
+      a(4) = number(target, "acceleration_mps2");
+      return;
+    case CAPTURE_POINT: {  // CapturePointTarget
+      nb::object xy = target.attr("position_xy");
+      a(2) = nb::cast<double>(xy[0]);
+      a(3) = nb::cast<double>(xy[1]);
+      a(4) = number(target, "ground_height_m");
+      return;
     }
+    case FOOT_POSE:  // FootPoseTarget, R row-major
+      copy_into(target.attr("position_world"), a, 5, 3, "a foot position target");
+      copy_into(target.attr("rotation_world"), a, 8, 9, "a foot rotation target");
+      copy_into(target.attr("velocity_world"), a, 17, 6, "a foot velocity target");
+      copy_into(target.attr("acceleration_world"), a, 23, 6, "a foot acceleration target");
+      return;
+    case POSTURE: {  // PostureTarget
+      copy_into(target.attr("positions"), a, 3, na, "a posture target");
+      nb::object rates = target.attr("velocities");
+      a(2) = rates.is_none() ? 0.0 : 1.0;
+      if (!rates.is_none()) copy_into(rates, a, 3 + na, na, "a posture velocity target");
+      return;
+    }
+    default:  // CAM: no target
+      return;
   }
+}
+
+// The tick after the task terms (WboscController.tick): the contact model, the recursion
+// and the held set, which grows from empty, by updates.
+TickResult solve(const State& s, const std::vector<int>& feet, std::vector<Terms>& terms,
+                 const Stack& st) {
   Contact contact = build_contact(s, feet, {});
   Vec torque;
   const Eigen::Index na = s.nv - 6;
   while (true) {  // the held set only grows, so at most na + 1 solves (1 away from limits)
     torque = wbosc_torque(contact, terms);
-    if (!hold) break;
+    if (!st.hold) break;
     // _driven_into_limits: at a position or speed limit, accelerated through it
     const Vec acc = contact.acceleration(torque).tail(na);
     std::vector<int> add;
     for (Eigen::Index i = 0; i < na; ++i) {
       const double joint = s.q(7 + i), rate = s.v(6 + i);
-      const bool driven = (joint <= lower(i) && acc(i) < 0.0) ||
-                          (joint >= upper(i) && acc(i) > 0.0) ||
-                          (std::abs(rate) >= speed_limits(i) && acc(i) * rate > 0.0);
+      const bool driven = (joint <= st.lower(i) && acc(i) < 0.0) ||
+                          (joint >= st.upper(i) && acc(i) > 0.0) ||
+                          (std::abs(rate) >= st.speed_limits(i) && acc(i) * rate > 0.0);
       if (driven && !std::binary_search(contact.held.begin(), contact.held.end(), int(i)))
         add.push_back(static_cast<int>(i));
     }
@@ -630,10 +675,76 @@ nb::tuple tick(const State& s, const std::vector<int>& feet, const nb::list& lev
     out.desired = std::move(t.desired);
     out.error = std::move(t.error);
   }
-  // (torque, held joints, the result, whose arrays TickResult.contact/term view)
+  return r;
+}
+
+// The terms of the levels `order` (indices into the stack) on `targets` (one per level:
+// a compiled task's target, a Python task's TaskTerms).
+std::vector<Terms> level_terms(const State& s, Stack& st, const std::vector<int>& order,
+                               const nb::list& targets) {
+  if (nb::len(targets) != order.size())
+    throw std::invalid_argument("one target per level needed");
+  std::vector<Terms> terms;
+  terms.reserve(order.size());
+  const Eigen::Index na = s.nv - 6;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const int task = order[k];
+    if (task < 0 || task >= static_cast<int>(st.kinds.size()))
+      throw nb::index_error("no such task in the stack");
+    const int kind = st.kinds[task];
+    nb::handle target = targets[k];
+    if (kind == EXTERNAL) {  // a Python task's TaskTerms
+      Terms t;
+      t.compiled = false;
+      t.joint_space = nb::cast<bool>(target.attr("joint_space"));
+      t.jacobian = nb::cast<RMat>(target.attr("jacobian"));
+      t.drift = nb::cast<Vec>(target.attr("drift"));
+      t.desired_acceleration = nb::cast<Vec>(target.attr("desired_acceleration"));
+      terms.push_back(std::move(t));
+    } else {
+      const Eigen::Index size[] = {5, 5, 1, 29, 3 + 2 * na};  // by kind, evaluate's layouts
+      if (kind < COM_HEIGHT || kind > POSTURE || st.params[task].size() != size[kind])
+        throw std::invalid_argument("task " + std::to_string(task) +
+                                    ": no parameters of its kind for this model");
+      read_target(kind, target, st.params[task], na);
+      terms.push_back(evaluate(s, kind, st.params[task]));
+    }
+  }
+  return terms;
+}
+
+// (torque, held joints, the result) as numpy views and a tuple; the result's arrays are
+// viewed by TickResult.contact/term (and .state's, when the tick computed its state).
+nb::tuple result_tuple(TickResult&& r) {
+  const bool own_state = r.own_state;
   nb::object owner = nb::cast(std::move(r), nb::rv_policy::move);
-  const TickResult& kept = nb::cast<const TickResult&>(owner);
-  return nb::make_tuple(view(kept.torque, owner, true), nb::cast(kept.held), owner);
+  TickResult& kept = nb::cast<TickResult&>(owner);
+  nb::object state = own_state
+                         ? nb::cast(&kept.state, nb::rv_policy::reference_internal, owner)
+                         : nb::none();
+  nb::object held = nb::steal(PyTuple_New(static_cast<Py_ssize_t>(kept.held.size())));
+  for (size_t k = 0; k < kept.held.size(); ++k)
+    PyTuple_SET_ITEM(held.ptr(), k, PyLong_FromLong(kept.held[k]));
+  return nb::make_tuple(view(kept.torque, owner, true), held, state, owner);
+}
+
+// Stack.tick: one call for the whole tick when every level is compiled, its state included.
+nb::tuple stack_tick(Stack& st, const VRef& q, const VRef& v, const std::vector<int>& feet,
+                     const std::vector<int>& order, const nb::list& targets) {
+  State s = st.core->robot_state(q, v, st.include_bias);
+  std::vector<Terms> terms = level_terms(s, st, order, targets);
+  TickResult r = solve(s, feet, terms, st);
+  r.state = std::move(s);
+  r.own_state = true;
+  return result_tuple(std::move(r));
+}
+
+// Stack.tick_on: the tick on a state already computed (a Python task's terms evaluated on
+// it, or a second contact set at the same state).
+nb::tuple stack_tick_on(Stack& st, const State& s, const std::vector<int>& feet,
+                        const std::vector<int>& order, const nb::list& targets) {
+  std::vector<Terms> terms = level_terms(s, st, order, targets);
+  return result_tuple(solve(s, feet, terms, st));
 }
 
 }  // namespace
@@ -658,10 +769,7 @@ NB_MODULE(_core, m) {
   nb::class_<TickResult>(m, "TickResult")
       .def("contact", &contact_view, nb::arg("i"))
       .def("term", &term_view, nb::arg("k"), nb::arg("i"));
-  nb::class_<State>(m, "State")
-      .def("array", &state_view, nb::arg("i"))
-      .def("tick", &tick, nb::arg("feet"), nb::arg("levels"), nb::arg("hold"),
-           nb::arg("lower"), nb::arg("upper"), nb::arg("speed_limits"));
+  nb::class_<State>(m, "State").def("array", &state_view, nb::arg("i"));
 
   nb::class_<Core>(m, "Core")
       .def(nb::init<const std::vector<std::string>&, const std::vector<int>&, const Mat&,
@@ -672,4 +780,22 @@ NB_MODULE(_core, m) {
            nb::arg("foot_placements"), nb::arg("total_mass_kg"))
       .def("robot_state", &Core::robot_state, nb::arg("q"), nb::arg("v"),
            nb::arg("include_bias"));
+
+  nb::class_<Stack>(m, "Stack")
+      .def(
+          "__init__",
+          [](Stack* st, Core& core, const std::vector<int>& kinds, const std::vector<Vec>& params,
+             bool include_bias, bool hold, const Vec& lower, const Vec& upper,
+             const Vec& speed_limits) {
+            if (kinds.size() != params.size())
+              throw std::invalid_argument("one parameter vector per task needed");
+            new (st) Stack{&core, kinds, params, include_bias, hold, lower, upper, speed_limits};
+          },
+          nb::keep_alive<1, 2>(), nb::arg("core"), nb::arg("kinds"), nb::arg("params"),
+          nb::arg("include_bias"), nb::arg("hold"), nb::arg("lower"), nb::arg("upper"),
+          nb::arg("speed_limits"))
+      .def("tick", &stack_tick, nb::arg("q"), nb::arg("v"), nb::arg("feet"), nb::arg("order"),
+           nb::arg("targets"))
+      .def("tick_on", &stack_tick_on, nb::arg("state"), nb::arg("feet"), nb::arg("order"),
+           nb::arg("targets"));
 }

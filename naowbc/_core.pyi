@@ -1,5 +1,6 @@
 """Type stub of the compiled core (cpp/core.cpp, cpp/model.cpp); see naowbc.control.compiled."""
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -12,18 +13,6 @@ class State:
 
         Of (A⁻¹, h, c, ċ, A_G, Ȧ_G v, I_G, İ_G,ang, R_torso, then per foot R, p, J, drift).
         """
-        ...
-
-    def tick(
-        self,
-        feet: list[int],
-        levels: list[tuple[Any, ...]],
-        hold: bool,
-        lower: np.ndarray,
-        upper: np.ndarray,
-        speed_limits: np.ndarray,
-    ) -> tuple[np.ndarray, list[int], TickResult]:
-        """(torque, held joints, the result holding the contact model and the terms)."""
         ...
 
 class TickResult:
@@ -57,4 +46,38 @@ class Core:
     ) -> None: ...
     def robot_state(self, q: np.ndarray, v: np.ndarray, include_bias: bool) -> State:
         """The rigid-body quantities at (q, v)."""
+        ...
+
+class Stack:
+    """A controller's task stack, packed once: kinds and parameters in ``evaluate``'s layouts."""
+
+    def __init__(
+        self,
+        core: Core,
+        kinds: list[int],
+        params: list[np.ndarray],
+        include_bias: bool,
+        hold: bool,
+        lower: np.ndarray,
+        upper: np.ndarray,
+        speed_limits: np.ndarray,
+    ) -> None: ...
+    def tick(
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        feet: list[int],
+        order: Sequence[int],
+        targets: Sequence[Any],
+    ) -> tuple[np.ndarray, tuple[int, ...], State, TickResult]:
+        """The whole tick at (q, v), every level compiled: (torque, held, state, result)."""
+        ...
+    def tick_on(
+        self,
+        state: State,
+        feet: list[int],
+        order: Sequence[int],
+        targets: Sequence[Any],
+    ) -> tuple[np.ndarray, tuple[int, ...], None, TickResult]:
+        """The tick on ``state``; a Python level's target is its TaskTerms."""
         ...

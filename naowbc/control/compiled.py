@@ -69,47 +69,27 @@ FEET = tuple(FOOT_FRAMES)  # the core's foot order: left, right
 COMPILED_TASKS = (ComHeightTask, CapturePointTask, CamTask, FootPoseTask, PostureTask)
 
 
-def _level(task: Task, target: Any) -> tuple[int, np.ndarray] | None:
-    """The core's parameters of ``task`` on ``target`` (layouts in cpp/core.cpp ``evaluate``).
+def _packed(task: Task, na: int) -> tuple[int, np.ndarray]:
+    """The core's kind and parameters of ``task`` (layouts in cpp/core.cpp ``evaluate``).
 
-    None for a task without a compiled counterpart; exact types only, since a subclass may
-    evaluate differently.
+    Packed once per controller: the task's own entries (gains, foot, axes) are set, its
+    target's are zero here and written by the core each tick (``read_target`` in
+    cpp/core.cpp, from the target's fields). EXTERNAL for a task without a compiled
+    counterpart; exact types only, since a subclass may evaluate differently.
     """
     if type(task) not in COMPILED_TASKS:
-        return None
-    if isinstance(task, ComHeightTask):
-        return TaskKind.COM_HEIGHT, np.array(
-            [task.kp, task.kd, target.height_m, target.velocity_mps, target.acceleration_mps2]
-        )
-    if isinstance(task, CapturePointTask):
-        xy = target.position_xy
-        return TaskKind.CAPTURE_POINT, np.array(
-            [task.k, task.gravity_mps2, xy[0], xy[1], target.ground_height_m]
-        )
-    if isinstance(task, CamTask):
-        return TaskKind.CAM, _constant(task.kd)
-    if isinstance(task, FootPoseTask):
+        return TaskKind.EXTERNAL, np.zeros(0)
+    if isinstance(task, ComHeightTask):  # [kp, kd, height, velocity, acceleration]
+        return TaskKind.COM_HEIGHT, np.array([task.kp, task.kd, 0.0, 0.0, 0.0])
+    if isinstance(task, CapturePointTask):  # [k, g, x, y, ground height]
+        return TaskKind.CAPTURE_POINT, np.array([task.k, task.gravity_mps2, 0.0, 0.0, 0.0])
+    if isinstance(task, CamTask):  # [kd]
+        return TaskKind.CAM, np.array([task.kd])
+    if isinstance(task, FootPoseTask):  # [foot, kp, kd, yaw, roll, p (3), R (9), v (6), a (6)]
         head = [float(FEET.index(task.foot)), task.kp, task.kd, float(task.yaw), float(task.roll)]
-        return TaskKind.FOOT_POSE, np.concatenate((
-            head, target.position_world, np.ravel(target.rotation_world),
-            target.velocity_world, target.acceleration_world,
-        ))  # fmt: skip
-    if isinstance(task, PostureTask):
-        velocities = target.velocities
-        has = velocities is not None
-        return TaskKind.POSTURE, np.concatenate((
-            _constant(task.kp, task.kd, float(has)), target.positions,
-            velocities if has else _constant(),
-        ))  # fmt: skip
-    return None
-
-
-@functools.cache
-def _constant(*values: float) -> np.ndarray:
-    """A read-only array of ``values``, made once: a level's parameters that are the task's."""
-    out = np.array(values, dtype=float)
-    out.flags.writeable = False
-    return out
+        return TaskKind.FOOT_POSE, np.concatenate((head, np.zeros(24)))
+    assert isinstance(task, PostureTask)  # [kp, kd, has velocities, positions, velocities]
+    return TaskKind.POSTURE, np.concatenate(([task.kp, task.kd, 0.0], np.zeros(2 * na)))
 
 
 class CompiledCore:
@@ -148,14 +128,7 @@ class CompiledCore:
 
         The arrays are the core's, viewed read-only on first access (:class:`_CompiledState`).
         """
-        state = object.__new__(_CompiledState)
-        fields = state.__dict__  # frozen: filled directly, as dataclasses.replace would
-        fields["nao"] = self.nao
-        fields["q"] = q
-        fields["v"] = v
-        fields["mass_kg"] = self.nao.total_mass_kg
-        fields["compiled"] = self._core.robot_state(q, v, include_bias)
-        return state
+        return _compiled_state(self.nao, q, v, self._core.robot_state(q, v, include_bias))
 
     def tick(
         self,
@@ -168,46 +141,128 @@ class CompiledCore:
         upper: np.ndarray,
         speed_limits: np.ndarray,
     ) -> tuple[np.ndarray, ContactDynamics, tuple[TaskTerms, ...]]:
-        """One tick's torque, contact model and task terms (``WboscController.tick``).
+        """One tick's torque, contact model and task terms on ``state`` for ``tasks``.
 
-        ``state`` must come from :meth:`robot_state`; ``targets[k]`` is ``tasks[k]``'s. The
-        contact model's and the compiled terms' arrays are the core's, viewed read-only on
-        first access (:class:`_CompiledContact`, :class:`_CompiledTerms`).
+        For a stack used once (a test's); a controller packs its stack once
+        (:meth:`stack`). ``state`` must come from :meth:`robot_state`; ``targets[k]`` is
+        ``tasks[k]``'s.
         """
-        levels: list[tuple[Any, ...]] = []
-        external: dict[int, TaskTerms] = {}
-        for k, (task, target) in enumerate(zip(tasks, targets, strict=True)):
-            level = _level(task, target)
-            if level is None:
-                terms = task.evaluate(state, target)
-                external[k] = terms
-                flag = np.array([float(terms.joint_space)])
-                levels.append((TaskKind.EXTERNAL, flag, terms.jacobian, terms.drift,
-                               terms.desired_acceleration))  # fmt: skip
-            else:
-                levels.append(level)
-        torque, held, result = state.compiled.tick(
-            [FEET.index(f) for f in feet], levels, hold, lower, upper, speed_limits
-        )
+        stack = self.stack(tasks, True, hold, lower, upper, speed_limits)
+        order = tuple(range(len(stack.tasks)))
+        torque, _, contact, terms = stack.tick(state.q, state.v, state, feet, order, targets)
+        return torque, contact, terms
+
+    def stack(
+        self,
+        tasks: Sequence[Task],
+        include_bias: bool,
+        hold: bool,
+        lower: np.ndarray,
+        upper: np.ndarray,
+        speed_limits: np.ndarray,
+    ) -> CompiledStack:
+        """The stack ``tasks`` (highest first) packed for the core: :class:`CompiledStack`."""
+        return CompiledStack(self, tasks, include_bias, hold, lower, upper, speed_limits)
+
+
+class CompiledStack:
+    """A controller's task stack on the core, packed once (``_core.Stack``).
+
+    The tasks' kinds and gains go to the core here; a tick passes the targets themselves,
+    whose fields the core reads. ``include_bias``, ``hold`` and the limits are
+    ``WboscController``'s (joint-limit margins applied).
+    """
+
+    def __init__(
+        self,
+        core: CompiledCore,
+        tasks: Sequence[Task],
+        include_bias: bool,
+        hold: bool,
+        lower: np.ndarray,
+        upper: np.ndarray,
+        speed_limits: np.ndarray,
+    ) -> None:
+        nao = core.nao
+        packed = [_packed(task, nao.na) for task in tasks]
+        self.core = core
+        self.tasks = tuple(tasks)
+        self.include_bias = include_bias
+        self._external = frozenset(k for k, (kind, _) in enumerate(packed)
+                                   if kind == TaskKind.EXTERNAL)  # fmt: skip
+        # each compiled level's TaskTerms fields that are the task's, not the tick's
+        self._fields = [
+            {"name": task.name, "joint_space": kind == TaskKind.POSTURE, "_nv": nao.nv}
+            for task, (kind, _) in zip(tasks, packed, strict=True)
+        ]
+        self._feet: dict[tuple[str, ...], list[int]] = {}
+        self._stack = _core.Stack(
+            core._core, [int(kind) for kind, _ in packed], [p for _, p in packed],
+            include_bias, hold, lower, upper, speed_limits,
+        )  # fmt: skip
+
+    def tick(
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        state: RobotState | None,
+        feet: tuple[str, ...],
+        order: Sequence[int],
+        targets: Sequence[Any],
+    ) -> tuple[np.ndarray, RobotState, ContactDynamics, tuple[TaskTerms, ...]]:
+        """One tick's torque, state, contact model and task terms (``WboscController.tick``).
+
+        ``order``: the levels (indices into the stack's tasks), highest first; ``targets[k]``
+        is level ``order[k]``'s. With every level compiled and no ``state`` given, the whole
+        tick is one call of the core; a Python task is evaluated on the core's state first.
+        ``state``, when given, must come from :meth:`CompiledCore.robot_state` or an earlier
+        tick. The arrays are the core's, viewed read-only on first access
+        (:class:`_CompiledState`, :class:`_CompiledContact`, :class:`_CompiledTerms`).
+        """
+        feet_index = self._feet.get(feet)
+        if feet_index is None:
+            feet_index = self._feet.setdefault(tuple(feet), [FEET.index(f) for f in feet])
+        external = self._external
+        if state is None and (not external or external.isdisjoint(order)):
+            torque, held, compiled, result = self._stack.tick(q, v, feet_index, order, targets)
+            state = _compiled_state(self.core.nao, q, v, compiled)
+        else:
+            if state is None:
+                state = self.core.robot_state(q, v, self.include_bias)
+            levels = list(targets)
+            for k, i in enumerate(order):
+                if i in external:  # a Python task: its terms, evaluated on the core's state
+                    levels[k] = self.tasks[i].evaluate(state, targets[k])
+            torque, held, _, result = self._stack.tick_on(state.compiled, feet_index, order, levels)
         contact = object.__new__(_CompiledContact)
         fields = contact.__dict__
-        fields["feet"] = tuple(feet)
-        fields["held_joints"] = tuple(held)
+        fields["feet"] = feet
+        fields["held_joints"] = held
         fields["_result"] = result
-        terms_out = []
-        for k, (task, level) in enumerate(zip(tasks, levels, strict=True)):
-            if k in external:
-                terms_out.append(external[k])
+        terms: list[TaskTerms] = []
+        for k, i in enumerate(order):
+            if i in external:
+                terms.append(levels[k])
                 continue
             out = object.__new__(_CompiledTerms)
             fields = out.__dict__
-            fields["name"] = task.name
-            fields["joint_space"] = level[0] == TaskKind.POSTURE
+            fields.update(self._fields[i])
             fields["_result"] = result
             fields["_level"] = k
-            fields["_nv"] = state.nv
-            terms_out.append(out)
-        return torque, contact, tuple(terms_out)
+            terms.append(out)
+        return torque, state, contact, tuple(terms)
+
+
+def _compiled_state(nao: NaoModel, q: np.ndarray, v: np.ndarray, compiled: Any) -> RobotState:
+    """The :class:`_CompiledState` of the core's ``compiled`` (a ``_core.State``) at (q, v)."""
+    state = object.__new__(_CompiledState)
+    fields = state.__dict__  # frozen: filled directly, as dataclasses.replace would
+    fields["nao"] = nao
+    fields["q"] = q
+    fields["v"] = v
+    fields["mass_kg"] = nao.total_mass_kg
+    fields["compiled"] = compiled
+    return state
 
 
 def _viewed(cls: type, names: Sequence[str], view: Any) -> None:

@@ -90,6 +90,13 @@ class WboscController:
         if self.core not in CORES:
             raise ValueError(f"core {self.core!r}: allowed are {', '.join(CORES)}")
         self._compiled = CompiledCore(nao) if self.core == "compiled" else None
+        self._stack = (
+            None
+            if self._compiled is None
+            else self._compiled.stack(self.tasks, include_bias, hold_limits, self._lower,
+                                      self._upper, self._speed_limits)
+        )  # fmt: skip
+        self._order = tuple(range(len(self.tasks)))  # the levels when all tasks are active
 
     def tick(
         self,
@@ -110,15 +117,13 @@ class WboscController:
         second contact set during a contact switch); one the compiled core did not compute
         (the Python core's, or a changed copy) is used as it is, by the Python core.
         """
-        compiled = self._compiled
-        if compiled is not None and (state is None or state.compiled is not None):
-            if state is None:
-                state = compiled.robot_state(q, v, self.include_bias)
-            tasks = self._active(active)
-            torque, contact, terms = compiled.tick(
-                state, feet, tasks, [t.target(targets, feet) for t in tasks], self.hold_limits,
-                self._lower, self._upper, self._speed_limits,
-            )  # fmt: skip
+        stack = self._stack
+        if stack is not None and (state is None or state.compiled is not None):
+            order = self._order if active is None else self._active_order(active)
+            tasks = self.tasks
+            torque, state, contact, terms = stack.tick(
+                q, v, state, feet, order, [tasks[i].target(targets, feet) for i in order]
+            )
             solution = WboscSolution(torque=torque, contact=contact, tasks=terms)
             return ControlTick(torque, state, contact, terms, solution)
         if state is None:
@@ -155,6 +160,10 @@ class WboscController:
     def _active(self, active: Collection[str] | None) -> Sequence[Task]:
         """The tasks named in ``active`` (default all), in priority order."""
         return self.tasks if active is None else [t for t in self.tasks if t.name in active]
+
+    def _active_order(self, active: Collection[str]) -> tuple[int, ...]:
+        """The indices of the tasks named in ``active``, in priority order."""
+        return tuple(i for i, t in enumerate(self.tasks) if t.name in active)
 
     def _driven_into_limits(self, q: np.ndarray, v: np.ndarray, v_dot: np.ndarray) -> np.ndarray:
         """Joints at a position or speed limit whose acceleration points through it."""
