@@ -56,8 +56,51 @@ struct LinAlgError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-Mat lower_inverse(const Mat& lower) {
-  return lower.triangularView<Eigen::Lower>().solve(Mat::Identity(lower.rows(), lower.cols()));
+// The Cholesky factor and triangular inverse of the small matrices of a tick (Φ of na ≈ 22
+// rows, the contact and task Gram matrices of 6-12) by plain loops on contiguous rows: at
+// these sizes Eigen's blocked LLT and triangular solve cost more in dispatch and copies
+// than in arithmetic. Same algorithm (the column-by-column Cholesky–Banachiewicz order),
+// so the same result to round-off.
+
+// A = L Lᵀ: L (lower, zero above), or false when a pivot is not positive (LLT's failure).
+bool cholesky(const Eigen::Ref<const RMat>& a, RMat& lower) {
+  const Eigen::Index n = a.rows();
+  lower = a;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double* row_j = lower.row(j).data();
+    double d = row_j[j];
+    for (Eigen::Index k = 0; k < j; ++k) d -= row_j[k] * row_j[k];
+    if (!(d > 0.0)) return false;
+    d = std::sqrt(d);
+    row_j[j] = d;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double* row_i = lower.row(i).data();
+      double sum = row_i[j];
+      for (Eigen::Index k = 0; k < j; ++k) sum -= row_i[k] * row_j[k];
+      row_i[j] = sum / d;
+    }
+  }
+  lower.triangularView<Eigen::StrictlyUpper>().setZero();
+  return true;
+}
+
+// L⁻¹ (lower) of a lower-triangular L, row by row: row i of L⁻¹ is
+// −(Σ_{k<i} L_ik (L⁻¹)_k) / L_ii on its first i entries and 1/L_ii on the diagonal.
+RMat lower_inverse(const Eigen::Ref<const RMat>& lower) {
+  const Eigen::Index n = lower.rows();
+  RMat inv = RMat::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double* out = inv.row(i).data();
+    for (Eigen::Index k = 0; k < i; ++k) {
+      const double l_ik = lower(i, k);
+      const double* row_k = inv.row(k).data();
+      for (Eigen::Index j = 0; j <= k; ++j) out[j] += l_ik * row_k[j];
+    }
+    const double pivot = 1.0 / lower(i, i);
+    for (Eigen::Index j = 0; j < i; ++j) out[j] *= -pivot;
+    out[i] = pivot;
+  }
+  return inv;
 }
 
 // ------------------------------------------------------------------------ contact model
@@ -71,7 +114,7 @@ struct Contact {
   RMat jbar;              // J̄_c (nv, m)
   RMat p;                 // P = N_c A⁻¹
   Vec w;                  // P h + J̄_c γ_c
-  RMat factor, factor_pinv, whitening;  // row-major: the tick's result moves them out
+  RMat factor, factor_pinv;  // row-major: the tick's result moves them out
 
   Vec acceleration(const Vec& tau) const {
     const Eigen::Index na = p.cols() - 6;
@@ -84,11 +127,8 @@ void factor_phi(const Eigen::Ref<const RMat>& phi, size_t n_feet, const std::vec
                 Eigen::Index rank, RMat& factor, RMat& factor_pinv) {
   const Eigen::Index na = phi.rows();
   if (n_feet == 1 && held.empty()) {  // B = L, B⁺ = L⁻¹ (the branch below, all joints free)
-    Eigen::LLT<Mat> llt(phi);
-    if (llt.info() != Eigen::Success)
-      throw LinAlgError("Φ is not positive definite in single support");
-    factor = llt.matrixL();
-    factor_pinv = lower_inverse(Mat(factor));
+    if (!cholesky(phi, factor)) throw LinAlgError("Φ is not positive definite in single support");
+    factor_pinv = lower_inverse(factor);
     return;
   }
   if (n_feet == 1) {
@@ -132,10 +172,26 @@ void finish(Contact& c, Eigen::Index rank) {
   const Eigen::Index na = c.p.cols() - 6;
   factor_phi(c.p.bottomRightCorner(na, na), c.feet.size(), c.held, rank, c.factor,
              c.factor_pinv);
-  if (c.feet.size() == 1 && c.held.empty())  // B⁺ = L⁻¹ is lower triangular: half the flops
-    c.whitening = c.p.rightCols(na) * c.factor_pinv.transpose().triangularView<Eigen::Upper>();
+}
+
+// x B⁺ᵀ for rows x (k, na): B⁺ = L⁻¹ is lower triangular in single support with no joint
+// held (factor_phi), half the flops.
+template <typename Rows>
+Mat times_factor_pinv_t(const Rows& x, const RMat& factor_pinv, bool lower) {
+  Mat out(x.rows(), factor_pinv.rows());
+  if (lower)
+    out.noalias() = x * factor_pinv.transpose().triangularView<Eigen::Upper>();
   else
-    c.whitening = c.p.rightCols(na) * c.factor_pinv.transpose();
+    out.noalias() = x * factor_pinv.transpose();
+  return out;
+}
+
+// The whitening K = P Uᵀ B⁺ᵀ (nv, r), a task's whitened rows being H = J K. The
+// recursion forms H = (J P Uᵀ) B⁺ᵀ instead (k × nv × na + k × na × r flops against
+// nv × na × r + k × nv × r with K formed), so K is computed only when viewed.
+RMat whitening(const RMat& p, const RMat& factor_pinv, bool lower) {
+  const Eigen::Index na = p.cols() - 6;
+  return times_factor_pinv_t(p.rightCols(na), factor_pinv, lower);
 }
 
 Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<int> held) {
@@ -155,25 +211,41 @@ Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<
   }
   for (size_t k = 0; k < held.size(); ++k) c.jacobian(6 * feet.size() + k, 6 + held[k]) = 1.0;
   const RMat& minv = s.minv;
-  Mat jc_minv(m, nv);
-  jc_minv.noalias() = c.jacobian * minv;
-  Mat gram(m, m);
+  // J_c A⁻¹ row by row, Σ_k J_ik (A⁻¹)_k over the nonzero J_ik (A⁻¹ symmetric, its rows
+  // contiguous): a sole's Jacobian is zero but on the base's and its leg's columns
+  RMat jc_minv = RMat::Zero(m, nv);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    double* out = jc_minv.row(i).data();
+    for (Eigen::Index k = 0; k < nv; ++k) {
+      const double a = c.jacobian(i, k);
+      if (a == 0.0) continue;
+      const double* row = minv.row(k).data();
+      for (Eigen::Index j = 0; j < nv; ++j) out[j] += a * row[j];
+    }
+  }
+  RMat gram(m, m);
   gram.noalias() = jc_minv * c.jacobian.transpose();
-  Eigen::LLT<Mat> llt(gram);
-  Mat y;
-  bool cholesky = llt.info() == Eigen::Success;
-  if (cholesky) {
-    const Mat lower = llt.matrixL();
-    cholesky = lower.diagonal().minCoeff() * lower.diagonal().minCoeff() >
+  RMat lower, y;
+  bool factored = cholesky(gram, lower);
+  if (factored) {
+    factored = lower.diagonal().minCoeff() * lower.diagonal().minCoeff() >
                CONTACT_RANK_RTOL * gram.trace();
-    if (cholesky) {  // Λ_c⁻¹ = L Lᵀ: Y = L⁻¹ J_c A⁻¹, J̄_c = Yᵀ L⁻¹, Λ_c = L⁻ᵀ L⁻¹
-      const Mat lower_inv = lower_inverse(lower);
-      y = lower_inv * jc_minv;
+    if (factored) {  // Λ_c⁻¹ = L Lᵀ: Y = L⁻¹ J_c A⁻¹, J̄_c = Yᵀ L⁻¹, Λ_c = L⁻ᵀ L⁻¹
+      const RMat lower_inv = lower_inverse(lower);
+      y = RMat::Zero(m, nv);  // L⁻¹ is lower triangular: row i of Y is Σ_{k≤i} (L⁻¹)_ik rows
+      for (Eigen::Index i = 0; i < m; ++i) {
+        double* out = y.row(i).data();
+        for (Eigen::Index k = 0; k <= i; ++k) {
+          const double a = lower_inv(i, k);
+          const double* row = jc_minv.row(k).data();
+          for (Eigen::Index j = 0; j < nv; ++j) out[j] += a * row[j];
+        }
+      }
       c.jbar = y.transpose() * lower_inv;
       c.inertia = lower_inv.transpose() * lower_inv;
     }
   }
-  if (!cholesky) {  // redundant contact rows: Λ_c = (J_c A⁻¹ J_cᵀ)⁺ over its range
+  if (!factored) {  // redundant contact rows: Λ_c = (J_c A⁻¹ J_cᵀ)⁺ over its range
     Eigen::SelfAdjointEigenSolver<Mat> eig(gram);
     const Vec& val = eig.eigenvalues();
     std::vector<Eigen::Index> keep;
@@ -186,9 +258,17 @@ Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<
     c.jbar = y.transpose() * w.transpose();
     c.inertia = w * w.transpose();
   }
-  c.p = minv;  // P = A⁻¹ − Yᵀ Y, symmetric: one triangle, mirrored
-  c.p.selfadjointView<Eigen::Lower>().rankUpdate(y.transpose(), -1.0);
-  c.p.triangularView<Eigen::StrictlyUpper>() = c.p.transpose();
+  // P = A⁻¹ − Yᵀ Y, row by row on contiguous rows: P_rc and P_cr take the same products
+  // in the same order from a symmetric A⁻¹, so P comes out exactly symmetric
+  c.p = minv;
+  for (Eigen::Index r = 0; r < nv; ++r) {
+    double* out = c.p.row(r).data();
+    for (Eigen::Index i = 0; i < y.rows(); ++i) {
+      const double a = y(i, r);
+      const double* row = y.row(i).data();
+      for (Eigen::Index j = 0; j < nv; ++j) out[j] -= a * row[j];
+    }
+  }
   c.w = c.p * s.bias + c.jbar * c.drift;
   finish(c, nv - y.rows());  // y has rank J_c rows
   return c;
@@ -400,7 +480,7 @@ void whitened_level(const Mat& h_p, const Vec& residual, double scale, Vec& step
 }
 
 Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
-  const Eigen::Index rank = c.whitening.cols();
+  const Eigen::Index rank = c.factor_pinv.rows();
   const Eigen::Index na = c.p.cols() - 6;
   std::vector<const Terms*> operational;
   const Terms* joint_space = nullptr;
@@ -428,18 +508,17 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
       target.segment(rows, t->jacobian.rows()) = t->desired_acceleration - t->drift;
       rows += t->jacobian.rows();
     }
-    Mat h(rows, rank);
-    h.noalias() = jac * c.whitening;
+    // H = J K = (J P Uᵀ) B⁺ᵀ (whitening)
+    Mat jp(rows, na);
+    jp.noalias() = jac * c.p.rightCols(na);
+    const Mat h = times_factor_pinv_t(jp, c.factor_pinv, c.feet.size() == 1 && c.held.empty());
     const Vec residual = target + jac * c.w;
     const Vec row_scale = h.rowwise().squaredNorm();
-    const Mat gram = h * h.transpose();
-    Eigen::LLT<Mat> llt(gram);
-    bool stacked = llt.info() == Eigen::Success;
-    Mat lower;
-    if (stacked) {
-      lower = llt.matrixL();
+    const RMat gram = h * h.transpose();
+    RMat lower;
+    bool stacked = cholesky(gram, lower);
+    if (stacked)
       stacked = (lower.diagonal().array().square() > LEVEL_RANK_RTOL * row_scale.array()).all();
-    }
     if (stacked) {
       const Mat lower_inv = lower_inverse(lower);
       null_y = lower_inv * h;
@@ -490,7 +569,9 @@ nb::object view(const M& m, nb::handle owner, bool vector) {
 struct TickResult {
   Vec torque;
   std::vector<int> held;
-  RMat jacobian, inertia, jbar, p, phi, factor, factor_pinv, whitening;
+  RMat jacobian, inertia, jbar, p, phi, factor, factor_pinv;
+  RMat whitening;             // K, computed when first viewed (whitening)
+  bool lower_factor = false;  // B⁺ = L⁻¹ (single support, no joint held)
   Vec drift, w;
   struct TermArrays {
     bool present = false, joint_space = false;
@@ -516,7 +597,12 @@ nb::object contact_view(nb::handle self, int i) {
     case 6: return view(r.phi, self, false);
     case 7: return view(r.factor, self, false);
     case 8: return view(r.factor_pinv, self, false);
-    case 9: return view(r.whitening, self, false);
+    case 9: {
+      TickResult& mutable_r = nb::cast<TickResult&>(self);
+      if (mutable_r.whitening.size() == 0)
+        mutable_r.whitening = whitening(r.p, r.factor_pinv, r.lower_factor);
+      return view(r.whitening, self, false);
+    }
     default: throw nb::index_error("contact array index");
   }
 }
@@ -660,7 +746,7 @@ TickResult solve(const State& s, const std::vector<int>& feet, std::vector<Terms
   r.w = std::move(contact.w);
   r.factor = std::move(contact.factor);
   r.factor_pinv = std::move(contact.factor_pinv);
-  r.whitening = std::move(contact.whitening);
+  r.lower_factor = contact.feet.size() == 1 && contact.held.empty();
   r.terms.resize(terms.size());
   for (size_t k = 0; k < terms.size(); ++k) {
     Terms& t = terms[k];
