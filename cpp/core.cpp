@@ -258,17 +258,17 @@ Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<
     c.jbar = y.transpose() * w.transpose();
     c.inertia = w * w.transpose();
   }
-  // P = A⁻¹ − Yᵀ Y, row by row on contiguous rows: P_rc and P_cr take the same products
-  // in the same order from a symmetric A⁻¹, so P comes out exactly symmetric
+  // P = A⁻¹ − Yᵀ Y, symmetric: the upper triangle row by row on contiguous rows, mirrored
   c.p = minv;
   for (Eigen::Index r = 0; r < nv; ++r) {
     double* out = c.p.row(r).data();
     for (Eigen::Index i = 0; i < y.rows(); ++i) {
       const double a = y(i, r);
       const double* row = y.row(i).data();
-      for (Eigen::Index j = 0; j < nv; ++j) out[j] -= a * row[j];
+      for (Eigen::Index j = r; j < nv; ++j) out[j] -= a * row[j];
     }
   }
+  c.p.triangularView<Eigen::StrictlyLower>() = c.p.transpose();
   c.w = c.p * s.bias + c.jbar * c.drift;
   finish(c, nv - y.rows());  // y has rank J_c rows
   return c;
@@ -500,7 +500,7 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
   if (!operational.empty()) {
     Eigen::Index rows = 0;
     for (auto* t : operational) rows += t->jacobian.rows();
-    Mat jac(rows, c.p.rows());
+    RMat jac(rows, c.p.rows());
     Vec target(rows);
     rows = 0;
     for (auto* t : operational) {
@@ -508,9 +508,18 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
       target.segment(rows, t->jacobian.rows()) = t->desired_acceleration - t->drift;
       rows += t->jacobian.rows();
     }
-    // H = J K = (J P Uᵀ) B⁺ᵀ (whitening)
-    Mat jp(rows, na);
-    jp.noalias() = jac * c.p.rightCols(na);
+    // H = J K = (J P Uᵀ) B⁺ᵀ (whitening); J P Uᵀ row by row on P's contiguous rows, over
+    // J's nonzero entries (a task row is zero on the joints it does not depend on)
+    RMat jp = RMat::Zero(rows, na);
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      double* out = jp.row(i).data();
+      for (Eigen::Index k = 0; k < jac.cols(); ++k) {
+        const double a = jac(i, k);
+        if (a == 0.0) continue;
+        const double* row = c.p.row(k).data() + 6;
+        for (Eigen::Index j = 0; j < na; ++j) out[j] += a * row[j];
+      }
+    }
     const Mat h = times_factor_pinv_t(jp, c.factor_pinv, c.feet.size() == 1 && c.held.empty());
     const Vec residual = target + jac * c.w;
     const Vec row_scale = h.rowwise().squaredNorm();
@@ -540,12 +549,22 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
       }
     }
   }
+  // B = L and B⁺ = L⁻¹ are lower triangular in single support with no joint held
+  const bool lower = c.feet.size() == 1 && c.held.empty();
   if (joint_space != nullptr) {  // J = U: G τ = B s, whitened rows I
-    const Vec residual = joint_space->desired_acceleration - joint_space->drift + c.w.tail(na) -
-                         c.factor * s;
-    const Vec step = c.factor_pinv * residual;
+    Vec residual = joint_space->desired_acceleration - joint_space->drift + c.w.tail(na);
+    if (lower)
+      residual.noalias() -= c.factor.triangularView<Eigen::Lower>() * s;
+    else
+      residual.noalias() -= c.factor * s;
+    Vec step(rank);
+    if (lower)
+      step.noalias() = c.factor_pinv.triangularView<Eigen::Lower>() * residual;
+    else
+      step.noalias() = c.factor_pinv * residual;
     s += explicit_null ? Vec(null_s * step) : Vec(step - null_y.transpose() * (null_y * step));
   }
+  if (lower) return c.factor_pinv.transpose().triangularView<Eigen::Upper>() * s;
   return c.factor_pinv.transpose() * s;
 }
 

@@ -124,8 +124,7 @@ class WboscController:
             torque, state, contact, terms = stack.tick(
                 q, v, state, feet, order, [tasks[i].target(targets, feet) for i in order]
             )
-            solution = WboscSolution(torque=torque, contact=contact, tasks=terms)
-            return ControlTick(torque, state, contact, terms, solution)
+            return _control_tick(torque, state, contact, terms)
         if state is None:
             state = compute_robot_state(self.nao, self._data, q, v, self.include_bias)
         terms = self.task_terms(state, feet, targets, active)
@@ -193,6 +192,24 @@ class WboscController:
         old, alpha = refs.blend
         before = self.tick(q, v, old.feet, old.targets, old.active, state=tick.state)
         return tick, (1.0 - alpha) * before.torque + alpha * tick.torque
+
+
+def _control_tick(
+    torque: np.ndarray, state: RobotState, contact: ContactDynamics, terms: tuple[TaskTerms, ...]
+) -> ControlTick:
+    """``ControlTick(torque, state, contact, terms, WboscSolution(torque, contact, terms))``.
+
+    Both frozen dataclasses filled directly (their ``__init__`` sets each field by
+    ``object.__setattr__``, a tenth of the compiled tick's Python side), as
+    :mod:`naowbc.control.compiled` fills its results.
+    """
+    solution = object.__new__(WboscSolution)
+    solution.__dict__.update(torque=torque, contact=contact, tasks=terms)
+    tick = object.__new__(ControlTick)
+    fields = tick.__dict__
+    fields.update(torque=torque, state=state, contact=contact, terms=terms)
+    fields["solution"] = solution
+    return tick
 
 
 def speed_hold_torque(
