@@ -50,6 +50,39 @@ void minverse(const pin::Model& model, pin::Data& data) {
   for (pin::JointIndex i = 1; i < static_cast<pin::JointIndex>(model.njoints); ++i)
     Forward::run(model.joints[i], data.joints[i], Forward::ArgsType(model, data));
 }
+
+// computeAllTerms(model, data, q, v) without what the tick does not read (the mechanical
+// energy, M's armature, g, J_com, h_G, ḣ_G): its two passes and its centroidal
+// quantities about the CoM, the same arithmetic, so the same values bit for bit.
+void all_terms(const pin::Model& model, pin::Data& data, const Eigen::Ref<const Vec>& q,
+               const Eigen::Ref<const Vec>& v) {
+  using Ref = Eigen::Ref<const Vec>;
+  using Forward = pin::impl::CATForwardStep<double, 0, pin::JointCollectionDefaultTpl, Ref, Ref>;
+  using Backward = pin::impl::CATBackwardStep<double, 0, pin::JointCollectionDefaultTpl>;
+  data.v[0].setZero();
+  data.a[0].setZero();
+  data.h[0].setZero();
+  data.a_gf[0] = -model.gravity;
+  data.oYcrb[0].setZero();
+  for (pin::JointIndex i = 1; i < static_cast<pin::JointIndex>(model.njoints); ++i)
+    Forward::run(model.joints[i], data.joints[i], Forward::ArgsType(model, data, q, v));
+  for (pin::JointIndex i = static_cast<pin::JointIndex>(model.njoints) - 1; i > 0; --i)
+    Backward::run(model.joints[i], data.joints[i], Backward::ArgsType(model, data));
+  data.mass[0] = data.oYcrb[0].mass();
+  data.com[0] = data.oYcrb[0].lever();
+  data.vcom[0] = data.h[0].linear() / data.mass[0];
+  auto ag_lin = data.Ag.middleRows<3>(pin::Force::LINEAR);
+  auto ag_ang = data.Ag.middleRows<3>(pin::Force::ANGULAR);
+  for (Eigen::Index i = 0; i < model.nv; ++i)
+    ag_ang.col(i) += ag_lin.col(i).cross(data.com[0]);
+  auto dag_lin = data.dAg.middleRows<3>(pin::Force::LINEAR);
+  auto dag_ang = data.dAg.middleRows<3>(pin::Force::ANGULAR);
+  for (Eigen::Index i = 0; i < model.nv; ++i)
+    dag_ang.col(i) += dag_lin.col(i).cross(data.com[0]) + ag_lin.col(i).cross(data.vcom[0]);
+  data.Ig.mass() = data.oYcrb[0].mass();
+  data.Ig.lever().setZero();
+  data.Ig.inertia() = data.oYcrb[0].inertia();
+}
 }  // namespace
 
 Core::Core(const std::vector<std::string>& kinds, const std::vector<int>& parents,
@@ -108,12 +141,11 @@ State Core::robot_state(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const V
   s.mass_kg = impl_->mass_kg;
   s.q = q;
   s.v = v;
-  // One pass of forward kinematics for everything (compute_robot_state calls Pinocchio five
-  // times, each repeating it): computeAllTerms leaves the placements oMi, the world
-  // Jacobians J (computeJointJacobians), the drifts in data.a (forwardKinematics at v̇ = 0),
-  // h = nonLinearEffects, and c, ċ, A_G, Ȧ_G, I_G (dccrba), each by the same recursion as
-  // the call it replaces; A⁻¹ then reuses its placements and Jacobians (minverse below).
-  pin::computeAllTerms(model, data, s.q, s.v);
+  // One pass of forward kinematics for everything (compute_robot_state's computeAllTerms,
+  // all_terms above): the placements oMi, the world Jacobians J, the drifts in data.a
+  // (forwardKinematics at v̇ = 0), h = nonLinearEffects, and c, ċ, A_G, Ȧ_G, I_G (dccrba's);
+  // A⁻¹ then reuses its placements and Jacobians (minverse below).
+  all_terms(model, data, s.q, s.v);
   for (int f = 0; f < 2; ++f) {
     const auto fid = impl_->feet[f];
     const auto& placement = pin::updateFramePlacement(model, data, fid);

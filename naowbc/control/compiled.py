@@ -15,6 +15,11 @@ meeting the :class:`~naowbc.control.tasks.Task` Protocol (a task written in Pyth
 flywheel CAM task) is evaluated by its own ``evaluate`` on the :class:`RobotState` the core
 computed, at Python speed, and its terms (J, J̇v, u) enter the compiled recursion at their
 priority.
+
+A controller packs its stack once (:class:`CompiledStack`, ``_core.Stack``: the tasks'
+kinds and gains); a tick of compiled tasks only is then one call of the core, which
+computes the state, reads the targets' fields, and returns the torque and one object
+owning every array, which the results here view read-only on first access.
 """
 
 from __future__ import annotations
