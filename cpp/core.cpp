@@ -114,7 +114,12 @@ struct Contact {
   RMat jbar;              // J̄_c (nv, m)
   RMat p;                 // P = N_c A⁻¹
   Vec w;                  // P h + J̄_c γ_c
-  RMat factor, factor_pinv;  // row-major: the tick's result moves them out
+  // row-major: the tick's result moves them out. B⁺ = L⁻¹ is left empty in single support
+  // with no joint held (lower()): the recursion solves with L, the result inverts it
+  // only when viewed
+  RMat factor, factor_pinv;
+
+  bool lower() const { return feet.size() == 1 && held.empty(); }
 
   Vec acceleration(const Vec& tau) const {
     const Eigen::Index na = p.cols() - 6;
@@ -128,7 +133,7 @@ void factor_phi(const Eigen::Ref<const RMat>& phi, size_t n_feet, const std::vec
   const Eigen::Index na = phi.rows();
   if (n_feet == 1 && held.empty()) {  // B = L, B⁺ = L⁻¹ (the branch below, all joints free)
     if (!cholesky(phi, factor)) throw LinAlgError("Φ is not positive definite in single support");
-    factor_pinv = lower_inverse(factor);
+    factor_pinv.resize(0, na);  // L⁻¹, formed only when viewed (Contact::factor_pinv)
     return;
   }
   if (n_feet == 1) {
@@ -174,24 +179,31 @@ void finish(Contact& c, Eigen::Index rank) {
              c.factor_pinv);
 }
 
-// x B⁺ᵀ for rows x (k, na): B⁺ = L⁻¹ is lower triangular in single support with no joint
-// held (factor_phi), half the flops.
-template <typename Rows>
-Mat times_factor_pinv_t(const Rows& x, const RMat& factor_pinv, bool lower) {
-  Mat out(x.rows(), factor_pinv.rows());
-  if (lower)
-    out.noalias() = x * factor_pinv.transpose().triangularView<Eigen::Upper>();
-  else
-    out.noalias() = x * factor_pinv.transpose();
+// x B⁺ᵀ for rows x (k, na). With B = L (Contact::lower), each row is L⁻¹ xᵀ by forward
+// substitution on L's contiguous rows, as many flops as the product with L⁻¹ and no L⁻¹.
+RMat times_factor_pinv_t(const Eigen::Ref<const RMat>& x, const RMat& factor,
+                         const RMat& factor_pinv, bool lower) {
+  if (!lower) return x * factor_pinv.transpose();
+  RMat out = x;
+  const Eigen::Index n = factor.rows();
+  for (Eigen::Index r = 0; r < out.rows(); ++r) {
+    double* y = out.row(r).data();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double* l = factor.row(j).data();
+      double sum = y[j];
+      for (Eigen::Index k = 0; k < j; ++k) sum -= l[k] * y[k];
+      y[j] = sum / l[j];
+    }
+  }
   return out;
 }
 
 // The whitening K = P Uᵀ B⁺ᵀ (nv, r), a task's whitened rows being H = J K. The
 // recursion forms H = (J P Uᵀ) B⁺ᵀ instead (k × nv × na + k × na × r flops against
 // nv × na × r + k × nv × r with K formed), so K is computed only when viewed.
-RMat whitening(const RMat& p, const RMat& factor_pinv, bool lower) {
+RMat whitening(const RMat& p, const RMat& factor, const RMat& factor_pinv, bool lower) {
   const Eigen::Index na = p.cols() - 6;
-  return times_factor_pinv_t(p.rightCols(na), factor_pinv, lower);
+  return times_factor_pinv_t(p.rightCols(na), factor, factor_pinv, lower);
 }
 
 Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<int> held) {
@@ -480,7 +492,7 @@ void whitened_level(const Mat& h_p, const Vec& residual, double scale, Vec& step
 }
 
 Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
-  const Eigen::Index rank = c.factor_pinv.rows();
+  const Eigen::Index rank = c.factor.cols();
   const Eigen::Index na = c.p.cols() - 6;
   std::vector<const Terms*> operational;
   const Terms* joint_space = nullptr;
@@ -520,7 +532,7 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
         for (Eigen::Index j = 0; j < na; ++j) out[j] += a * row[j];
       }
     }
-    const Mat h = times_factor_pinv_t(jp, c.factor_pinv, c.feet.size() == 1 && c.held.empty());
+    const Mat h = times_factor_pinv_t(jp, c.factor, c.factor_pinv, c.lower());
     const Vec residual = target + jac * c.w;
     const Vec row_scale = h.rowwise().squaredNorm();
     const RMat gram = h * h.transpose();
@@ -549,8 +561,8 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
       }
     }
   }
-  // B = L and B⁺ = L⁻¹ are lower triangular in single support with no joint held
-  const bool lower = c.feet.size() == 1 && c.held.empty();
+  // B = L lower triangular in single support with no joint held: B⁺ x = L⁻¹ x by solves
+  const bool lower = c.lower();
   if (joint_space != nullptr) {  // J = U: G τ = B s, whitened rows I
     Vec residual = joint_space->desired_acceleration - joint_space->drift + c.w.tail(na);
     if (lower)
@@ -559,12 +571,12 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
       residual.noalias() -= c.factor * s;
     Vec step(rank);
     if (lower)
-      step.noalias() = c.factor_pinv.triangularView<Eigen::Lower>() * residual;
+      step = c.factor.triangularView<Eigen::Lower>().solve(residual);
     else
       step.noalias() = c.factor_pinv * residual;
     s += explicit_null ? Vec(null_s * step) : Vec(step - null_y.transpose() * (null_y * step));
   }
-  if (lower) return c.factor_pinv.transpose().triangularView<Eigen::Upper>() * s;
+  if (lower) return c.factor.transpose().triangularView<Eigen::Upper>().solve(s);
   return c.factor_pinv.transpose() * s;
 }
 
@@ -602,6 +614,14 @@ struct TickResult {
   bool own_state = false;
 };
 
+// B⁺ of a result, L⁻¹ formed on first request when the tick solved with L (Contact::lower).
+const RMat& factor_pinv(nb::handle self) {
+  TickResult& r = nb::cast<TickResult&>(self);
+  if (r.lower_factor && r.factor_pinv.rows() != r.factor.cols())
+    r.factor_pinv = lower_inverse(r.factor);
+  return r.factor_pinv;
+}
+
 // TickResult.contact(i): the contact model's arrays in ContactDynamics's field order (J_c,
 // γ_c, Λ_c, J̄_c, P, w, Φ, B, B⁺, K), each viewed on request only.
 nb::object contact_view(nb::handle self, int i) {
@@ -615,11 +635,11 @@ nb::object contact_view(nb::handle self, int i) {
     case 5: return view(r.w, self, true);
     case 6: return view(r.phi, self, false);
     case 7: return view(r.factor, self, false);
-    case 8: return view(r.factor_pinv, self, false);
+    case 8: return view(factor_pinv(self), self, false);
     case 9: {
       TickResult& mutable_r = nb::cast<TickResult&>(self);
       if (mutable_r.whitening.size() == 0)
-        mutable_r.whitening = whitening(r.p, r.factor_pinv, r.lower_factor);
+        mutable_r.whitening = whitening(r.p, r.factor, r.factor_pinv, r.lower_factor);
       return view(r.whitening, self, false);
     }
     default: throw nb::index_error("contact array index");
