@@ -222,10 +222,12 @@ Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<
     c.drift.segment(6 * k, 6) = s.foot_drift[feet[k]];
   }
   for (size_t k = 0; k < held.size(); ++k) c.jacobian(6 * feet.size() + k, 6 + held[k]) = 1.0;
+  // the temporaries, kept per thread across ticks (as the recursion's)
+  static thread_local RMat jc_minv, gram, lower, lower_inv, y;
   const RMat& minv = s.minv;
   // J_c A⁻¹ row by row, Σ_k J_ik (A⁻¹)_k over the nonzero J_ik (A⁻¹ symmetric, its rows
   // contiguous): a sole's Jacobian is zero but on the base's and its leg's columns
-  RMat jc_minv = RMat::Zero(m, nv);
+  jc_minv.setZero(m, nv);
   for (Eigen::Index i = 0; i < m; ++i) {
     double* out = jc_minv.row(i).data();
     for (Eigen::Index k = 0; k < nv; ++k) {
@@ -235,16 +237,14 @@ Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<
       for (Eigen::Index j = 0; j < nv; ++j) out[j] += a * row[j];
     }
   }
-  RMat gram(m, m);
   gram.noalias() = jc_minv * c.jacobian.transpose();
-  RMat lower, y;
   bool factored = cholesky(gram, lower);
   if (factored) {
     factored = lower.diagonal().minCoeff() * lower.diagonal().minCoeff() >
                CONTACT_RANK_RTOL * gram.trace();
     if (factored) {  // Λ_c⁻¹ = L Lᵀ: Y = L⁻¹ J_c A⁻¹, J̄_c = Yᵀ L⁻¹, Λ_c = L⁻ᵀ L⁻¹
-      const RMat lower_inv = lower_inverse(lower);
-      y = RMat::Zero(m, nv);  // L⁻¹ is lower triangular: row i of Y is Σ_{k≤i} (L⁻¹)_ik rows
+      lower_inv = lower_inverse(lower);
+      y.setZero(m, nv);  // L⁻¹ is lower triangular: row i of Y is Σ_{k≤i} (L⁻¹)_ik rows
       for (Eigen::Index i = 0; i < m; ++i) {
         double* out = y.row(i).data();
         for (Eigen::Index k = 0; k <= i; ++k) {
@@ -491,10 +491,20 @@ void whitened_level(const Mat& h_p, const Vec& residual, double scale, Vec& step
   used = y.transpose() * y;
 }
 
+// The recursion's temporaries, kept per thread across ticks: Eigen reallocates a matrix
+// only when its size changes, so a tick's recursion allocates nothing of its own.
+struct RecursionWorkspace {
+  std::vector<const Terms*> operational;
+  RMat jac, jp, gram, lower;
+  Vec target, residual;
+};
+
 Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
+  static thread_local RecursionWorkspace ws;
   const Eigen::Index rank = c.factor.cols();
   const Eigen::Index na = c.p.cols() - 6;
-  std::vector<const Terms*> operational;
+  std::vector<const Terms*>& operational = ws.operational;
+  operational.clear();
   const Terms* joint_space = nullptr;
   for (size_t k = 0; k < tasks.size(); ++k) {
     if (!tasks[k].joint_space) {
@@ -512,8 +522,10 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
   if (!operational.empty()) {
     Eigen::Index rows = 0;
     for (auto* t : operational) rows += t->jacobian.rows();
-    RMat jac(rows, c.p.rows());
-    Vec target(rows);
+    RMat& jac = ws.jac;
+    Vec& target = ws.target;
+    jac.resize(rows, c.p.rows());
+    target.resize(rows);
     rows = 0;
     for (auto* t : operational) {
       jac.middleRows(rows, t->jacobian.rows()) = t->jacobian;
@@ -522,7 +534,8 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
     }
     // H = J K = (J P Uᵀ) B⁺ᵀ (whitening); J P Uᵀ row by row on P's contiguous rows, over
     // J's nonzero entries (a task row is zero on the joints it does not depend on)
-    RMat jp = RMat::Zero(rows, na);
+    RMat& jp = ws.jp;
+    jp.setZero(rows, na);
     for (Eigen::Index i = 0; i < rows; ++i) {
       double* out = jp.row(i).data();
       for (Eigen::Index k = 0; k < jac.cols(); ++k) {
@@ -533,10 +546,13 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
       }
     }
     const Mat h = times_factor_pinv_t(jp, c.factor, c.factor_pinv, c.lower());
-    const Vec residual = target + jac * c.w;
+    Vec& residual = ws.residual;
+    residual = target;
+    residual.noalias() += jac * c.w;
     const Vec row_scale = h.rowwise().squaredNorm();
-    const RMat gram = h * h.transpose();
-    RMat lower;
+    RMat& gram = ws.gram;
+    gram.noalias() = h * h.transpose();
+    RMat& lower = ws.lower;
     bool stacked = cholesky(gram, lower);
     if (stacked)
       stacked = (lower.diagonal().array().square() > LEVEL_RANK_RTOL * row_scale.array()).all();

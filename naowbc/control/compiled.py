@@ -195,11 +195,15 @@ class CompiledStack:
         self.include_bias = include_bias
         self._external = frozenset(k for k, (kind, _) in enumerate(packed)
                                    if kind == TaskKind.EXTERNAL)  # fmt: skip
-        # each compiled level's TaskTerms fields that are the task's, not the tick's
-        self._fields = [
-            {"name": task.name, "joint_space": kind == TaskKind.POSTURE, "_nv": nao.nv}
+        # one _CompiledTerms subclass per task, whose class attributes are the TaskTerms
+        # fields that are the task's, not the tick's: a tick sets only its own two
+        self._terms = [
+            type(_CompiledTerms.__name__, (_CompiledTerms,), {
+                "name": task.name, "joint_space": kind == TaskKind.POSTURE, "_nv": nao.nv,
+                "__module__": __name__, "__qualname__": _CompiledTerms.__qualname__,
+            })
             for task, (kind, _) in zip(tasks, packed, strict=True)
-        ]
+        ]  # fmt: skip
         self._feet: dict[tuple[str, ...], list[int]] = {}
         self._stack = _core.Stack(
             core._core, [int(kind) for kind, _ in packed], [p for _, p in packed],
@@ -245,13 +249,13 @@ class CompiledStack:
         fields["held_joints"] = held
         fields["_result"] = result
         terms: list[TaskTerms] = []
+        classes = self._terms
         for k, i in enumerate(order):
             if i in external:
                 terms.append(levels[k])
                 continue
-            out = object.__new__(_CompiledTerms)
+            out: TaskTerms = object.__new__(classes[i])
             fields = out.__dict__
-            fields.update(self._fields[i])
             fields["_result"] = result
             fields["_level"] = k
             terms.append(out)
