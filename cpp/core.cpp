@@ -448,10 +448,12 @@ Terms evaluate(const State& s, int kind, const Vec& a) {
     case POSTURE: {  // PostureTask: [kp, kd, has velocities, positions (na), velocities (na)]
       const Eigen::Index na = s.nv - 6;
       t.joint_space = true;
-      const Vec joints = s.q.tail(na), rates = s.v.tail(na);
+      const auto joints = s.q.tail(na), rates = s.v.tail(na);
       t.error = a.segment(3, na) - joints;
-      const Vec vel_err = a(2) != 0.0 ? Vec(a.segment(3 + na, na) - rates) : Vec(-rates);
-      t.desired_acceleration = a(0) * t.error + a(1) * vel_err;
+      if (a(2) != 0.0)
+        t.desired_acceleration = a(0) * t.error + a(1) * (a.segment(3 + na, na) - rates);
+      else
+        t.desired_acceleration = a(0) * t.error - a(1) * rates;
       t.drift = Vec::Zero(na);
       t.actual = joints;
       t.desired = a.segment(3, na);

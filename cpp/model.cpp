@@ -160,8 +160,8 @@ State Core::robot_state(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const V
   const Mat3 base_rotation = data.oMi[1].rotation();
   const Vec3 base_position = data.oMi[1].translation();
   s.com = data.com[0];
-  const Mat ig = data.Ig.matrix();
-  s.ig = ig;
+  s.ig = data.Ig.matrix();
+  const RMat6& ig = s.ig;
   // _centroidal_inertia_dot: İ_ang = Ȧ_ang,lin (−Rᵀ [r]×) + (Ȧ_ang,ang − I_ang R [ω_b]×) Rᵀ
   const Mat3 rt = base_rotation.transpose();
   const Vec3 com3 = s.com;

@@ -18,23 +18,27 @@ using Mat3 = Eigen::Matrix3d;
 using Vec3 = Eigen::Vector3d;
 
 // compute_robot_state (naowbc/control/robot_state.py): the rigid-body quantities at (q, v).
-// Matrices are row-major so that their numpy views are C-contiguous like the Python core's.
+// Matrices are row-major so that their numpy views are C-contiguous like the Python core's;
+// the ones of fixed size are held inline (no allocation per tick).
+using RMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+using RMat6 = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
 struct State {
   int nv = 0;
   double mass_kg = 0.0;
   Vec q, v;
   RMat minv;  // A⁻¹
   Vec bias;   // h = b + g (or 0)
-  Vec com, vcom;
+  Vec3 com, vcom;
   RMat ag;  // A_G (6, nv)
-  Vec ag_dot_v;
-  RMat ig;      // I_G (6, 6)
-  RMat ig_dot;  // angular block of İ_G (3, 3)
-  RMat torso_rotation;
-  RMat foot_rotation[2];
-  Vec foot_position[2];
+  Vec6 ag_dot_v;
+  RMat6 ig;      // I_G
+  RMat3 ig_dot;  // angular block of İ_G
+  RMat3 torso_rotation;
+  RMat3 foot_rotation[2];
+  Vec3 foot_position[2];
   RMat foot_jacobian[2];  // LOCAL (6, nv)
-  Vec foot_drift[2];      // LOCAL spatial acceleration at v̇ = 0
+  Vec6 foot_drift[2];     // LOCAL spatial acceleration at v̇ = 0
 };
 
 class Core {
