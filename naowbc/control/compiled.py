@@ -228,9 +228,11 @@ class CompiledStack:
         tick. The arrays are the core's, viewed read-only on first access
         (:class:`_CompiledState`, :class:`_CompiledContact`, :class:`_CompiledTerms`).
         """
-        feet_index = self._feet.get(feet)
-        if feet_index is None:
-            feet_index = self._feet.setdefault(tuple(feet), [FEET.index(f) for f in feet])
+        try:
+            feet_index = self._feet[feet]
+        except (KeyError, TypeError):  # a contact set not seen yet, or given as a list
+            feet = tuple(feet)
+            feet_index = self._feet.setdefault(feet, [FEET.index(f) for f in feet])
         external = self._external
         if state is None and (not external or external.isdisjoint(order)):
             torque, held, compiled, result = self._stack.tick(q, v, feet_index, order, targets)
