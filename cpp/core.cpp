@@ -59,8 +59,8 @@ struct LinAlgError : std::runtime_error {
 // The Cholesky factor and triangular inverse of the small matrices of a tick (Φ of na ≈ 22
 // rows, the contact and task Gram matrices of 6-12) by plain loops on contiguous rows: at
 // these sizes Eigen's blocked LLT and triangular solve cost more in dispatch and copies
-// than in arithmetic. Same algorithm (the column-by-column Cholesky–Banachiewicz order),
-// so the same result to round-off.
+// than in arithmetic. The same algorithms (column-by-column Cholesky, as Eigen's
+// unblocked LLT; forward substitution), so the same results to round-off.
 
 // A = L Lᵀ: L (lower, zero above), or false when a pivot is not positive (LLT's failure).
 bool cholesky(const Eigen::Ref<const RMat>& a, RMat& lower) {
@@ -599,7 +599,7 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
 }
 
 // ------------------------------------------------------------------------- one tick
-// WboscController.tick (controller.py): the held set grows from empty, by updates.
+// The results, their numpy views and the tick's entry points (WboscController.tick).
 // A read-only numpy view of a State's array, which keeps the State alive.
 template <typename M>
 nb::object view(const M& m, nb::handle owner, bool vector) {
@@ -731,33 +731,54 @@ void copy_into(nb::handle obj, Vec& a, Eigen::Index at, Eigen::Index n, const ch
   std::copy(array.data(), array.data() + n, a.data() + at);
 }
 
-double number(nb::handle obj, const char* name) { return nb::cast<double>(obj.attr(name)); }
+// An attribute name, interned once on first use and kept for the interpreter's life
+// (attr(const char*) makes a new string per lookup, several times the lookup's cost).
+struct Name {
+  const char* text;
+  PyObject* interned = nullptr;
+};
 
-// A target's values into its level's parameters (the layouts of evaluate; the fields of
-// naowbc.control.references): what _level in naowbc/control/compiled.py packed per tick.
+nb::object field(nb::handle obj, Name& name) {
+  if (name.interned == nullptr) name.interned = PyUnicode_InternFromString(name.text);
+  PyObject* value = PyObject_GetAttr(obj.ptr(), name.interned);
+  if (value == nullptr) throw nb::python_error();
+  return nb::steal(value);
+}
+
+double number(nb::handle obj, Name& name) { return nb::cast<double>(field(obj, name)); }
+
+// the fields of naowbc.control.references' targets (and of TaskTerms) the core reads
+Name HEIGHT{"height_m"}, VELOCITY{"velocity_mps"}, ACCELERATION{"acceleration_mps2"},
+    POSITION_XY{"position_xy"}, GROUND{"ground_height_m"}, POSITION{"position_world"},
+    ROTATION{"rotation_world"}, TWIST{"velocity_world"}, TWIST_RATE{"acceleration_world"},
+    POSITIONS{"positions"}, VELOCITIES{"velocities"}, JOINT_SPACE{"joint_space"},
+    JACOBIAN{"jacobian"}, DRIFT{"drift"}, DESIRED_ACCELERATION{"desired_acceleration"};
+
+// A target's values into its level's parameters, in evaluate's layouts (the task's own
+// entries were set once, by _packed in naowbc/control/compiled.py).
 void read_target(int kind, nb::handle target, Vec& a, Eigen::Index na) {
   switch (kind) {
     case COM_HEIGHT:  // ComHeightTarget
-      a(2) = number(target, "height_m");
-      a(3) = number(target, "velocity_mps");
-      a(4) = number(target, "acceleration_mps2");
+      a(2) = number(target, HEIGHT);
+      a(3) = number(target, VELOCITY);
+      a(4) = number(target, ACCELERATION);
       return;
     case CAPTURE_POINT: {  // CapturePointTarget
-      nb::object xy = target.attr("position_xy");
+      nb::object xy = field(target, POSITION_XY);
       a(2) = nb::cast<double>(xy[0]);
       a(3) = nb::cast<double>(xy[1]);
-      a(4) = number(target, "ground_height_m");
+      a(4) = number(target, GROUND);
       return;
     }
     case FOOT_POSE:  // FootPoseTarget, R row-major
-      copy_into(target.attr("position_world"), a, 5, 3, "a foot position target");
-      copy_into(target.attr("rotation_world"), a, 8, 9, "a foot rotation target");
-      copy_into(target.attr("velocity_world"), a, 17, 6, "a foot velocity target");
-      copy_into(target.attr("acceleration_world"), a, 23, 6, "a foot acceleration target");
+      copy_into(field(target, POSITION), a, 5, 3, "a foot position target");
+      copy_into(field(target, ROTATION), a, 8, 9, "a foot rotation target");
+      copy_into(field(target, TWIST), a, 17, 6, "a foot velocity target");
+      copy_into(field(target, TWIST_RATE), a, 23, 6, "a foot acceleration target");
       return;
     case POSTURE: {  // PostureTarget
-      copy_into(target.attr("positions"), a, 3, na, "a posture target");
-      nb::object rates = target.attr("velocities");
+      copy_into(field(target, POSITIONS), a, 3, na, "a posture target");
+      nb::object rates = field(target, VELOCITIES);
       a(2) = rates.is_none() ? 0.0 : 1.0;
       if (!rates.is_none()) copy_into(rates, a, 3 + na, na, "a posture velocity target");
       return;
@@ -839,10 +860,10 @@ std::vector<Terms> level_terms(const State& s, Stack& st, const std::vector<int>
     if (kind == EXTERNAL) {  // a Python task's TaskTerms
       Terms t;
       t.compiled = false;
-      t.joint_space = nb::cast<bool>(target.attr("joint_space"));
-      t.jacobian = nb::cast<RMat>(target.attr("jacobian"));
-      t.drift = nb::cast<Vec>(target.attr("drift"));
-      t.desired_acceleration = nb::cast<Vec>(target.attr("desired_acceleration"));
+      t.joint_space = nb::cast<bool>(field(target, JOINT_SPACE));
+      t.jacobian = nb::cast<RMat>(field(target, JACOBIAN));
+      t.drift = nb::cast<Vec>(field(target, DRIFT));
+      t.desired_acceleration = nb::cast<Vec>(field(target, DESIRED_ACCELERATION));
       terms.push_back(std::move(t));
     } else {
       const Eigen::Index size[] = {5, 5, 1, 29, 3 + 2 * na};  // by kind, evaluate's layouts
