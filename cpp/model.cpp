@@ -23,6 +23,7 @@ struct Core::Impl {
   pin::Data data;
   pin::FrameIndex feet[2] = {0, 0};
   double mass_kg = 0.0;
+  Mat foot_jacobian[2];  // getFrameJacobian's column-major output, kept across ticks
 };
 
 namespace {
@@ -33,17 +34,14 @@ pin::SE3 se3(const Mat& rows, Eigen::Index i) {
   return pin::SE3(r, Vec3(rows(i, 9), rows(i, 10), rows(i, 11)));
 }
 
-// computeMinverse(model, data, q) on the placements oMi and world Jacobians J that
-// computeAllTerms left: its first pass (joint placements, J, and each body's spatial
-// inertia in world axes as the articulated inertia to start from) without redoing the
-// kinematics, then its own backward and second forward passes; the same arithmetic, so
-// the same A⁻¹ (upper triangle) bit for bit.
+// computeMinverse(model, data, q) on what all_terms left: its first pass's placements oMi,
+// world Jacobians J and starting articulated inertias oYaba (AllTermsForward), then its
+// own backward and second forward passes; the same arithmetic, so the same A⁻¹ (upper
+// triangle) bit for bit.
 void minverse(const pin::Model& model, pin::Data& data) {
   using Backward = pin::impl::ComputeMinverseBackwardStep<double, 0, pin::JointCollectionDefaultTpl>;
   using Forward = pin::impl::ComputeMinverseForwardStep2<double, 0, pin::JointCollectionDefaultTpl>;
   data.Minv.triangularView<Eigen::Upper>().setZero();
-  for (pin::JointIndex i = 1; i < static_cast<pin::JointIndex>(model.njoints); ++i)
-    data.oYaba[i] = data.oMi[i].act(model.inertias[i]).matrix();
   data.Fcrb[0].setZero();
   for (pin::JointIndex i = static_cast<pin::JointIndex>(model.njoints) - 1; i > 0; --i)
     Backward::run(model.joints[i], data.joints[i], Backward::ArgsType(model, data));
@@ -51,13 +49,49 @@ void minverse(const pin::Model& model, pin::Data& data) {
     Forward::run(model.joints[i], data.joints[i], Forward::ArgsType(model, data));
 }
 
+// computeAllTerms's forward step (pinocchio::impl::CATForwardStep), with one line added:
+// each body's spatial inertia in world axes is also the articulated inertia computeMinverse
+// starts from (its first pass's data.oYaba[i]), so minverse does not redo it.
+struct AllTermsForward : pin::fusion::JointUnaryVisitorBase<AllTermsForward> {
+  typedef boost::fusion::vector<const pin::Model&, pin::Data&, const Vec&, const Vec&> ArgsType;
+
+  template <typename JointModel>
+  static void algo(const pin::JointModelBase<JointModel>& jmodel,
+                   pin::JointDataBase<typename JointModel::JointDataDerived>& jdata,
+                   const pin::Model& model, pin::Data& data, const Vec& q, const Vec& v) {
+    using ColsBlock =
+        typename pin::SizeDepType<JointModel::NV>::template ColsReturn<pin::Data::Matrix6x>::Type;
+    const pin::JointIndex i = jmodel.id();
+    const pin::JointIndex parent = model.parents[i];
+    jmodel.calc(jdata.derived(), q, v);
+    data.liMi[i] = model.jointPlacements[i] * jdata.M();
+    data.v[i] = jdata.v();
+    if (parent > 0) {
+      data.oMi[i] = data.oMi[parent] * data.liMi[i];
+      data.v[i] += data.liMi[i].actInv(data.v[parent]);
+    } else {
+      data.oMi[i] = data.liMi[i];
+    }
+    data.ov[i] = data.oMi[i].act(data.v[i]);
+    data.oYcrb[i] = data.oMi[i].act(model.inertias[i]);
+    data.oYaba[i] = data.oYcrb[i].matrix();  // the line added
+    data.doYcrb[i] = data.oYcrb[i].variation(data.ov[i]);
+    ColsBlock J_cols = jmodel.jointCols(data.J);
+    J_cols = data.oMi[i].act(jdata.S());
+    ColsBlock dJ_cols = jmodel.jointCols(data.dJ);
+    pin::motionSet::motionAction(data.ov[i], J_cols, dJ_cols);
+    data.a_gf[i] = data.a[i] = jdata.c() + (data.v[i] ^ jdata.v());
+    if (parent > 0) data.a[i] += data.liMi[i].actInv(data.a[parent]);
+    data.a_gf[i] += data.liMi[i].actInv(data.a_gf[parent]);
+    data.h[i] = model.inertias[i] * data.v[i];
+    data.f[i] = model.inertias[i] * data.a_gf[i] + data.v[i].cross(data.h[i]);
+  }
+};
+
 // computeAllTerms(model, data, q, v) without what the tick does not read (the mechanical
 // energy, M's armature, g, J_com, h_G, ḣ_G): its two passes and its centroidal
 // quantities about the CoM, the same arithmetic, so the same values bit for bit.
-void all_terms(const pin::Model& model, pin::Data& data, const Eigen::Ref<const Vec>& q,
-               const Eigen::Ref<const Vec>& v) {
-  using Ref = Eigen::Ref<const Vec>;
-  using Forward = pin::impl::CATForwardStep<double, 0, pin::JointCollectionDefaultTpl, Ref, Ref>;
+void all_terms(const pin::Model& model, pin::Data& data, const Vec& q, const Vec& v) {
   using Backward = pin::impl::CATBackwardStep<double, 0, pin::JointCollectionDefaultTpl>;
   data.v[0].setZero();
   data.a[0].setZero();
@@ -65,7 +99,8 @@ void all_terms(const pin::Model& model, pin::Data& data, const Eigen::Ref<const 
   data.a_gf[0] = -model.gravity;
   data.oYcrb[0].setZero();
   for (pin::JointIndex i = 1; i < static_cast<pin::JointIndex>(model.njoints); ++i)
-    Forward::run(model.joints[i], data.joints[i], Forward::ArgsType(model, data, q, v));
+    AllTermsForward::run(model.joints[i], data.joints[i],
+                         AllTermsForward::ArgsType(model, data, q, v));
   for (pin::JointIndex i = static_cast<pin::JointIndex>(model.njoints) - 1; i > 0; --i)
     Backward::run(model.joints[i], data.joints[i], Backward::ArgsType(model, data));
   data.mass[0] = data.oYcrb[0].mass();
@@ -127,6 +162,7 @@ Core::Core(const std::vector<std::string>& kinds, const std::vector<int>& parent
     impl_->feet[f] = model.addFrame(pin::Frame("foot" + std::to_string(f), foot_joints[f],
                                                se3(foot_placements, f), pin::OP_FRAME));
   impl_->data = pin::Data(model);
+  for (auto& jac : impl_->foot_jacobian) jac = Mat::Zero(6, model.nv);
 }
 
 Core::~Core() = default;
@@ -151,7 +187,8 @@ State Core::robot_state(const Eigen::Ref<const Vec>& q, const Eigen::Ref<const V
     const auto& placement = pin::updateFramePlacement(model, data, fid);
     s.foot_rotation[f] = placement.rotation();
     s.foot_position[f] = placement.translation();
-    Mat jac = Mat::Zero(6, nv);
+    Mat& jac = impl_->foot_jacobian[f];
+    jac.setZero();  // getFrameJacobian writes the sole's supporting columns only
     pin::getFrameJacobian(model, data, fid, pin::LOCAL, jac);
     s.foot_jacobian[f] = jac;
     s.foot_drift[f] = pin::getFrameAcceleration(model, data, fid, pin::LOCAL).toVector();
