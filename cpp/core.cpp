@@ -628,8 +628,6 @@ struct TickResult {
     Vec drift, desired_acceleration, actual, desired, error;
   };
   std::vector<TermArrays> terms;
-  State state;  // the tick's rigid-body quantities, when it computed them (Stack.tick)
-  bool own_state = false;
 };
 
 // B⁺ of a result, L⁻¹ formed on first request when the tick solved with L (Contact::lower).
@@ -877,15 +875,11 @@ std::vector<Terms> level_terms(const State& s, Stack& st, const std::vector<int>
   return terms;
 }
 
-// (torque, held joints, the result) as numpy views and a tuple; the result's arrays are
-// viewed by TickResult.contact/term (and .state's, when the tick computed its state).
-nb::tuple result_tuple(TickResult&& r) {
-  const bool own_state = r.own_state;
+// (torque, held joints, state, the result): numpy views and a tuple, the state the tick
+// computed (or None), and the result, whose arrays TickResult.contact/term view.
+nb::tuple result_tuple(TickResult&& r, nb::object state) {
   nb::object owner = nb::cast(std::move(r), nb::rv_policy::move);
   TickResult& kept = nb::cast<TickResult&>(owner);
-  nb::object state = own_state
-                         ? nb::cast(&kept.state, nb::rv_policy::reference_internal, owner)
-                         : nb::none();
   nb::object held = nb::steal(PyTuple_New(static_cast<Py_ssize_t>(kept.held.size())));
   for (size_t k = 0; k < kept.held.size(); ++k)
     PyTuple_SET_ITEM(held.ptr(), k, PyLong_FromLong(kept.held[k]));
@@ -895,12 +889,11 @@ nb::tuple result_tuple(TickResult&& r) {
 // Stack.tick: one call for the whole tick when every level is compiled, its state included.
 nb::tuple stack_tick(Stack& st, const VRef& q, const VRef& v, const std::vector<int>& feet,
                      const std::vector<int>& order, const nb::list& targets) {
-  State s = st.core->robot_state(q, v, st.include_bias);
+  // the state moved into its own Python object first, which the tick then reads
+  nb::object state = nb::cast(st.core->robot_state(q, v, st.include_bias), nb::rv_policy::move);
+  const State& s = nb::cast<const State&>(state);
   std::vector<Terms> terms = level_terms(s, st, order, targets);
-  TickResult r = solve(s, feet, terms, st);
-  r.state = std::move(s);
-  r.own_state = true;
-  return result_tuple(std::move(r));
+  return result_tuple(solve(s, feet, terms, st), std::move(state));
 }
 
 // Stack.tick_on: the tick on a state already computed (a Python task's terms evaluated on
@@ -908,7 +901,7 @@ nb::tuple stack_tick(Stack& st, const VRef& q, const VRef& v, const std::vector<
 nb::tuple stack_tick_on(Stack& st, const State& s, const std::vector<int>& feet,
                         const std::vector<int>& order, const nb::list& targets) {
   std::vector<Terms> terms = level_terms(s, st, order, targets);
-  return result_tuple(solve(s, feet, terms, st));
+  return result_tuple(solve(s, feet, terms, st), nb::none());
 }
 
 }  // namespace
