@@ -25,7 +25,6 @@ owning every array, which the results here view read-only on first access.
 from __future__ import annotations
 
 import enum
-import functools
 import os
 from collections.abc import Sequence
 from typing import Any
@@ -71,6 +70,10 @@ class TaskKind(enum.IntEnum):
 
 
 FEET = tuple(FOOT_FRAMES)  # the core's foot order: left, right
+# A tick's task terms before they are made (CompiledStack.terms): the tick's _core.TickResult,
+# its levels (task indices, highest first) and, when it had Python tasks, the levels' targets
+# with those tasks' TaskTerms in place (None: every level compiled).
+PendingTerms = tuple[Any, Sequence[int], list[Any] | None]
 COMPILED_TASKS = (ComHeightTask, CapturePointTask, CamTask, FootPoseTask, PostureTask)
 
 
@@ -154,8 +157,8 @@ class CompiledCore:
         """
         stack = self.stack(tasks, True, hold, lower, upper, speed_limits)
         order = tuple(range(len(stack.tasks)))
-        torque, _, contact, terms = stack.tick(state.q, state.v, state, feet, order, targets)
-        return torque, contact, terms
+        torque, _, contact, pending = stack.tick(state.q, state.v, state, feet, order, targets)
+        return torque, contact, stack.terms(pending)
 
     def stack(
         self,
@@ -218,12 +221,14 @@ class CompiledStack:
         feet: tuple[str, ...],
         order: Sequence[int],
         targets: Sequence[Any],
-    ) -> tuple[np.ndarray, RobotState, ContactDynamics, tuple[TaskTerms, ...]]:
+    ) -> tuple[np.ndarray, RobotState, ContactDynamics, PendingTerms]:
         """One tick's torque, state, contact model and task terms (``WboscController.tick``).
 
-        ``order``: the levels (indices into the stack's tasks), highest first; ``targets[k]``
-        is level ``order[k]``'s. With every level compiled and no ``state`` given, the whole
-        tick is one call of the core; a Python task is evaluated on the core's state first.
+        The terms come as :data:`PendingTerms`, made into TaskTerms by :meth:`terms` when
+        asked for (a tick's caller may not read them). ``order``: the levels (indices into
+        the stack's tasks), highest first; ``targets[k]`` is level ``order[k]``'s. With
+        every level compiled and no ``state`` given, the whole tick is one call of the core;
+        a Python task is evaluated on the core's state first.
         ``state``, when given, must come from :meth:`CompiledCore.robot_state` or an earlier
         tick. The arrays are the core's, viewed read-only on first access
         (:class:`_CompiledState`, :class:`_CompiledContact`, :class:`_CompiledTerms`).
@@ -234,6 +239,7 @@ class CompiledStack:
             feet = tuple(feet)
             feet_index = self._feet.setdefault(feet, [FEET.index(f) for f in feet])
         external = self._external
+        levels: list[Any] | None = None  # the levels' targets, Python tasks' terms in place
         if state is None and (not external or external.isdisjoint(order)):
             torque, held, compiled, result = self._stack.tick(q, v, feet_index, order, targets)
             state = _compiled_state(self.core.nao, q, v, compiled)
@@ -250,10 +256,20 @@ class CompiledStack:
         fields["feet"] = feet
         fields["held_joints"] = held
         fields["_result"] = result
-        terms: list[TaskTerms] = []
+        return torque, state, contact, (result, order, levels)
+
+    def terms(self, pending: PendingTerms) -> tuple[TaskTerms, ...]:
+        """A tick's task terms from its :data:`PendingTerms` (the last item of :meth:`tick`).
+
+        The compiled levels' :class:`_CompiledTerms`, which view the tick's result, and the
+        Python levels' own terms, in the tick's priority order.
+        """
+        result, order, levels = pending
+        external = self._external
         classes = self._terms
+        terms: list[TaskTerms] = []
         for k, i in enumerate(order):
-            if i in external:
+            if levels is not None and i in external:
                 terms.append(levels[k])
                 continue
             out: TaskTerms = object.__new__(classes[i])
@@ -261,7 +277,7 @@ class CompiledStack:
             fields["_result"] = result
             fields["_level"] = k
             terms.append(out)
-        return torque, state, contact, tuple(terms)
+        return tuple(terms)
 
 
 def _compiled_state(nao: NaoModel, q: np.ndarray, v: np.ndarray, compiled: Any) -> RobotState:
@@ -276,6 +292,28 @@ def _compiled_state(nao: NaoModel, q: np.ndarray, v: np.ndarray, compiled: Any) 
     return state
 
 
+class Cached:
+    """A cached property: ``make(obj, i)`` on first access, stored in ``obj.__dict__``.
+
+    As ``functools.cached_property`` (a non-data descriptor, so the stored value is then a
+    plain attribute), without its lock (Python < 3.12), which costs as much as the view.
+    """
+
+    def __init__(self, make: Any, i: int = 0) -> None:
+        self.make = make
+        self.i = i
+        self.name = ""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name = name
+
+    def __get__(self, obj: Any, owner: type | None = None) -> Any:
+        if obj is None:
+            return self
+        value = obj.__dict__[self.name] = self.make(obj, self.i)
+        return value
+
+
 def _viewed(cls: type, names: Sequence[str], view: Any) -> None:
     """Give ``cls`` one cached property per name: ``view(self, i)`` for the i-th name.
 
@@ -283,11 +321,7 @@ def _viewed(cls: type, names: Sequence[str], view: Any) -> None:
     on first access, so a value, once read, is a plain attribute as on the parent class.
     """
     for i, name in enumerate(names):
-
-        def get(self: Any, i: int = i) -> Any:
-            return view(self, i)
-
-        prop = functools.cached_property(get)
+        prop = Cached(view, i)
         prop.__set_name__(cls, name)
         setattr(cls, name, prop)
 

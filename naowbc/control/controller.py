@@ -20,10 +20,18 @@ from __future__ import annotations
 
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from naowbc.control.compiled import CORES, CompiledCore, default_core
+from naowbc.control.compiled import (
+    CORES,
+    Cached,
+    CompiledCore,
+    CompiledStack,
+    PendingTerms,
+    default_core,
+)
 from naowbc.control.contact import ContactDynamics, contact_dynamics, hold_joints
 from naowbc.control.references import References, Targets
 from naowbc.control.robot_state import RobotState, compute_robot_state
@@ -121,10 +129,10 @@ class WboscController:
         if stack is not None and (state is None or state.compiled is not None):
             order = self._order if active is None else self._active_order(active)
             tasks = self.tasks
-            torque, state, contact, terms = stack.tick(
+            torque, state, contact, pending = stack.tick(
                 q, v, state, feet, order, [tasks[i].target(targets, feet) for i in order]
             )
-            return _control_tick(torque, state, contact, terms)
+            return _compiled_tick(torque, state, contact, stack, pending)
         if state is None:
             state = compute_robot_state(self.nao, self._data, q, v, self.include_bias)
         terms = self.task_terms(state, feet, targets, active)
@@ -194,21 +202,52 @@ class WboscController:
         return tick, (1.0 - alpha) * before.torque + alpha * tick.torque
 
 
-def _control_tick(
-    torque: np.ndarray, state: RobotState, contact: ContactDynamics, terms: tuple[TaskTerms, ...]
-) -> ControlTick:
-    """``ControlTick(torque, state, contact, terms, WboscSolution(torque, contact, terms))``.
+class _CompiledTick(ControlTick):
+    """A compiled tick's :class:`ControlTick`: its terms and solution made on first access.
 
-    Both frozen dataclasses filled directly (their ``__init__`` sets each field by
-    ``object.__setattr__``, a tenth of the compiled tick's Python side), as
-    :mod:`naowbc.control.compiled` fills its results.
+    Their arrays are the compiled result's views either way; only the Python objects that
+    wrap them (one TaskTerms per level, the WboscSolution) wait until asked for.
     """
-    solution = object.__new__(WboscSolution)
-    solution.__dict__.update(torque=torque, contact=contact, tasks=terms)
-    tick = object.__new__(ControlTick)
+
+
+def _compiled_terms(tick: Any, _: int) -> tuple[TaskTerms, ...]:
+    stack, pending = tick._pending
+    return stack.terms(pending)
+
+
+def _compiled_solution(tick: Any, _: int) -> WboscSolution:
+    solution = object.__new__(WboscSolution)  # frozen: filled directly, as the tick is
+    fields = solution.__dict__
+    fields["torque"] = tick.torque
+    fields["contact"] = tick.contact
+    fields["tasks"] = tick.terms
+    return solution
+
+
+for _name, _make in (("terms", _compiled_terms), ("solution", _compiled_solution)):
+    _prop = Cached(_make)
+    _prop.__set_name__(_CompiledTick, _name)
+    setattr(_CompiledTick, _name, _prop)
+
+
+def _compiled_tick(
+    torque: np.ndarray,
+    state: RobotState,
+    contact: ContactDynamics,
+    stack: CompiledStack,
+    pending: PendingTerms,
+) -> ControlTick:
+    """The :class:`_CompiledTick` of a compiled tick, filled directly.
+
+    As :mod:`naowbc.control.compiled` fills its results: a frozen dataclass's ``__init__``
+    sets each field by ``object.__setattr__``.
+    """
+    tick = object.__new__(_CompiledTick)
     fields = tick.__dict__
-    fields.update(torque=torque, state=state, contact=contact, terms=terms)
-    fields["solution"] = solution
+    fields["torque"] = torque
+    fields["state"] = state
+    fields["contact"] = contact
+    fields["_pending"] = (stack, pending)
     return tick
 
 
