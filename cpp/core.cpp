@@ -62,22 +62,35 @@ struct LinAlgError : std::runtime_error {
 // than in arithmetic. The same algorithms (column-by-column Cholesky, as Eigen's
 // unblocked LLT; forward substitution), so the same results to round-off.
 
+// x · y over n contiguous entries in four interleaved partial sums: a single sum is one
+// chain of dependent additions (IEEE order forbids the compiler to split it), four run
+// side by side.
+double dot(const double* x, const double* y, Eigen::Index n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Eigen::Index k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += x[k] * y[k];
+    s1 += x[k + 1] * y[k + 1];
+    s2 += x[k + 2] * y[k + 2];
+    s3 += x[k + 3] * y[k + 3];
+  }
+  for (; k < n; ++k) s0 += x[k] * y[k];
+  return (s0 + s1) + (s2 + s3);
+}
+
 // A = L Lᵀ: L (lower, zero above), or false when a pivot is not positive (LLT's failure).
 bool cholesky(const Eigen::Ref<const RMat>& a, RMat& lower) {
   const Eigen::Index n = a.rows();
   lower = a;
   for (Eigen::Index j = 0; j < n; ++j) {
     double* row_j = lower.row(j).data();
-    double d = row_j[j];
-    for (Eigen::Index k = 0; k < j; ++k) d -= row_j[k] * row_j[k];
+    double d = row_j[j] - dot(row_j, row_j, j);
     if (!(d > 0.0)) return false;
     d = std::sqrt(d);
     row_j[j] = d;
     for (Eigen::Index i = j + 1; i < n; ++i) {
       double* row_i = lower.row(i).data();
-      double sum = row_i[j];
-      for (Eigen::Index k = 0; k < j; ++k) sum -= row_i[k] * row_j[k];
-      row_i[j] = sum / d;
+      row_i[j] = (row_i[j] - dot(row_i, row_j, j)) / d;
     }
   }
   lower.triangularView<Eigen::StrictlyUpper>().setZero();
@@ -190,9 +203,7 @@ RMat times_factor_pinv_t(const Eigen::Ref<const RMat>& x, const RMat& factor,
     double* y = out.row(r).data();
     for (Eigen::Index j = 0; j < n; ++j) {
       const double* l = factor.row(j).data();
-      double sum = y[j];
-      for (Eigen::Index k = 0; k < j; ++k) sum -= l[k] * y[k];
-      y[j] = sum / l[j];
+      y[j] = (y[j] - dot(l, y, j)) / l[j];
     }
   }
   return out;
