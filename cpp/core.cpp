@@ -61,8 +61,64 @@ struct LinAlgError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-Mat lower_inverse(const Mat& lower) {
-  return lower.triangularView<Eigen::Lower>().solve(Mat::Identity(lower.rows(), lower.cols()));
+// The Cholesky factor and triangular inverse of the small matrices of a tick (Φ of na ≈ 22
+// rows, the contact and task Gram matrices of 6-12) by plain loops on contiguous rows: at
+// these sizes Eigen's blocked LLT and triangular solve cost more in dispatch and copies
+// than in arithmetic. The same algorithms (column-by-column Cholesky, as Eigen's
+// unblocked LLT; forward substitution), so the same results to round-off.
+
+// x · y over n contiguous entries in four interleaved partial sums: a single sum is one
+// chain of dependent additions (IEEE order forbids the compiler to split it), four run
+// side by side.
+double dot(const double* x, const double* y, Eigen::Index n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Eigen::Index k = 0;
+  for (; k + 4 <= n; k += 4) {
+    s0 += x[k] * y[k];
+    s1 += x[k + 1] * y[k + 1];
+    s2 += x[k + 2] * y[k + 2];
+    s3 += x[k + 3] * y[k + 3];
+  }
+  for (; k < n; ++k) s0 += x[k] * y[k];
+  return (s0 + s1) + (s2 + s3);
+}
+
+// A = L Lᵀ: L (lower, zero above), or false when a pivot is not positive (LLT's failure).
+bool cholesky(const Eigen::Ref<const RMat>& a, RMat& lower) {
+  const Eigen::Index n = a.rows();
+  lower = a;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double* row_j = lower.row(j).data();
+    double d = row_j[j] - dot(row_j, row_j, j);
+    if (!(d > 0.0)) return false;
+    d = std::sqrt(d);
+    row_j[j] = d;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      double* row_i = lower.row(i).data();
+      row_i[j] = (row_i[j] - dot(row_i, row_j, j)) / d;
+    }
+  }
+  lower.triangularView<Eigen::StrictlyUpper>().setZero();
+  return true;
+}
+
+// L⁻¹ (lower) of a lower-triangular L, row by row: row i of L⁻¹ is
+// −(Σ_{k<i} L_ik (L⁻¹)_k) / L_ii on its first i entries and 1/L_ii on the diagonal.
+RMat lower_inverse(const Eigen::Ref<const RMat>& lower) {
+  const Eigen::Index n = lower.rows();
+  RMat inv = RMat::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double* out = inv.row(i).data();
+    for (Eigen::Index k = 0; k < i; ++k) {
+      const double l_ik = lower(i, k);
+      const double* row_k = inv.row(k).data();
+      for (Eigen::Index j = 0; j <= k; ++j) out[j] += l_ik * row_k[j];
+    }
+    const double pivot = 1.0 / lower(i, i);
+    for (Eigen::Index j = 0; j < i; ++j) out[j] *= -pivot;
+    out[i] = pivot;
+  }
+  return inv;
 }
 
 // ------------------------------------------------------------------------ contact model
@@ -76,7 +132,12 @@ struct Contact {
   RMat jbar;              // J̄_c (nv, m)
   RMat p;                 // P = N_c A⁻¹
   Vec w;                  // P h + J̄_c γ_c
-  RMat factor, factor_pinv, whitening;  // row-major: the tick's result moves them out
+  // row-major: the tick's result moves them out. B⁺ = L⁻¹ is left empty in single support
+  // with no joint held (lower()): the recursion solves with L, the result inverts it
+  // only when viewed
+  RMat factor, factor_pinv;
+
+  bool lower() const { return feet.size() == 1 && held.empty(); }
 
   Vec acceleration(const Vec& tau) const {
     const Eigen::Index na = p.cols() - 6;
@@ -89,11 +150,8 @@ void factor_phi(const Eigen::Ref<const RMat>& phi, size_t n_feet, const std::vec
                 Eigen::Index rank, RMat& factor, RMat& factor_pinv) {
   const Eigen::Index na = phi.rows();
   if (n_feet == 1 && held.empty()) {  // B = L, B⁺ = L⁻¹ (the branch below, all joints free)
-    Eigen::LLT<Mat> llt(phi);
-    if (llt.info() != Eigen::Success)
-      throw LinAlgError("Φ is not positive definite in single support");
-    factor = llt.matrixL();
-    factor_pinv = lower_inverse(Mat(factor));
+    if (!cholesky(phi, factor)) throw LinAlgError("Φ is not positive definite in single support");
+    factor_pinv.resize(0, na);  // L⁻¹, formed only when viewed (Contact::factor_pinv)
     return;
   }
   if (n_feet == 1) {
@@ -137,10 +195,31 @@ void finish(Contact& c, Eigen::Index rank) {
   const Eigen::Index na = c.p.cols() - 6;
   factor_phi(c.p.bottomRightCorner(na, na), c.feet.size(), c.held, rank, c.factor,
              c.factor_pinv);
-  if (c.feet.size() == 1 && c.held.empty())  // B⁺ = L⁻¹ is lower triangular: half the flops
-    c.whitening = c.p.rightCols(na) * c.factor_pinv.transpose().triangularView<Eigen::Upper>();
-  else
-    c.whitening = c.p.rightCols(na) * c.factor_pinv.transpose();
+}
+
+// x B⁺ᵀ for rows x (k, na). With B = L (Contact::lower), each row is L⁻¹ xᵀ by forward
+// substitution on L's contiguous rows, as many flops as the product with L⁻¹ and no L⁻¹.
+RMat times_factor_pinv_t(const Eigen::Ref<const RMat>& x, const RMat& factor,
+                         const RMat& factor_pinv, bool lower) {
+  if (!lower) return x * factor_pinv.transpose();
+  RMat out = x;
+  const Eigen::Index n = factor.rows();
+  for (Eigen::Index r = 0; r < out.rows(); ++r) {
+    double* y = out.row(r).data();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double* l = factor.row(j).data();
+      y[j] = (y[j] - dot(l, y, j)) / l[j];
+    }
+  }
+  return out;
+}
+
+// The whitening K = P Uᵀ B⁺ᵀ (nv, r), a task's whitened rows being H = J K. The
+// recursion forms H = (J P Uᵀ) B⁺ᵀ instead (k × nv × na + k × na × r flops against
+// nv × na × r + k × nv × r with K formed), so K is computed only when viewed.
+RMat whitening(const RMat& p, const RMat& factor, const RMat& factor_pinv, bool lower) {
+  const Eigen::Index na = p.cols() - 6;
+  return times_factor_pinv_t(p.rightCols(na), factor, factor_pinv, lower);
 }
 
 Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<int> held) {
@@ -159,26 +238,42 @@ Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<
     c.drift.segment(6 * k, 6) = s.foot_drift[feet[k]];
   }
   for (size_t k = 0; k < held.size(); ++k) c.jacobian(6 * feet.size() + k, 6 + held[k]) = 1.0;
+  // the temporaries, kept per thread across ticks (as the recursion's)
+  static thread_local RMat jc_minv, gram, lower, lower_inv, y;
   const RMat& minv = s.minv;
-  Mat jc_minv(m, nv);
-  jc_minv.noalias() = c.jacobian * minv;
-  Mat gram(m, m);
+  // J_c A⁻¹ row by row, Σ_k J_ik (A⁻¹)_k over the nonzero J_ik (A⁻¹ symmetric, its rows
+  // contiguous): a sole's Jacobian is zero but on the base's and its leg's columns
+  jc_minv.setZero(m, nv);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    double* out = jc_minv.row(i).data();
+    for (Eigen::Index k = 0; k < nv; ++k) {
+      const double a = c.jacobian(i, k);
+      if (a == 0.0) continue;
+      const double* row = minv.row(k).data();
+      for (Eigen::Index j = 0; j < nv; ++j) out[j] += a * row[j];
+    }
+  }
   gram.noalias() = jc_minv * c.jacobian.transpose();
-  Eigen::LLT<Mat> llt(gram);
-  Mat y;
-  bool cholesky = llt.info() == Eigen::Success;
-  if (cholesky) {
-    const Mat lower = llt.matrixL();
-    cholesky = lower.diagonal().minCoeff() * lower.diagonal().minCoeff() >
+  bool factored = cholesky(gram, lower);
+  if (factored) {
+    factored = lower.diagonal().minCoeff() * lower.diagonal().minCoeff() >
                CONTACT_RANK_RTOL * gram.trace();
-    if (cholesky) {  // Λ_c⁻¹ = L Lᵀ: Y = L⁻¹ J_c A⁻¹, J̄_c = Yᵀ L⁻¹, Λ_c = L⁻ᵀ L⁻¹
-      const Mat lower_inv = lower_inverse(lower);
-      y = lower_inv * jc_minv;
+    if (factored) {  // Λ_c⁻¹ = L Lᵀ: Y = L⁻¹ J_c A⁻¹, J̄_c = Yᵀ L⁻¹, Λ_c = L⁻ᵀ L⁻¹
+      lower_inv = lower_inverse(lower);
+      y.setZero(m, nv);  // L⁻¹ is lower triangular: row i of Y is Σ_{k≤i} (L⁻¹)_ik rows
+      for (Eigen::Index i = 0; i < m; ++i) {
+        double* out = y.row(i).data();
+        for (Eigen::Index k = 0; k <= i; ++k) {
+          const double a = lower_inv(i, k);
+          const double* row = jc_minv.row(k).data();
+          for (Eigen::Index j = 0; j < nv; ++j) out[j] += a * row[j];
+        }
+      }
       c.jbar = y.transpose() * lower_inv;
       c.inertia = lower_inv.transpose() * lower_inv;
     }
   }
-  if (!cholesky) {  // redundant contact rows: Λ_c = (J_c A⁻¹ J_cᵀ)⁺ over its range
+  if (!factored) {  // redundant contact rows: Λ_c = (J_c A⁻¹ J_cᵀ)⁺ over its range
     Eigen::SelfAdjointEigenSolver<Mat> eig(gram);
     const Vec& val = eig.eigenvalues();
     std::vector<Eigen::Index> keep;
@@ -191,9 +286,17 @@ Contact build_contact(const State& s, const std::vector<int>& feet, std::vector<
     c.jbar = y.transpose() * w.transpose();
     c.inertia = w * w.transpose();
   }
-  c.p = minv;  // P = A⁻¹ − Yᵀ Y, symmetric: one triangle, mirrored
-  c.p.selfadjointView<Eigen::Lower>().rankUpdate(y.transpose(), -1.0);
-  c.p.triangularView<Eigen::StrictlyUpper>() = c.p.transpose();
+  // P = A⁻¹ − Yᵀ Y, symmetric: the upper triangle row by row on contiguous rows, mirrored
+  c.p = minv;
+  for (Eigen::Index r = 0; r < nv; ++r) {
+    double* out = c.p.row(r).data();
+    for (Eigen::Index i = 0; i < y.rows(); ++i) {
+      const double a = y(i, r);
+      const double* row = y.row(i).data();
+      for (Eigen::Index j = r; j < nv; ++j) out[j] -= a * row[j];
+    }
+  }
+  c.p.triangularView<Eigen::StrictlyLower>() = c.p.transpose();
   c.w = c.p * s.bias + c.jbar * c.drift;
   finish(c, nv - y.rows());  // y has rank J_c rows
   return c;
@@ -361,10 +464,12 @@ Terms evaluate(const State& s, int kind, const Vec& a) {
     case POSTURE: {  // PostureTask: [kp, kd, has velocities, positions (na), velocities (na)]
       const Eigen::Index na = s.nv - 6;
       t.joint_space = true;
-      const Vec joints = s.q.tail(na), rates = s.v.tail(na);
+      const auto joints = s.q.tail(na), rates = s.v.tail(na);
       t.error = a.segment(3, na) - joints;
-      const Vec vel_err = a(2) != 0.0 ? Vec(a.segment(3 + na, na) - rates) : Vec(-rates);
-      t.desired_acceleration = a(0) * t.error + a(1) * vel_err;
+      if (a(2) != 0.0)
+        t.desired_acceleration = a(0) * t.error + a(1) * (a.segment(3 + na, na) - rates);
+      else
+        t.desired_acceleration = a(0) * t.error - a(1) * rates;
       t.drift = Vec::Zero(na);
       t.actual = joints;
       t.desired = a.segment(3, na);
@@ -404,10 +509,20 @@ void whitened_level(const Mat& h_p, const Vec& residual, double scale, Vec& step
   used = y.transpose() * y;
 }
 
-Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
-  const Eigen::Index rank = c.whitening.cols();
-  const Eigen::Index na = c.p.cols() - 6;
+// The recursion's temporaries, kept per thread across ticks: Eigen reallocates a matrix
+// only when its size changes, so a tick's recursion allocates nothing of its own.
+struct RecursionWorkspace {
   std::vector<const Terms*> operational;
+  RMat jac, jp, gram, lower;
+  Vec target, residual;
+};
+
+Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
+  static thread_local RecursionWorkspace ws;
+  const Eigen::Index rank = c.factor.cols();
+  const Eigen::Index na = c.p.cols() - 6;
+  std::vector<const Terms*>& operational = ws.operational;
+  operational.clear();
   const Terms* joint_space = nullptr;
   for (size_t k = 0; k < tasks.size(); ++k) {
     if (!tasks[k].joint_space) {
@@ -425,26 +540,40 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
   if (!operational.empty()) {
     Eigen::Index rows = 0;
     for (auto* t : operational) rows += t->jacobian.rows();
-    Mat jac(rows, c.p.rows());
-    Vec target(rows);
+    RMat& jac = ws.jac;
+    Vec& target = ws.target;
+    jac.resize(rows, c.p.rows());
+    target.resize(rows);
     rows = 0;
     for (auto* t : operational) {
       jac.middleRows(rows, t->jacobian.rows()) = t->jacobian;
       target.segment(rows, t->jacobian.rows()) = t->desired_acceleration - t->drift;
       rows += t->jacobian.rows();
     }
-    Mat h(rows, rank);
-    h.noalias() = jac * c.whitening;
-    const Vec residual = target + jac * c.w;
-    const Vec row_scale = h.rowwise().squaredNorm();
-    const Mat gram = h * h.transpose();
-    Eigen::LLT<Mat> llt(gram);
-    bool stacked = llt.info() == Eigen::Success;
-    Mat lower;
-    if (stacked) {
-      lower = llt.matrixL();
-      stacked = (lower.diagonal().array().square() > LEVEL_RANK_RTOL * row_scale.array()).all();
+    // H = J K = (J P Uᵀ) B⁺ᵀ (whitening); J P Uᵀ row by row on P's contiguous rows, over
+    // J's nonzero entries (a task row is zero on the joints it does not depend on)
+    RMat& jp = ws.jp;
+    jp.setZero(rows, na);
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      double* out = jp.row(i).data();
+      for (Eigen::Index k = 0; k < jac.cols(); ++k) {
+        const double a = jac(i, k);
+        if (a == 0.0) continue;
+        const double* row = c.p.row(k).data() + 6;
+        for (Eigen::Index j = 0; j < na; ++j) out[j] += a * row[j];
+      }
     }
+    const Mat h = times_factor_pinv_t(jp, c.factor, c.factor_pinv, c.lower());
+    Vec& residual = ws.residual;
+    residual = target;
+    residual.noalias() += jac * c.w;
+    const Vec row_scale = h.rowwise().squaredNorm();
+    RMat& gram = ws.gram;
+    gram.noalias() = h * h.transpose();
+    RMat& lower = ws.lower;
+    bool stacked = cholesky(gram, lower);
+    if (stacked)
+      stacked = (lower.diagonal().array().square() > LEVEL_RANK_RTOL * row_scale.array()).all();
     if (stacked) {
       const Mat lower_inv = lower_inverse(lower);
       null_y = lower_inv * h;
@@ -466,17 +595,27 @@ Vec wbosc_torque(const Contact& c, const std::vector<Terms>& tasks) {
       }
     }
   }
+  // B = L lower triangular in single support with no joint held: B⁺ x = L⁻¹ x by solves
+  const bool lower = c.lower();
   if (joint_space != nullptr) {  // J = U: G τ = B s, whitened rows I
-    const Vec residual = joint_space->desired_acceleration - joint_space->drift + c.w.tail(na) -
-                         c.factor * s;
-    const Vec step = c.factor_pinv * residual;
+    Vec residual = joint_space->desired_acceleration - joint_space->drift + c.w.tail(na);
+    if (lower)
+      residual.noalias() -= c.factor.triangularView<Eigen::Lower>() * s;
+    else
+      residual.noalias() -= c.factor * s;
+    Vec step(rank);
+    if (lower)
+      step = c.factor.triangularView<Eigen::Lower>().solve(residual);
+    else
+      step.noalias() = c.factor_pinv * residual;
     s += explicit_null ? Vec(null_s * step) : Vec(step - null_y.transpose() * (null_y * step));
   }
+  if (lower) return c.factor.transpose().triangularView<Eigen::Upper>().solve(s);
   return c.factor_pinv.transpose() * s;
 }
 
 // ------------------------------------------------------------------------- one tick
-// WboscController.tick (controller.py): the held set grows from empty, by updates.
+// The results, their numpy views and the tick's entry points (WboscController.tick).
 // A read-only numpy view of a State's array, which keeps the State alive.
 template <typename M>
 nb::object view(const M& m, nb::handle owner, bool vector) {
@@ -495,7 +634,9 @@ nb::object view(const M& m, nb::handle owner, bool vector) {
 struct TickResult {
   Vec torque;
   std::vector<int> held;
-  RMat jacobian, inertia, jbar, p, phi, factor, factor_pinv, whitening;
+  RMat jacobian, inertia, jbar, p, phi, factor, factor_pinv;
+  RMat whitening;             // K, computed when first viewed (whitening)
+  bool lower_factor = false;  // B⁺ = L⁻¹ (single support, no joint held)
   Vec drift, w;
   struct TermArrays {
     bool present = false, joint_space = false;
@@ -504,6 +645,14 @@ struct TickResult {
   };
   std::vector<TermArrays> terms;
 };
+
+// B⁺ of a result, L⁻¹ formed on first request when the tick solved with L (Contact::lower).
+const RMat& factor_pinv(nb::handle self) {
+  TickResult& r = nb::cast<TickResult&>(self);
+  if (r.lower_factor && r.factor_pinv.rows() != r.factor.cols())
+    r.factor_pinv = lower_inverse(r.factor);
+  return r.factor_pinv;
+}
 
 // TickResult.contact(i): the contact model's arrays in ContactDynamics's field order (J_c,
 // γ_c, Λ_c, J̄_c, P, w, Φ, B, B⁺, K), each viewed on request only.
@@ -518,8 +667,13 @@ nb::object contact_view(nb::handle self, int i) {
     case 5: return view(r.w, self, true);
     case 6: return view(r.phi, self, false);
     case 7: return view(r.factor, self, false);
-    case 8: return view(r.factor_pinv, self, false);
-    case 9: return view(r.whitening, self, false);
+    case 8: return view(factor_pinv(self), self, false);
+    case 9: {
+      TickResult& mutable_r = nb::cast<TickResult&>(self);
+      if (mutable_r.whitening.size() == 0)
+        mutable_r.whitening = whitening(r.p, r.factor, r.factor_pinv, r.lower_factor);
+      return view(r.whitening, self, false);
+    }
     default: throw nb::index_error("contact array index");
   }
 }
@@ -568,40 +722,104 @@ nb::object state_view(nb::handle self, int i) {
   }
 }
 
-nb::tuple tick(const State& s, const std::vector<int>& feet, const nb::list& levels, bool hold,
-               const VRef& lower, const VRef& upper, const VRef& speed_limits) {
-  std::vector<Terms> terms;
-  terms.reserve(nb::len(levels));
-  for (nb::handle level : levels) {
-    auto item = nb::borrow<nb::tuple>(level);
-    const int kind = nb::cast<int>(item[0]);
-    const Vec params = nb::cast<Vec>(item[1]);
-    if (kind == EXTERNAL) {  // a Python task's terms: [joint_space], J, drift, u
-      Terms t;
-      t.compiled = false;
-      t.joint_space = params(0) != 0.0;
-      t.jacobian = nb::cast<RMat>(item[2]);
-      t.drift = nb::cast<Vec>(item[3]);
-      t.desired_acceleration = nb::cast<Vec>(item[4]);
-      terms.push_back(std::move(t));
-    } else {
-      terms.push_back(evaluate(s, kind, params));
+// A controller's task stack (WboscController), packed once: each task's kind and its
+// parameters in evaluate's layouts, with the task's own entries (gains, foot, axes) set
+// here and the target's entries written in place each tick (read_target); the joint-limit
+// data of the held-set loop. Python tasks are EXTERNAL: their terms come with the tick.
+struct Stack {
+  Core* core;  // kept alive by the Stack's Python object
+  std::vector<int> kinds;
+  std::vector<Vec> params;
+  bool include_bias, hold;
+  Vec lower, upper, speed_limits;
+};
+
+// Copy `n` numbers of the array-like `obj` (any shape, C order) into a(at ...).
+void copy_into(nb::handle obj, Vec& a, Eigen::Index at, Eigen::Index n, const char* what) {
+  using Array = nb::ndarray<const double, nb::c_contig, nb::device::cpu>;
+  Array array;
+  if (!nb::try_cast(obj, array, true))  // a list, or an array of another dtype
+    array = nb::cast<Array>(nb::module_::import_("numpy").attr("ascontiguousarray")(obj, "f8"));
+  if (static_cast<Eigen::Index>(array.size()) != n)
+    throw std::invalid_argument(std::string(what) + " needs " + std::to_string(n) + " values");
+  std::copy(array.data(), array.data() + n, a.data() + at);
+}
+
+// An attribute name, interned once on first use and kept for the interpreter's life
+// (attr(const char*) makes a new string per lookup, several times the lookup's cost).
+struct Name {
+  const char* text;
+  PyObject* interned = nullptr;
+};
+
+nb::object field(nb::handle obj, Name& name) {
+  if (name.interned == nullptr) name.interned = PyUnicode_InternFromString(name.text);
+  PyObject* value = PyObject_GetAttr(obj.ptr(), name.interned);
+  if (value == nullptr) throw nb::python_error();
+  return nb::steal(value);
+}
+
+double number(nb::handle obj, Name& name) { return nb::cast<double>(field(obj, name)); }
+
+// the fields of naowbc.control.references' targets (and of TaskTerms) the core reads
+Name HEIGHT{"height_m"}, VELOCITY{"velocity_mps"}, ACCELERATION{"acceleration_mps2"},
+    POSITION_XY{"position_xy"}, GROUND{"ground_height_m"}, POSITION{"position_world"},
+    ROTATION{"rotation_world"}, TWIST{"velocity_world"}, TWIST_RATE{"acceleration_world"},
+    POSITIONS{"positions"}, VELOCITIES{"velocities"}, JOINT_SPACE{"joint_space"},
+    JACOBIAN{"jacobian"}, DRIFT{"drift"}, DESIRED_ACCELERATION{"desired_acceleration"};
+
+// A target's values into its level's parameters, in evaluate's layouts (the task's own
+// entries were set once, by _packed in naowbc/control/compiled.py).
+void read_target(int kind, nb::handle target, Vec& a, Eigen::Index na) {
+  switch (kind) {
+    case COM_HEIGHT:  // ComHeightTarget
+      a(2) = number(target, HEIGHT);
+      a(3) = number(target, VELOCITY);
+      a(4) = number(target, ACCELERATION);
+      return;
+    case CAPTURE_POINT: {  // CapturePointTarget
+      nb::object xy = field(target, POSITION_XY);
+      a(2) = nb::cast<double>(xy[0]);
+      a(3) = nb::cast<double>(xy[1]);
+      a(4) = number(target, GROUND);
+      return;
     }
+    case FOOT_POSE:  // FootPoseTarget, R row-major
+      copy_into(field(target, POSITION), a, 5, 3, "a foot position target");
+      copy_into(field(target, ROTATION), a, 8, 9, "a foot rotation target");
+      copy_into(field(target, TWIST), a, 17, 6, "a foot velocity target");
+      copy_into(field(target, TWIST_RATE), a, 23, 6, "a foot acceleration target");
+      return;
+    case POSTURE: {  // PostureTarget
+      copy_into(field(target, POSITIONS), a, 3, na, "a posture target");
+      nb::object rates = field(target, VELOCITIES);
+      a(2) = rates.is_none() ? 0.0 : 1.0;
+      if (!rates.is_none()) copy_into(rates, a, 3 + na, na, "a posture velocity target");
+      return;
+    }
+    default:  // CAM: no target
+      return;
   }
+}
+
+// The tick after the task terms (WboscController.tick): the contact model, the recursion
+// and the held set, which grows from empty, by updates.
+TickResult solve(const State& s, const std::vector<int>& feet, std::vector<Terms>& terms,
+                 const Stack& st) {
   Contact contact = build_contact(s, feet, {});
   Vec torque;
   const Eigen::Index na = s.nv - 6;
   while (true) {  // the held set only grows, so at most na + 1 solves (1 away from limits)
     torque = wbosc_torque(contact, terms);
-    if (!hold) break;
+    if (!st.hold) break;
     // _driven_into_limits: at a position or speed limit, accelerated through it
     const Vec acc = contact.acceleration(torque).tail(na);
     std::vector<int> add;
     for (Eigen::Index i = 0; i < na; ++i) {
       const double joint = s.q(7 + i), rate = s.v(6 + i);
-      const bool driven = (joint <= lower(i) && acc(i) < 0.0) ||
-                          (joint >= upper(i) && acc(i) > 0.0) ||
-                          (std::abs(rate) >= speed_limits(i) && acc(i) * rate > 0.0);
+      const bool driven = (joint <= st.lower(i) && acc(i) < 0.0) ||
+                          (joint >= st.upper(i) && acc(i) > 0.0) ||
+                          (std::abs(rate) >= st.speed_limits(i) && acc(i) * rate > 0.0);
       if (driven && !std::binary_search(contact.held.begin(), contact.held.end(), int(i)))
         add.push_back(static_cast<int>(i));
     }
@@ -620,7 +838,7 @@ nb::tuple tick(const State& s, const std::vector<int>& feet, const nb::list& lev
   r.w = std::move(contact.w);
   r.factor = std::move(contact.factor);
   r.factor_pinv = std::move(contact.factor_pinv);
-  r.whitening = std::move(contact.whitening);
+  r.lower_factor = contact.feet.size() == 1 && contact.held.empty();
   r.terms.resize(terms.size());
   for (size_t k = 0; k < terms.size(); ++k) {
     Terms& t = terms[k];
@@ -635,10 +853,71 @@ nb::tuple tick(const State& s, const std::vector<int>& feet, const nb::list& lev
     out.desired = std::move(t.desired);
     out.error = std::move(t.error);
   }
-  // (torque, held joints, the result, whose arrays TickResult.contact/term view)
+  return r;
+}
+
+// The terms of the levels `order` (indices into the stack) on `targets` (one per level:
+// a compiled task's target, a Python task's TaskTerms).
+std::vector<Terms> level_terms(const State& s, Stack& st, const std::vector<int>& order,
+                               const nb::list& targets) {
+  if (nb::len(targets) != order.size())
+    throw std::invalid_argument("one target per level needed");
+  std::vector<Terms> terms;
+  terms.reserve(order.size());
+  const Eigen::Index na = s.nv - 6;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const int task = order[k];
+    if (task < 0 || task >= static_cast<int>(st.kinds.size()))
+      throw nb::index_error("no such task in the stack");
+    const int kind = st.kinds[task];
+    nb::handle target = targets[k];
+    if (kind == EXTERNAL) {  // a Python task's TaskTerms
+      Terms t;
+      t.compiled = false;
+      t.joint_space = nb::cast<bool>(field(target, JOINT_SPACE));
+      t.jacobian = nb::cast<RMat>(field(target, JACOBIAN));
+      t.drift = nb::cast<Vec>(field(target, DRIFT));
+      t.desired_acceleration = nb::cast<Vec>(field(target, DESIRED_ACCELERATION));
+      terms.push_back(std::move(t));
+    } else {
+      const Eigen::Index size[] = {5, 5, 1, 29, 3 + 2 * na};  // by kind, evaluate's layouts
+      if (kind < COM_HEIGHT || kind > POSTURE || st.params[task].size() != size[kind])
+        throw std::invalid_argument("task " + std::to_string(task) +
+                                    ": no parameters of its kind for this model");
+      read_target(kind, target, st.params[task], na);
+      terms.push_back(evaluate(s, kind, st.params[task]));
+    }
+  }
+  return terms;
+}
+
+// (torque, held joints, state, the result): numpy views and a tuple, the state the tick
+// computed (or None), and the result, whose arrays TickResult.contact/term view.
+nb::tuple result_tuple(TickResult&& r, nb::object state) {
   nb::object owner = nb::cast(std::move(r), nb::rv_policy::move);
-  const TickResult& kept = nb::cast<const TickResult&>(owner);
-  return nb::make_tuple(view(kept.torque, owner, true), nb::cast(kept.held), owner);
+  TickResult& kept = nb::cast<TickResult&>(owner);
+  nb::object held = nb::steal(PyTuple_New(static_cast<Py_ssize_t>(kept.held.size())));
+  for (size_t k = 0; k < kept.held.size(); ++k)
+    PyTuple_SET_ITEM(held.ptr(), k, PyLong_FromLong(kept.held[k]));
+  return nb::make_tuple(view(kept.torque, owner, true), held, state, owner);
+}
+
+// Stack.tick: one call for the whole tick when every level is compiled, its state included.
+nb::tuple stack_tick(Stack& st, const VRef& q, const VRef& v, const std::vector<int>& feet,
+                     const std::vector<int>& order, const nb::list& targets) {
+  // the state moved into its own Python object first, which the tick then reads
+  nb::object state = nb::cast(st.core->robot_state(q, v, st.include_bias), nb::rv_policy::move);
+  const State& s = nb::cast<const State&>(state);
+  std::vector<Terms> terms = level_terms(s, st, order, targets);
+  return result_tuple(solve(s, feet, terms, st), std::move(state));
+}
+
+// Stack.tick_on: the tick on a state already computed (a Python task's terms evaluated on
+// it, or a second contact set at the same state).
+nb::tuple stack_tick_on(Stack& st, const State& s, const std::vector<int>& feet,
+                        const std::vector<int>& order, const nb::list& targets) {
+  std::vector<Terms> terms = level_terms(s, st, order, targets);
+  return result_tuple(solve(s, feet, terms, st), nb::none());
 }
 
 }  // namespace
@@ -663,10 +942,7 @@ NB_MODULE(_core, m) {
   nb::class_<TickResult>(m, "TickResult")
       .def("contact", &contact_view, nb::arg("i"))
       .def("term", &term_view, nb::arg("k"), nb::arg("i"));
-  nb::class_<State>(m, "State")
-      .def("array", &state_view, nb::arg("i"))
-      .def("tick", &tick, nb::arg("feet"), nb::arg("levels"), nb::arg("hold"),
-           nb::arg("lower"), nb::arg("upper"), nb::arg("speed_limits"));
+  nb::class_<State>(m, "State").def("array", &state_view, nb::arg("i"));
 
   nb::class_<Core>(m, "Core")
       .def(nb::init<const std::vector<std::string>&, const std::vector<int>&, const Mat&,
@@ -681,5 +957,23 @@ NB_MODULE(_core, m) {
            nb::arg("foot"), nb::arg("anchor_rotation"), nb::arg("anchor_translation"))
       .def("sole_rotation_in_base", &Core::sole_rotation_in_base, nb::arg("joints"),
            nb::arg("foot"));
+
+  nb::class_<Stack>(m, "Stack")
+      .def(
+          "__init__",
+          [](Stack* st, Core& core, const std::vector<int>& kinds, const std::vector<Vec>& params,
+             bool include_bias, bool hold, const Vec& lower, const Vec& upper,
+             const Vec& speed_limits) {
+            if (kinds.size() != params.size())
+              throw std::invalid_argument("one parameter vector per task needed");
+            new (st) Stack{&core, kinds, params, include_bias, hold, lower, upper, speed_limits};
+          },
+          nb::keep_alive<1, 2>(), nb::arg("core"), nb::arg("kinds"), nb::arg("params"),
+          nb::arg("include_bias"), nb::arg("hold"), nb::arg("lower"), nb::arg("upper"),
+          nb::arg("speed_limits"))
+      .def("tick", &stack_tick, nb::arg("q"), nb::arg("v"), nb::arg("feet"), nb::arg("order"),
+           nb::arg("targets"))
+      .def("tick_on", &stack_tick_on, nb::arg("state"), nb::arg("feet"), nb::arg("order"),
+           nb::arg("targets"));
   naowbc::bind_ekf(m);
 }

@@ -3,6 +3,7 @@
 See naowbc.control.compiled and naowbc.control.ekf.
 """
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -15,18 +16,6 @@ class State:
 
         Of (A⁻¹, h, c, ċ, A_G, Ȧ_G v, I_G, İ_G,ang, R_torso, then per foot R, p, J, drift).
         """
-        ...
-
-    def tick(
-        self,
-        feet: list[int],
-        levels: list[tuple[Any, ...]],
-        hold: bool,
-        lower: np.ndarray,
-        upper: np.ndarray,
-        speed_limits: np.ndarray,
-    ) -> tuple[np.ndarray, list[int], TickResult]:
-        """(torque, held joints, the result holding the contact model and the terms)."""
         ...
 
 class TickResult:
@@ -102,3 +91,37 @@ def ekf_update(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(q̂, ẑ, b̂, P, K, y, S) after OrientationEkf.update's arithmetic (cpp/ekf.cpp)."""
     ...
+
+class Stack:
+    """A controller's task stack, packed once: kinds and parameters in ``evaluate``'s layouts."""
+
+    def __init__(
+        self,
+        core: Core,
+        kinds: list[int],
+        params: list[np.ndarray],
+        include_bias: bool,
+        hold: bool,
+        lower: np.ndarray,
+        upper: np.ndarray,
+        speed_limits: np.ndarray,
+    ) -> None: ...
+    def tick(
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        feet: list[int],
+        order: Sequence[int],
+        targets: Sequence[Any],
+    ) -> tuple[np.ndarray, tuple[int, ...], State, TickResult]:
+        """The whole tick at (q, v), every level compiled: (torque, held, state, result)."""
+        ...
+    def tick_on(
+        self,
+        state: State,
+        feet: list[int],
+        order: Sequence[int],
+        targets: Sequence[Any],
+    ) -> tuple[np.ndarray, tuple[int, ...], None, TickResult]:
+        """The tick on ``state``; a Python level's target is its TaskTerms."""
+        ...

@@ -20,10 +20,18 @@ from __future__ import annotations
 
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
-from naowbc.control.compiled import CORES, CompiledCore, default_core
+from naowbc.control.compiled import (
+    CORES,
+    Cached,
+    CompiledCore,
+    CompiledStack,
+    PendingTerms,
+    default_core,
+)
 from naowbc.control.contact import ContactDynamics, contact_dynamics, hold_joints
 from naowbc.control.references import References, Targets
 from naowbc.control.robot_state import RobotState, compute_robot_state
@@ -90,6 +98,13 @@ class WboscController:
         if self.core not in CORES:
             raise ValueError(f"core {self.core!r}: allowed are {', '.join(CORES)}")
         self._compiled = CompiledCore(nao) if self.core == "compiled" else None
+        self._stack = (
+            None
+            if self._compiled is None
+            else self._compiled.stack(self.tasks, include_bias, hold_limits, self._lower,
+                                      self._upper, self._speed_limits)
+        )  # fmt: skip
+        self._order = tuple(range(len(self.tasks)))  # the levels when all tasks are active
 
     def tick(
         self,
@@ -110,17 +125,14 @@ class WboscController:
         second contact set during a contact switch); one the compiled core did not compute
         (the Python core's, or a changed copy) is used as it is, by the Python core.
         """
-        compiled = self._compiled
-        if compiled is not None and (state is None or state.compiled is not None):
-            if state is None:
-                state = compiled.robot_state(q, v, self.include_bias)
-            tasks = self._active(active)
-            torque, contact, terms = compiled.tick(
-                state, feet, tasks, [t.target(targets, feet) for t in tasks], self.hold_limits,
-                self._lower, self._upper, self._speed_limits,
-            )  # fmt: skip
-            solution = WboscSolution(torque=torque, contact=contact, tasks=terms)
-            return ControlTick(torque, state, contact, terms, solution)
+        stack = self._stack
+        if stack is not None and (state is None or state.compiled is not None):
+            order = self._order if active is None else self._active_order(active)
+            tasks = self.tasks
+            torque, state, contact, pending = stack.tick(
+                q, v, state, feet, order, [tasks[i].target(targets, feet) for i in order]
+            )
+            return _compiled_tick(torque, state, contact, stack, pending)
         if state is None:
             state = compute_robot_state(self.nao, self._data, q, v, self.include_bias)
         terms = self.task_terms(state, feet, targets, active)
@@ -156,6 +168,10 @@ class WboscController:
         """The tasks named in ``active`` (default all), in priority order."""
         return self.tasks if active is None else [t for t in self.tasks if t.name in active]
 
+    def _active_order(self, active: Collection[str]) -> tuple[int, ...]:
+        """The indices of the tasks named in ``active``, in priority order."""
+        return tuple(i for i, t in enumerate(self.tasks) if t.name in active)
+
     def _driven_into_limits(self, q: np.ndarray, v: np.ndarray, v_dot: np.ndarray) -> np.ndarray:
         """Joints at a position or speed limit whose acceleration points through it."""
         joints, rates, acc = q[7:], v[6:], v_dot[6:]
@@ -184,6 +200,55 @@ class WboscController:
         old, alpha = refs.blend
         before = self.tick(q, v, old.feet, old.targets, old.active, state=tick.state)
         return tick, (1.0 - alpha) * before.torque + alpha * tick.torque
+
+
+class _CompiledTick(ControlTick):
+    """A compiled tick's :class:`ControlTick`: its terms and solution made on first access.
+
+    Their arrays are the compiled result's views either way; only the Python objects that
+    wrap them (one TaskTerms per level, the WboscSolution) wait until asked for.
+    """
+
+
+def _compiled_terms(tick: Any, _: int) -> tuple[TaskTerms, ...]:
+    stack, pending = tick._pending
+    return stack.terms(pending)
+
+
+def _compiled_solution(tick: Any, _: int) -> WboscSolution:
+    solution = object.__new__(WboscSolution)  # frozen: filled directly, as the tick is
+    fields = solution.__dict__
+    fields["torque"] = tick.torque
+    fields["contact"] = tick.contact
+    fields["tasks"] = tick.terms
+    return solution
+
+
+for _name, _make in (("terms", _compiled_terms), ("solution", _compiled_solution)):
+    _prop = Cached(_make)
+    _prop.__set_name__(_CompiledTick, _name)
+    setattr(_CompiledTick, _name, _prop)
+
+
+def _compiled_tick(
+    torque: np.ndarray,
+    state: RobotState,
+    contact: ContactDynamics,
+    stack: CompiledStack,
+    pending: PendingTerms,
+) -> ControlTick:
+    """The :class:`_CompiledTick` of a compiled tick, filled directly.
+
+    As :mod:`naowbc.control.compiled` fills its results: a frozen dataclass's ``__init__``
+    sets each field by ``object.__setattr__``.
+    """
+    tick = object.__new__(_CompiledTick)
+    fields = tick.__dict__
+    fields["torque"] = torque
+    fields["state"] = state
+    fields["contact"] = contact
+    fields["_pending"] = (stack, pending)
+    return tick
 
 
 def speed_hold_torque(
