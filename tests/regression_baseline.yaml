@@ -67,23 +67,23 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.0006486025853157386
-      - 0.0006486025853158257
+      - 0.0006486025853157367
+      - 0.0006486025853158291
       rms_cp_error_m:
-      - 0.0002803193216247325
-      - 0.00028031932162486114
+      - 0.00028031932162452726
+      - 0.0002803193216247363
       max_com_height_error_m:
-      - 0.00013381298636155892
-      - 0.00013381298636172545
+      - 0.0001338129863615034
+      - 0.00013381298636166994
       max_torso_tilt_deg:
       - 0.06129563756606182
       - 0.06129563756606182
       rms_cam:
-      - 0.00013858401099807333
-      - 0.00013858401099812193
+      - 0.00013858401099806363
+      - 0.00013858401099813342
       peak_cam:
-      - 0.002625632812488764
-      - 0.002625632812488785
+      - 0.0026256328124887617
+      - 0.0026256328124887843
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -99,8 +99,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 0.39264699047560625
-      - 0.3926469904756074
+      - 0.3926469904756059
+      - 0.3926469904756076
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -113,10 +113,10 @@ spread:
       - null
       max_cp_error_m:
       - 0.002612826780858409
-      - 0.0026128267808587726
+      - 0.002612826780858733
       rms_cp_error_m:
-      - 0.0006825718547430103
-      - 0.0006825718547432845
+      - 0.0006825718547429924
+      - 0.000682571854743292
       max_com_height_error_m:
       - 0.00038582333367931376
       - 0.0003858233336793693
@@ -124,8 +124,8 @@ spread:
       - 0.3489045955105437
       - 0.3489045955105437
       rms_cam:
-      - 0.0017506531305662213
-      - 0.0017506531305665287
+      - 0.001750653130566282
+      - 0.0017506531305664728
       peak_cam:
       - 0.010847448995775317
       - 0.01084744899577558
@@ -138,11 +138,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.06399504343830321
-      - 0.06399504343832278
+      - 0.0639950434383037
+      - 0.06399504343832438
       joint_tracking_rms_rad:
-      - 0.0015511366884161093
-      - 0.0015511366884163825
+      - 0.0015511366884161063
+      - 0.0015511366884163645
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -159,11 +159,11 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.002560760595701963
-      - 0.0025607605957021235
+      - 0.0025607605957020203
+      - 0.002560760595702109
       rms_cp_error_m:
-      - 0.0007317221010688867
-      - 0.0007317221010691923
+      - 0.0007317221010688964
+      - 0.0007317221010691607
       max_com_height_error_m:
       - 0.0003924484517333071
       - 0.00039244845173341814
@@ -171,8 +171,8 @@ spread:
       - 0.344056916956958
       - 0.344056916956958
       rms_cam:
-      - 0.001705707210980384
-      - 0.001705707210980563
+      - 0.0017057072109804164
+      - 0.001705707210980564
       peak_cam:
       - 0.010847448995775317
       - 0.01084744899577558
@@ -185,11 +185,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.0723594456978688
-      - 0.07235944569787207
+      - 0.07235944569786827
+      - 0.07235944569787178
       joint_tracking_rms_rad:
-      - 0.0015463862878470798
-      - 0.0015463862878473788
+      - 0.0015463862878470997
+      - 0.0015463862878473753
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -209,8 +209,8 @@ spread:
       - 0.0027188145470211757
       - 0.002718814547021362
       rms_cp_error_m:
-      - 0.0007666897408101939
-      - 0.0007666897408103717
+      - 0.0007666897408101982
+      - 0.0007666897408103154
       max_com_height_error_m:
       - 0.000399881988545181
       - 0.0003998819885453475
@@ -218,8 +218,8 @@ spread:
       - 0.3671556143226194
       - 0.3671556143226194
       rms_cam:
-      - 0.0022215406831870774
-      - 0.002221540683187232
+      - 0.0022215406831870886
+      - 0.002221540683187274
       peak_cam:
       - 0.011756395213358445
       - 0.011756395213358577
@@ -232,11 +232,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.045677732472591964
-      - 0.04567773247261226
+      - 0.04567773247258545
+      - 0.045677732472612725
       joint_tracking_rms_rad:
-      - 0.001416822346040191
-      - 0.0014168223460406153
+      - 0.0014168223460401855
+      - 0.001416822346040616
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -253,48 +253,48 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.03671371174937441
-      - 0.036713711753145264
+      - 0.03671490887142488
+      - 0.03671490887419849
       rms_cp_error_m:
-      - 0.009013457084625469
-      - 0.009013457085138211
+      - 0.009051545483574995
+      - 0.009051545483988944
       max_com_height_error_m:
-      - 0.0022779717913777864
-      - 0.002277971791515454
+      - 0.0022846575166746708
+      - 0.002284657516788191
       max_torso_tilt_deg:
-      - 14.726278924993352
-      - 14.726278925917356
+      - 14.764163560428816
+      - 14.764163561004045
       rms_cam:
-      - 0.030510086789243
-      - 0.030510086789378256
+      - 0.030806952740934656
+      - 0.030806952741026763
       peak_cam:
-      - 0.1807043269258239
-      - 0.18070432692799004
+      - 0.18079203566595828
+      - 0.18079203566780866
       swing_foot_rms_m:
-      - 0.01257288641994279
-      - 0.01257288642024669
+      - 0.012493486763704096
+      - 0.012493486763895315
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.1613856788041588
-      - 1.1613856788155117
+      - 1.1604662946967492
+      - 1.16046629470998
       ball_at_rest:
       - false
       orientation_rms_deg:
-      - 0.1961700595045217
-      - 0.19617005999322543
+      - 0.1771605473671377
+      - 0.1771605476975956
       joint_tracking_rms_rad:
-      - 0.009890396172100998
-      - 0.009890396172287073
+      - 0.0098958371131222
+      - 0.009895837113390744
       switch_torque_jump_nm:
-      - 0.5795298529202735
-      - 0.5795298529292405
+      - 0.5795298529149603
+      - 0.5795298529283304
       peak_speed_ratio:
-      - 1.147413409830715
-      - 1.1474134098324196
+      - 1.148800308901917
+      - 1.1488003089025534
       peak_envelope_excess_nm:
-      - 0.10690632983581416
-      - 0.10690632983660642
+      - 0.0
+      - 0.0
     kick:base:
       status:
       - ok
@@ -303,31 +303,31 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.04656367071310135
-      - 0.046563670713101635
+      - 0.04656367071310136
+      - 0.04656367071310176
       rms_cp_error_m:
-      - 0.026155836512733698
-      - 0.02615583651356859
+      - 0.026155836513078214
+      - 0.026155836514151487
       max_com_height_error_m:
       - 0.002413381413274074
-      - 0.002413381413274185
+      - 0.0024133814132742404
       max_torso_tilt_deg:
-      - 19.4449943928337
-      - 19.444994402133503
+      - 19.444994396511486
+      - 19.44499440890842
       rms_cam:
-      - 0.010945418889365767
-      - 0.010945418893491767
+      - 0.010945418891005943
+      - 0.010945418896486179
       peak_cam:
-      - 0.04262258870259574
-      - 0.042622588702628146
+      - 0.042622588702608294
+      - 0.042622588702652876
       swing_foot_rms_m:
-      - 0.012483654805940587
-      - 0.012483654806872163
+      - 0.012483654806285353
+      - 0.012483654807592625
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.499257225177138
-      - 1.499257225179175
+      - 1.499257225177948
+      - 1.4992572251807375
       ball_at_rest:
       - false
       orientation_rms_deg:
@@ -335,11 +335,11 @@ spread:
       joint_tracking_rms_rad:
       - null
       switch_torque_jump_nm:
-      - 0.07985313040120112
-      - 0.07985313040124575
+      - 0.07985313040120134
+      - 0.0798531304012331
       peak_speed_ratio:
-      - 2.560982638465879
-      - 2.560982638812881
+      - 2.560982638586744
+      - 2.5609826390980226
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -351,31 +351,31 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.04656367071310135
-      - 0.046563670713101635
+      - 0.04656367071310136
+      - 0.04656367071310176
       rms_cp_error_m:
-      - 0.02611064362071421
-      - 0.02611064362094627
+      - 0.02611064362061106
+      - 0.026110643620826077
       max_com_height_error_m:
       - 0.002413381413274074
-      - 0.002413381413274185
+      - 0.0024133814132742404
       max_torso_tilt_deg:
-      - 18.343228332079978
-      - 18.343228337491965
+      - 18.34322833479923
+      - 18.343228339763833
       rms_cam:
-      - 0.010671791772549101
-      - 0.010671791772580088
+      - 0.010671791772555294
+      - 0.010671791772574567
       peak_cam:
-      - 0.041247838981323275
-      - 0.04124783898132363
+      - 0.04124783898132347
+      - 0.04124783898132374
       swing_foot_rms_m:
-      - 0.012124297237717225
-      - 0.012124297239049649
+      - 0.01212429723715997
+      - 0.012124297238381758
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.549629480156905
-      - 1.5496294801569348
+      - 1.5496294801568782
+      - 1.5496294801569341
       ball_at_rest:
       - false
       orientation_rms_deg:
@@ -383,11 +383,11 @@ spread:
       joint_tracking_rms_rad:
       - null
       switch_torque_jump_nm:
-      - 0.07985313040120112
-      - 0.07985313040124575
+      - 0.07985313040120134
+      - 0.0798531304012331
       peak_speed_ratio:
-      - 2.7410814770902316
-      - 2.741081483286388
+      - 2.7410814802415437
+      - 2.7410814859548003
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -400,23 +400,23 @@ spread:
       - 1.2510000000000001
       - 1.2510000000000001
       max_cp_error_m:
-      - 0.08845554377281119
-      - 0.08845561734767506
+      - 0.08845558955892183
+      - 0.08845561614106806
       rms_cp_error_m:
-      - 0.027680681413611186
-      - 0.027680683662262107
+      - 0.027680680873884575
+      - 0.027680684458085476
       max_com_height_error_m:
-      - 0.03233843671669853
-      - 0.03233847543580953
+      - 0.0323384300370374
+      - 0.03233846342218963
       max_torso_tilt_deg:
-      - 45.2084046886251
-      - 45.208456501882075
+      - 45.20839845692732
+      - 45.20843598037595
       rms_cam:
-      - 0.13785140475165514
-      - 0.13785148170295963
+      - 0.13785141006865873
+      - 0.13785142671418324
       peak_cam:
-      - 0.5798099363964829
-      - 0.5798104325269625
+      - 0.5798099490996893
+      - 0.5798101157829577
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -432,8 +432,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 12.863509591847608
-      - 12.863556663973919
+      - 12.86352641139148
+      - 12.86356343628165
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -442,26 +442,26 @@ spread:
       pre_push.fell:
       - false
       pre_push.max_cp_error_m:
-      - 0.06704526013550359
-      - 0.06704526013550766
+      - 0.06704526013550308
+      - 0.06704526013550617
       pre_push.rms_cp_error_m:
-      - 0.011695735893030065
-      - 0.011695735893030175
+      - 0.011695735893030116
+      - 0.01169573589303016
       pre_push.max_com_height_error_m:
-      - 0.0011029515650601285
-      - 0.0011029515650609056
+      - 0.001102951565060184
+      - 0.0011029515650606836
       pre_push.max_torso_tilt_deg:
-      - 5.4468807788721145
-      - 5.446880778872516
+      - 5.446880778872181
+      - 5.446880778872383
       pre_push.rms_cam:
-      - 0.031226963134009085
-      - 0.03122696313401057
+      - 0.03122696313400962
+      - 0.031226963134010095
       pre_push.peak_cam:
-      - 0.154763442826294
-      - 0.1547634428262997
+      - 0.15476344282629773
+      - 0.15476344282630092
       pre_push.peak_speed_ratio:
-      - 1.026272228249485
-      - 1.0262722282497967
+      - 1.0262722282494412
+      - 1.0262722282496668
       pre_push.peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -471,26 +471,26 @@ spread:
       fell:
       - true
       fall_time_s:
-      - 1.457
-      - 1.702
+      - 1.453
+      - 1.982
       max_cp_error_m:
-      - 0.10264592770849235
-      - 0.1550069869981898
+      - 0.10753491990590386
+      - 0.25388555504217075
       rms_cp_error_m:
-      - 0.04585570511199343
-      - 0.06977308811460486
+      - 0.04568691574386045
+      - 0.10093012613009733
       max_com_height_error_m:
-      - 0.03988146681125612
-      - 0.04180287295632193
+      - 0.0409249752640424
+      - 0.05018141357185901
       max_torso_tilt_deg:
-      - 45.025520566649945
-      - 45.18186940155553
+      - 45.000787522505576
+      - 45.11659535686589
       rms_cam:
-      - 0.09021636739398577
-      - 0.10096523853685187
+      - 0.0915194096536486
+      - 0.10375878327846048
       peak_cam:
-      - 0.3179364475199792
-      - 0.38805175738157144
+      - 0.2605350414528721
+      - 0.37550576678774866
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -506,8 +506,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 13.58372801370802
-      - 13.585420368759902
+      - 13.580691793230407
+      - 13.989215329268308
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -516,26 +516,26 @@ spread:
       pre_push.fell:
       - false
       pre_push.max_cp_error_m:
-      - 0.07201634643323497
-      - 0.07201634643323512
+      - 0.07201634643323503
+      - 0.07201634643323533
       pre_push.rms_cp_error_m:
-      - 0.012181294519480829
-      - 0.012181294519480851
+      - 0.012181294519480846
+      - 0.012181294519480912
       pre_push.max_com_height_error_m:
-      - 0.0008009368938149963
-      - 0.0008009368938151074
+      - 0.0008009368938149408
+      - 0.0008009368938150518
       pre_push.max_torso_tilt_deg:
-      - 4.073654099312034
+      - 4.073654099312123
       - 4.073654099312123
       pre_push.rms_cam:
-      - 0.021932491721865306
-      - 0.021932491721865354
+      - 0.02193249172186536
+      - 0.02193249172186542
       pre_push.peak_cam:
-      - 0.09595823397575876
-      - 0.09595823397575966
+      - 0.095958233975759
+      - 0.09595823397576017
       pre_push.peak_speed_ratio:
-      - 1.0167934092704198
-      - 1.016793409270432
+      - 1.0167934092704267
+      - 1.0167934092704327
       pre_push.peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -548,23 +548,23 @@ spread:
       - 1.593
       - 1.593
       max_cp_error_m:
-      - 0.06394965195714993
-      - 0.06394965195715019
+      - 0.06394965195714986
+      - 0.06394965195715012
       rms_cp_error_m:
-      - 0.029237875106469798
+      - 0.029237875106469708
       - 0.029237875106469906
       max_com_height_error_m:
       - 0.0027653868605462817
       - 0.0027653868605463927
       max_torso_tilt_deg:
-      - 45.056113643214836
-      - 45.05611364321654
+      - 45.05611364321532
+      - 45.05611364321647
       rms_cam:
-      - 0.10094394465852669
-      - 0.10094394465853011
+      - 0.10094394465852748
+      - 0.10094394465852992
       peak_cam:
-      - 0.24638824515645316
-      - 0.24638824515646685
+      - 0.24638824515645677
+      - 0.2463882451564654
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -580,8 +580,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 0.9974994296862749
-      - 0.997499429686276
+      - 0.9974994296862718
+      - 0.9974994296862756
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -590,26 +590,26 @@ spread:
       pre_push.fell:
       - false
       pre_push.max_cp_error_m:
-      - 0.06394965195714993
-      - 0.06394965195715019
+      - 0.06394965195714986
+      - 0.06394965195715012
       pre_push.rms_cp_error_m:
-      - 0.011457107442403087
-      - 0.011457107442403166
+      - 0.011457107442403061
+      - 0.011457107442403133
       pre_push.max_com_height_error_m:
-      - 0.001637872881929403
+      - 0.0016378728819294586
       - 0.001637872881929625
       pre_push.max_torso_tilt_deg:
       - 4.73716129165248
       - 4.737161291652558
       pre_push.rms_cam:
-      - 0.02848510394906976
-      - 0.028485103949069997
+      - 0.028485103949069772
+      - 0.028485103949069904
       pre_push.peak_cam:
-      - 0.16844632315809285
-      - 0.16844632315809424
+      - 0.16844632315809263
+      - 0.16844632315809338
       pre_push.peak_speed_ratio:
-      - 0.9974994296862749
-      - 0.997499429686276
+      - 0.9974994296862718
+      - 0.9974994296862756
       pre_push.peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -622,22 +622,22 @@ spread:
       - null
       max_cp_error_m:
       - 0.0655498671834674
-      - 0.06554986718346759
+      - 0.06554986718346753
       rms_cp_error_m:
-      - 0.016708943300244108
-      - 0.01670894330024417
+      - 0.0167089433002441
+      - 0.016708943300244156
       max_com_height_error_m:
-      - 0.0004054216825276069
+      - 0.0004054216825275514
       - 0.00040542168252771793
       max_torso_tilt_deg:
-      - 33.344253189004455
-      - 33.344253189004995
+      - 33.344253189004405
+      - 33.34425318900468
       rms_cam:
-      - 0.05325504825658624
-      - 0.05325504825658709
+      - 0.0532550482565865
+      - 0.053255048256586876
       peak_cam:
-      - 0.19532861138139407
-      - 0.19532861138139498
+      - 0.1953286113813942
+      - 0.1953286113813955
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -654,38 +654,38 @@ spread:
       - null
       peak_speed_ratio:
       - 1.246752217776745
-      - 1.2467522177767472
+      - 1.2467522177767474
       peak_envelope_excess_nm:
-      - 0.34034596264360406
-      - 0.3403459626436119
+      - 0.34034596264360606
+      - 0.34034596264361316
       pre_push.status:
       - ok
       pre_push.fell:
       - false
       pre_push.max_cp_error_m:
       - 0.0655498671834674
-      - 0.06554986718346759
+      - 0.06554986718346753
       pre_push.rms_cp_error_m:
       - 0.011850915711949227
-      - 0.011850915711949265
+      - 0.011850915711949251
       pre_push.max_com_height_error_m:
-      - 0.00040490108965118843
+      - 0.0004049010896511329
       - 0.00040490108965129945
       pre_push.max_torso_tilt_deg:
       - 3.9126388452754277
       - 3.9126388452755214
       pre_push.rms_cam:
-      - 0.028647603387655585
-      - 0.028647603387655703
+      - 0.02864760338765564
+      - 0.028647603387655738
       pre_push.peak_cam:
-      - 0.17207371031922764
-      - 0.1720737103192285
+      - 0.17207371031922802
+      - 0.1720737103192287
       pre_push.peak_speed_ratio:
       - 1.246752217776745
-      - 1.2467522177767472
+      - 1.2467522177767474
       pre_push.peak_envelope_excess_nm:
-      - 0.34034596264360406
-      - 0.3403459626436119
+      - 0.34034596264360606
+      - 0.34034596264361316
     push_cp_20n:base:
       status:
       - ok
@@ -694,23 +694,23 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.052858662934956904
-      - 0.05285866293495703
+      - 0.0528586629349568
+      - 0.052858662934957154
       rms_cp_error_m:
-      - 0.014757550447076483
-      - 0.014757550447076906
+      - 0.014757550447076473
+      - 0.014757550447076762
       max_com_height_error_m:
-      - 0.0033461830655974745
-      - 0.003346183065597863
+      - 0.003346183065597308
+      - 0.0033461830655979186
       max_torso_tilt_deg:
       - 10.006817564461098
-      - 10.006817564461464
+      - 10.006817564461427
       rms_cam:
-      - 0.02341790938839986
-      - 0.023417909388400274
+      - 0.02341790938839968
+      - 0.023417909388400077
       peak_cam:
-      - 0.11111448574571137
-      - 0.11111448574571343
+      - 0.11111448574571034
+      - 0.11111448574571307
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -726,8 +726,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 1.1579513852335124
-      - 1.157951385233597
+      - 1.1579513852335845
+      - 1.1579513852337358
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -736,26 +736,26 @@ spread:
       pre_push.fell:
       - false
       pre_push.max_cp_error_m:
-      - 0.052858662934956904
-      - 0.05285866293495703
+      - 0.0528586629349568
+      - 0.052858662934957154
       pre_push.rms_cp_error_m:
-      - 0.009429472553641684
-      - 0.009429472553641712
+      - 0.009429472553641656
+      - 0.009429472553641715
       pre_push.max_com_height_error_m:
-      - 0.0014598354917610412
+      - 0.0014598354917609857
       - 0.0014598354917611522
       pre_push.max_torso_tilt_deg:
       - 4.8416607722958585
       - 4.8416607722960086
       pre_push.rms_cam:
-      - 0.022145369003965007
-      - 0.02214536900396538
+      - 0.02214536900396476
+      - 0.022145369003965517
       pre_push.peak_cam:
-      - 0.11111448574571137
-      - 0.11111448574571343
+      - 0.11111448574571034
+      - 0.11111448574571307
       pre_push.peak_speed_ratio:
       - 1.0400975114560918
-      - 1.0400975114560986
+      - 1.0400975114560962
       pre_push.peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -765,11 +765,11 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.0006486025853157682
-    rms_cp_error_m: 0.0002803193216248136
-    max_com_height_error_m: 0.00013381298636172545
+    rms_cp_error_m: 0.00028031932162452726
+    max_com_height_error_m: 0.00013381298636166994
     max_torso_tilt_deg: 0.06129563756606182
-    rms_cam: 0.00013858401099807333
-    peak_cam: 0.0026256328124887682
+    rms_cam: 0.00013858401099806363
+    peak_cam: 0.0026256328124887626
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -777,18 +777,18 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 0.3926469904756074
+    peak_speed_ratio: 0.3926469904756076
     peak_envelope_excess_nm: 0.0
   push_cp_20n:base:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.052858662934956904
-    rms_cp_error_m: 0.014757550447076906
-    max_com_height_error_m: 0.0033461830655978075
-    max_torso_tilt_deg: 10.006817564461098
-    rms_cam: 0.02341790938839986
-    peak_cam: 0.11111448574571137
+    max_cp_error_m: 0.0528586629349568
+    rms_cp_error_m: 0.014757550447076762
+    max_com_height_error_m: 0.0033461830655976965
+    max_torso_tilt_deg: 10.006817564461134
+    rms_cam: 0.023417909388399733
+    peak_cam: 0.11111448574571119
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -796,28 +796,28 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 1.1579513852335803
+    peak_speed_ratio: 1.1579513852336583
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
-    pre_push.max_cp_error_m: 0.052858662934956904
-    pre_push.rms_cp_error_m: 0.009429472553641684
-    pre_push.max_com_height_error_m: 0.0014598354917610412
+    pre_push.max_cp_error_m: 0.0528586629349568
+    pre_push.rms_cp_error_m: 0.009429472553641656
+    pre_push.max_com_height_error_m: 0.0014598354917609857
     pre_push.max_torso_tilt_deg: 4.8416607722958585
-    pre_push.rms_cam: 0.022145369003965007
-    pre_push.peak_cam: 0.11111448574571137
-    pre_push.peak_speed_ratio: 1.0400975114560918
+    pre_push.rms_cam: 0.022145369003965094
+    pre_push.peak_cam: 0.11111448574571119
+    pre_push.peak_speed_ratio: 1.040097511456095
     pre_push.peak_envelope_excess_nm: 0.0
   push_15n_20n:cp:
     status: fell
     fell: true
     fall_time_s: 1.2510000000000001
-    max_cp_error_m: 0.0884556158660537
-    rms_cp_error_m: 0.027680682378830652
-    max_com_height_error_m: 0.03233843671669853
-    max_torso_tilt_deg: 45.2084046886251
-    rms_cam: 0.1378514112805467
-    peak_cam: 0.5798099519949066
+    max_cp_error_m: 0.08845561614106806
+    rms_cp_error_m: 0.027680682605978352
+    max_com_height_error_m: 0.032338437724829444
+    max_torso_tilt_deg: 45.20840562916701
+    rms_cam: 0.13785141006865873
+    peak_cam: 0.5798099490996893
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -825,28 +825,28 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 12.863556663973919
+    peak_speed_ratio: 12.86355564182647
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
-    pre_push.max_cp_error_m: 0.06704526013550359
-    pre_push.rms_cp_error_m: 0.011695735893030065
-    pre_push.max_com_height_error_m: 0.0011029515650601285
-    pre_push.max_torso_tilt_deg: 5.4468807788721145
-    pre_push.rms_cam: 0.031226963134009085
-    pre_push.peak_cam: 0.154763442826294
-    pre_push.peak_speed_ratio: 1.026272228249485
+    pre_push.max_cp_error_m: 0.06704526013550358
+    pre_push.rms_cp_error_m: 0.011695735893030124
+    pre_push.max_com_height_error_m: 0.001102951565060184
+    pre_push.max_torso_tilt_deg: 5.446880778872248
+    pre_push.rms_cam: 0.03122696313400962
+    pre_push.peak_cam: 0.15476344282629773
+    pre_push.peak_speed_ratio: 1.0262722282494678
     pre_push.peak_envelope_excess_nm: 0.0
   push_15n_20n:cp+cam:
     status: fell
     fell: true
-    fall_time_s: 1.457
-    max_cp_error_m: 0.10870528329893539
-    rms_cp_error_m: 0.04641331511451471
-    max_com_height_error_m: 0.04178291793056696
-    max_torso_tilt_deg: 45.025520566649945
-    rms_cam: 0.10026116119565956
-    peak_cam: 0.37410120287721177
+    fall_time_s: 1.455
+    max_cp_error_m: 0.10753491990590386
+    rms_cp_error_m: 0.04568691574386045
+    max_com_height_error_m: 0.0409249752640424
+    max_torso_tilt_deg: 45.000787522505576
+    rms_cam: 0.10247805214716645
+    peak_cam: 0.37550576678774866
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -854,72 +854,72 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 13.58516476235498
+    peak_speed_ratio: 13.58620706139372
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
-    pre_push.max_cp_error_m: 0.07201634643323497
-    pre_push.rms_cp_error_m: 0.012181294519480834
-    pre_push.max_com_height_error_m: 0.0008009368938149963
-    pre_push.max_torso_tilt_deg: 4.073654099312034
-    pre_push.rms_cam: 0.021932491721865354
-    pre_push.peak_cam: 0.09595823397575905
-    pre_push.peak_speed_ratio: 1.0167934092704198
+    pre_push.max_cp_error_m: 0.07201634643323504
+    pre_push.rms_cp_error_m: 0.012181294519480855
+    pre_push.max_com_height_error_m: 0.0008009368938149408
+    pre_push.max_torso_tilt_deg: 4.073654099312123
+    pre_push.rms_cam: 0.02193249172186539
+    pre_push.peak_cam: 0.09595823397576017
+    pre_push.peak_speed_ratio: 1.0167934092704327
     pre_push.peak_envelope_excess_nm: 0.0
   kick:base:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.04656367071310155
-    rms_cp_error_m: 0.026155836513420645
-    max_com_height_error_m: 0.002413381413274074
-    max_torso_tilt_deg: 19.44499440087405
-    rms_cam: 0.010945418892912293
-    peak_cam: 0.042622588702628146
-    swing_foot_rms_m: 0.012483654806804393
+    max_cp_error_m: 0.046563670713101524
+    rms_cp_error_m: 0.02615583651384462
+    max_com_height_error_m: 0.0024133814132742404
+    max_torso_tilt_deg: 19.444994405248536
+    rms_cam: 0.010945418894874864
+    peak_cam: 0.04262258870263829
+    swing_foot_rms_m: 0.01248365480719155
     ball_distance_m: null
-    ball_speed_mps: 1.499257225179175
+    ball_speed_mps: 1.4992572251798721
     ball_at_rest: false
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
-    switch_torque_jump_nm: 0.07985313040122022
-    peak_speed_ratio: 2.560982638812881
+    switch_torque_jump_nm: 0.0798531304012331
+    peak_speed_ratio: 2.5609826389391825
     peak_envelope_excess_nm: 0.0
   kick:spl_ball:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.04656367071310155
-    rms_cp_error_m: 0.02611064362094627
-    max_com_height_error_m: 0.002413381413274074
-    max_torso_tilt_deg: 18.343228332079978
-    rms_cam: 0.010671791772549101
-    peak_cam: 0.041247838981323545
-    swing_foot_rms_m: 0.012124297239049649
+    max_cp_error_m: 0.046563670713101524
+    rms_cp_error_m: 0.02611064362075511
+    max_com_height_error_m: 0.0024133814132742404
+    max_torso_tilt_deg: 18.343228336523556
+    rms_cam: 0.01067179177257185
+    peak_cam: 0.04124783898132354
+    swing_foot_rms_m: 0.012124297237954853
     ball_distance_m: null
     ball_speed_mps: 1.5496294801569057
     ball_at_rest: false
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
-    switch_torque_jump_nm: 0.07985313040122022
-    peak_speed_ratio: 2.7410814770902316
+    switch_torque_jump_nm: 0.0798531304012331
+    peak_speed_ratio: 2.7410814821928304
     peak_envelope_excess_nm: 0.0
   emulated_balance:ekf:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.0026128267808584902
-    rms_cp_error_m: 0.0006825718547432215
+    max_cp_error_m: 0.0026128267808585193
+    rms_cp_error_m: 0.0006825718547431884
     max_com_height_error_m: 0.00038582333367931376
     max_torso_tilt_deg: 0.3489045955105437
-    rms_cam: 0.001750653130566309
+    rms_cam: 0.001750653130566282
     peak_cam: 0.01084744899577558
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.06399504343830321
-    joint_tracking_rms_rad: 0.001551136688416121
+    orientation_rms_deg: 0.0639950434383037
+    joint_tracking_rms_rad: 0.0015511366884161258
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09736163079626277
     peak_envelope_excess_nm: 0.0
@@ -927,18 +927,18 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.002560760595702067
-    rms_cp_error_m: 0.0007317221010688867
-    max_com_height_error_m: 0.0003924484517333071
+    max_cp_error_m: 0.002560760595702109
+    rms_cp_error_m: 0.0007317221010690394
+    max_com_height_error_m: 0.00039244845173341814
     max_torso_tilt_deg: 0.344056916956958
-    rms_cam: 0.0017057072109805094
+    rms_cam: 0.0017057072109804832
     peak_cam: 0.01084744899577558
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.0723594456978688
-    joint_tracking_rms_rad: 0.0015463862878470798
+    orientation_rms_deg: 0.07235944569786827
+    joint_tracking_rms_rad: 0.0015463862878471073
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09736163079626277
     peak_envelope_excess_nm: 0.0
@@ -946,37 +946,37 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.03671371174937441
-    rms_cp_error_m: 0.009013457085138211
-    max_com_height_error_m: 0.002277971791515454
-    max_torso_tilt_deg: 14.726278925917356
-    rms_cam: 0.030510086789378256
-    peak_cam: 0.18070432692799004
-    swing_foot_rms_m: 0.01257288642024669
+    max_cp_error_m: 0.0367149088734912
+    rms_cp_error_m: 0.009051545483619817
+    max_com_height_error_m: 0.00228465751670226
+    max_torso_tilt_deg: 14.764163560428816
+    rms_cam: 0.030806952740934656
+    peak_cam: 0.18079203566645546
+    swing_foot_rms_m: 0.012493486763708444
     ball_distance_m: null
-    ball_speed_mps: 1.1613856788041588
+    ball_speed_mps: 1.1604662947042172
     ball_at_rest: false
-    orientation_rms_deg: 0.19617005999322543
-    joint_tracking_rms_rad: 0.009890396172100998
-    switch_torque_jump_nm: 0.5795298529202735
-    peak_speed_ratio: 1.1474134098324196
-    peak_envelope_excess_nm: 0.10690632983660642
+    orientation_rms_deg: 0.1771605474119883
+    joint_tracking_rms_rad: 0.009895837113250773
+    switch_torque_jump_nm: 0.5795298529223615
+    peak_speed_ratio: 1.1488003089021588
+    peak_envelope_excess_nm: 0.0
   emulated_balance:v6:
     status: ok
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.0027188145470211783
-    rms_cp_error_m: 0.0007666897408103289
+    rms_cp_error_m: 0.0007666897408102767
     max_com_height_error_m: 0.000399881988545181
     max_torso_tilt_deg: 0.3671556143226194
-    rms_cam: 0.002221540683187126
+    rms_cam: 0.0022215406831871385
     peak_cam: 0.011756395213358514
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.045677732472597016
-    joint_tracking_rms_rad: 0.001416822346040191
+    orientation_rms_deg: 0.04567773247260035
+    joint_tracking_rms_rad: 0.0014168223460401855
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09333220956992937
     peak_envelope_excess_nm: 0.0
@@ -984,12 +984,12 @@ results:
     status: fell
     fell: true
     fall_time_s: 1.593
-    max_cp_error_m: 0.06394965195715005
-    rms_cp_error_m: 0.029237875106469798
-    max_com_height_error_m: 0.0027653868605462817
-    max_torso_tilt_deg: 45.056113643215014
-    rms_cam: 0.10094394465852684
-    peak_cam: 0.2463882451564552
+    max_cp_error_m: 0.06394965195715009
+    rms_cp_error_m: 0.029237875106469895
+    max_com_height_error_m: 0.0027653868605463927
+    max_torso_tilt_deg: 45.05611364321548
+    rms_cam: 0.1009439446585278
+    peak_cam: 0.24638824515645677
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -997,28 +997,28 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 0.9974994296862749
+    peak_speed_ratio: 0.9974994296862718
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
-    pre_push.max_cp_error_m: 0.06394965195715005
-    pre_push.rms_cp_error_m: 0.011457107442403115
-    pre_push.max_com_height_error_m: 0.001637872881929403
+    pre_push.max_cp_error_m: 0.06394965195715009
+    pre_push.rms_cp_error_m: 0.011457107442403127
+    pre_push.max_com_height_error_m: 0.001637872881929514
     pre_push.max_torso_tilt_deg: 4.73716129165248
-    pre_push.rms_cam: 0.02848510394906976
-    pre_push.peak_cam: 0.16844632315809285
-    pre_push.peak_speed_ratio: 0.9974994296862749
+    pre_push.rms_cam: 0.028485103949069814
+    pre_push.peak_cam: 0.16844632315809296
+    pre_push.peak_speed_ratio: 0.9974994296862718
     pre_push.peak_envelope_excess_nm: 0.0
   push_15n_20n:cp+flywheel_ideal:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.0655498671834674
-    rms_cp_error_m: 0.016708943300244125
-    max_com_height_error_m: 0.0004054216825276624
-    max_torso_tilt_deg: 33.344253189004455
-    rms_cam: 0.053255048256586564
-    peak_cam: 0.19532861138139415
+    max_cp_error_m: 0.06554986718346749
+    rms_cp_error_m: 0.01670894330024411
+    max_com_height_error_m: 0.0004054216825275514
+    max_torso_tilt_deg: 33.344253189004405
+    rms_cam: 0.05325504825658662
+    peak_cam: 0.1953286113813942
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -1026,15 +1026,15 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 1.2467522177767467
-    peak_envelope_excess_nm: 0.34034596264360745
+    peak_speed_ratio: 1.2467522177767458
+    peak_envelope_excess_nm: 0.34034596264360994
     pre_push.status: ok
     pre_push.fell: false
-    pre_push.max_cp_error_m: 0.0655498671834674
-    pre_push.rms_cp_error_m: 0.011850915711949227
-    pre_push.max_com_height_error_m: 0.00040490108965118843
+    pre_push.max_cp_error_m: 0.06554986718346749
+    pre_push.rms_cp_error_m: 0.011850915711949243
+    pre_push.max_com_height_error_m: 0.0004049010896511329
     pre_push.max_torso_tilt_deg: 3.9126388452755214
-    pre_push.rms_cam: 0.02864760338765569
-    pre_push.peak_cam: 0.172073710319228
-    pre_push.peak_speed_ratio: 1.2467522177767467
-    pre_push.peak_envelope_excess_nm: 0.34034596264360745
+    pre_push.rms_cam: 0.02864760338765566
+    pre_push.peak_cam: 0.1720737103192281
+    pre_push.peak_speed_ratio: 1.2467522177767458
+    pre_push.peak_envelope_excess_nm: 0.34034596264360994
