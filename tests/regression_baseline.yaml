@@ -10,6 +10,9 @@ suite:
   duration: 3.0
 - scenario: ../scenarios/push_cp_20N.yaml
   duration: 3.0
+- scenario: ../scenarios/push_cp_20N.yaml
+  variant: ideal
+  duration: 3.0
 - scenario: ../scenarios/push_15N_20N.yaml
   variant: cp
   duration: 3.0
@@ -759,6 +762,80 @@ spread:
       pre_push.peak_envelope_excess_nm:
       - 0.0
       - 0.0
+    push_cp_20n:ideal:
+      status:
+      - fell
+      fell:
+      - true
+      fall_time_s:
+      - 1.601
+      - 2.085
+      max_cp_error_m:
+      - 0.08448624765617221
+      - 0.49888890549257126
+      rms_cp_error_m:
+      - 0.027478698018303705
+      - 0.15931405949318703
+      max_com_height_error_m:
+      - 0.03291080713755126
+      - 0.10506722757905201
+      max_torso_tilt_deg:
+      - 34.749476838695664
+      - 45.13061223670066
+      rms_cam:
+      - 0.15017257351361038
+      - 0.20741945357320038
+      peak_cam:
+      - 0.5460385731982375
+      - 0.7952087684669322
+      swing_foot_rms_m:
+      - null
+      ball_distance_m:
+      - null
+      ball_speed_mps:
+      - null
+      ball_at_rest:
+      - null
+      orientation_rms_deg:
+      - null
+      joint_tracking_rms_rad:
+      - null
+      switch_torque_jump_nm:
+      - null
+      peak_speed_ratio:
+      - 30.54872356285623
+      - 71.6913122411228
+      peak_envelope_excess_nm:
+      - 27.376800000000003
+      - 27.376800000000003
+      pre_push.status:
+      - ok
+      pre_push.fell:
+      - false
+      pre_push.max_cp_error_m:
+      - 0.05541476057203527
+      - 0.05541476057203565
+      pre_push.rms_cp_error_m:
+      - 0.009895731757189594
+      - 0.009895731757189616
+      pre_push.max_com_height_error_m:
+      - 0.00041791172914196206
+      - 0.0004179117291420731
+      pre_push.max_torso_tilt_deg:
+      - 4.401220064284843
+      - 4.401220064285258
+      pre_push.rms_cam:
+      - 0.021908429223993497
+      - 0.02190842922399471
+      pre_push.peak_cam:
+      - 0.11102715687262639
+      - 0.11102715687263215
+      pre_push.peak_speed_ratio:
+      - 1.3057660808542269
+      - 1.305766080854235
+      pre_push.peak_envelope_excess_nm:
+      - 0.5538119696153819
+      - 0.5538119696154435
 results:
   balance_left:base:
     status: ok
@@ -1038,3 +1115,32 @@ results:
     pre_push.peak_cam: 0.1720737103192281
     pre_push.peak_speed_ratio: 1.2467522177767458
     pre_push.peak_envelope_excess_nm: 0.34034596264360994
+  push_cp_20n:ideal:
+    status: fell
+    fell: true
+    fall_time_s: 1.601
+    max_cp_error_m: 0.08614721294146382
+    rms_cp_error_m: 0.03285358974161814
+    max_com_height_error_m: 0.06317443782273754
+    max_torso_tilt_deg: 45.09767879431079
+    rms_cam: 0.20741945357320038
+    peak_cam: 0.7952087684669322
+    swing_foot_rms_m: null
+    ball_distance_m: null
+    ball_speed_mps: null
+    ball_at_rest: null
+    orientation_rms_deg: null
+    joint_tracking_rms_rad: null
+    switch_torque_jump_nm: null
+    peak_speed_ratio: 44.224227416030665
+    peak_envelope_excess_nm: 27.376800000000003
+    pre_push.status: ok
+    pre_push.fell: false
+    pre_push.max_cp_error_m: 0.055414760572035406
+    pre_push.rms_cp_error_m: 0.0098957317571896
+    pre_push.max_com_height_error_m: 0.00041791172914196206
+    pre_push.max_torso_tilt_deg: 4.401220064284843
+    pre_push.rms_cam: 0.021908429223993497
+    pre_push.peak_cam: 0.11102715687262639
+    pre_push.peak_speed_ratio: 1.3057660808542277
+    pre_push.peak_envelope_excess_nm: 0.5538119696153884
