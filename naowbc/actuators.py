@@ -56,6 +56,19 @@ class JointMotors:
         lower, upper = self.torque_bounds(velocity_rad_s)
         return np.minimum(np.maximum(torque_nm, lower), upper)
 
+    def torque_bounds_over_step(
+        self, start_rad_s: np.ndarray, end_rad_s: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """``(lower, upper)``: the torques reachable at some speed of a step.
+
+        The torques the motors can give at some speed between ``start_rad_s`` and
+        ``end_rad_s``: the union of the envelopes at the two speeds (each bound is monotonic
+        in the speed).
+        """
+        lower_start, upper_start = self.torque_bounds(start_rad_s)
+        lower_end, upper_end = self.torque_bounds(end_rad_s)
+        return np.minimum(lower_start, lower_end), np.maximum(upper_start, upper_end)
+
     def envelope_excess_nm(
         self, torque_nm: np.ndarray, start_rad_s: np.ndarray, end_rad_s: np.ndarray
     ) -> np.ndarray:
@@ -68,9 +81,7 @@ class JointMotors:
         last axis: ``(n, na)`` arrays of n steps give the n steps' values, ``(na,)`` a
         0-d array.
         """
-        lower_start, upper_start = self.torque_bounds(start_rad_s)
-        lower_end, upper_end = self.torque_bounds(end_rad_s)
-        upper, lower = np.maximum(upper_start, upper_end), np.minimum(lower_start, lower_end)
+        lower, upper = self.torque_bounds_over_step(start_rad_s, end_rad_s)
         excess = np.maximum(torque_nm - upper, lower - torque_nm)
         return np.asarray(np.max(excess, axis=-1, initial=0.0))
 

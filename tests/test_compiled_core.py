@@ -320,7 +320,7 @@ def test_a_state_the_compiled_core_did_not_compute_is_used_as_it_is(nao, rng):
     feet = ("left",)
     q, v = random_state(nao, rng, "left")
     controller = WboscController(nao, stack(feet), core="compiled")
-    s = controller._compiled.robot_state(q, v)
+    s = CompiledCore.of(nao).robot_state(q, v)  # the core the controller shares
     tg = targets(s, rng)
     moved = dataclasses.replace(s, com_world=s.com_world + [0.0, 0.0, 0.01])
     assert moved.compiled is None
@@ -329,6 +329,31 @@ def test_a_state_the_compiled_core_did_not_compute_is_used_as_it_is(nao, rng):
     reference = WboscController(nao, stack(feet), core="python").tick(q, v, feet, tg, state=moved)
     np.testing.assert_array_equal(tick.torque, reference.torque)
     assert not np.allclose(tick.torque, controller.tick(q, v, feet, tg).torque)
+
+
+def test_one_compiled_core_per_model_shared_without_carrying_state(nao, nao_full, rng):
+    """``CompiledCore.of``: one core per model, whose calls carry nothing between them.
+
+    The controller, its virtual robot and its loop share the core of their model. That is
+    safe only if each call computes from its arguments alone: a state computed after the
+    other calls (a sync and the sole kinematics at another configuration) is bit for bit
+    the one a fresh core computes.
+    """
+    shared = CompiledCore.of(nao)
+    assert CompiledCore.of(nao) is shared and CompiledCore.of(nao_full) is not shared
+    q, v = random_state(nao, rng, "left")
+    other_q, other_v = random_state(nao, rng, "double")
+    anchor = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, 0.3), np.array([0.1, 0.05, 0.0]))
+    shared.sync(other_q, other_v, np.eye(3), "right", anchor)
+    shared.sole_rotation_in_base(other_q[7:], "left")
+    after, fresh = shared.robot_state(q, v), CompiledCore(nao).robot_state(q, v)
+    for name in STATE_FIELDS:
+        np.testing.assert_array_equal(getattr(after, name), getattr(fresh, name), name)
+    for side in ("left", "right"):
+        for name in FRAME_FIELDS:
+            np.testing.assert_array_equal(
+                getattr(after.feet[side], name), getattr(fresh.feet[side], name), name
+            )
 
 
 # NAO as the emulated kick locks it: 5-joint legs, no head or elbows (na = 14). Its two

@@ -712,8 +712,8 @@ class EmulatedBackend(OnDartWorld, Backend):
         # the step's real end speed (DART's contact and friction solve, a gear engaging in
         # its play) leaves it outside the envelope at every speed of the step, the motor
         # could not have given it: the step is taken again with the torque clipped there.
-        lower, upper = self._envelope_over_step(qd, self.sim.velocities[idx], limit)
-        inside = np.clip(motor, lower, upper)
+        lower, upper = motors.torque_bounds_over_step(qd, self.sim.velocities[idx])
+        inside = np.clip(motor, np.clip(lower, -limit, limit), np.clip(upper, -limit, limit))
         if (inside != motor).any():
             self._restore_state(saved)
             motor = inside
@@ -728,24 +728,6 @@ class EmulatedBackend(OnDartWorld, Backend):
         tau = self._forces[idx] + impulses / h
         self.sim.record_physics_step(motor[: self.nao.na])
         return y, tau, motor
-
-    def _envelope_over_step(
-        self, start: np.ndarray, end: np.ndarray, limit: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """The torques the motors can give at some speed between ``start`` and ``end``.
-
-        The union of the envelopes at the step's start and end speeds (each bound is
-        monotonic in the speed), clipped to ``±limit``:
-        :meth:`~naowbc.actuators.JointMotors.envelope_excess_nm`'s rule.
-        """
-        motors = self.servos.motors
-        (lower_0, upper_0), (lower_1, upper_1) = (
-            motors.torque_bounds(start),
-            motors.torque_bounds(end),
-        )
-        lower = np.clip(np.minimum(lower_0, lower_1), -limit, limit)
-        upper = np.clip(np.maximum(upper_0, upper_1), -limit, limit)
-        return lower, upper
 
     def _motor_torques(
         self,

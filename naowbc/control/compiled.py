@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import enum
 import os
+import weakref
 from collections.abc import Sequence
 from typing import Any
 
@@ -55,6 +56,14 @@ def default_core() -> str:
     core = os.environ.get(CORE_ENV, "compiled")
     if core not in CORES:
         raise ValueError(f"{CORE_ENV}={core!r}: allowed are {', '.join(CORES)}")
+    return core
+
+
+def resolve_core(core: str | None) -> str:
+    """``core`` (``compiled`` or ``python``) checked, or :func:`default_core` for None."""
+    core = default_core() if core is None else core
+    if core not in CORES:
+        raise ValueError(f"core {core!r}: allowed are {', '.join(CORES)}")
     return core
 
 
@@ -101,7 +110,23 @@ def _packed(task: Task, na: int) -> tuple[int, np.ndarray]:
 
 
 class CompiledCore:
-    """The compiled core on ``nao``'s model."""
+    """The compiled core on ``nao``'s model.
+
+    :meth:`of` gives every user of one model (a controller, its virtual robot, its loop's
+    encoder kinematics) the same instance: each call computes from its arguments alone
+    (the core's Pinocchio workspace keeps nothing between calls), so sharing is safe and
+    the model is converted once.
+    """
+
+    _shared: weakref.WeakKeyDictionary[NaoModel, CompiledCore] = weakref.WeakKeyDictionary()
+
+    @classmethod
+    def of(cls, nao: NaoModel) -> CompiledCore:
+        """The one compiled core on ``nao``'s model, made on first use."""
+        core = cls._shared.get(nao)
+        if core is None:
+            core = cls._shared[nao] = cls(nao)
+        return core
 
     def __init__(self, nao: NaoModel) -> None:
         model = nao.model
@@ -167,25 +192,13 @@ class CompiledCore:
         """One tick's torque, contact model and task terms on ``state`` for ``tasks``.
 
         For a stack used once (a test's); a controller packs its stack once
-        (:meth:`stack`). ``state`` must come from :meth:`robot_state`; ``targets[k]`` is
+        (:class:`CompiledStack`). ``state`` must come from :meth:`robot_state`; ``targets[k]`` is
         ``tasks[k]``'s.
         """
-        stack = self.stack(tasks, True, hold, lower, upper, speed_limits)
+        stack = CompiledStack(self, tasks, True, hold, lower, upper, speed_limits)
         order = tuple(range(len(stack.tasks)))
         torque, _, contact, pending = stack.tick(state.q, state.v, state, feet, order, targets)
         return torque, contact, stack.terms(pending)
-
-    def stack(
-        self,
-        tasks: Sequence[Task],
-        include_bias: bool,
-        hold: bool,
-        lower: np.ndarray,
-        upper: np.ndarray,
-        speed_limits: np.ndarray,
-    ) -> CompiledStack:
-        """The stack ``tasks`` (highest first) packed for the core: :class:`CompiledStack`."""
-        return CompiledStack(self, tasks, include_bias, hold, lower, upper, speed_limits)
 
 
 class CompiledStack:

@@ -25,12 +25,11 @@ from typing import Any
 import numpy as np
 
 from naowbc.control.compiled import (
-    CORES,
     Cached,
     CompiledCore,
     CompiledStack,
     PendingTerms,
-    default_core,
+    resolve_core,
 )
 from naowbc.control.contact import ContactDynamics, contact_dynamics, hold_joints
 from naowbc.control.references import References, Targets
@@ -94,15 +93,12 @@ class WboscController:
         self._speed_limits = (
             np.full(nao.na, np.inf) if speed_limits is None else np.asarray(speed_limits, float)
         )
-        self.core = default_core() if core is None else core
-        if self.core not in CORES:
-            raise ValueError(f"core {self.core!r}: allowed are {', '.join(CORES)}")
-        self._compiled = CompiledCore(nao) if self.core == "compiled" else None
+        self.core = resolve_core(core)
         self._stack = (
-            None
-            if self._compiled is None
-            else self._compiled.stack(self.tasks, include_bias, hold_limits, self._lower,
-                                      self._upper, self._speed_limits)
+            CompiledStack(CompiledCore.of(nao), self.tasks, include_bias, hold_limits,
+                          self._lower, self._upper, self._speed_limits)
+            if self.core == "compiled"
+            else None
         )  # fmt: skip
         self._order = tuple(range(len(self.tasks)))  # the levels when all tasks are active
 

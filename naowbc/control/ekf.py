@@ -84,7 +84,7 @@ import numpy as np
 
 import naowbc._core as _core
 from naowbc.control import quaternion as quat
-from naowbc.control.compiled import CORES, default_core
+from naowbc.control.compiled import resolve_core
 
 _E_Z = np.array([0.0, 0.0, 1.0])
 _E_Z.setflags(write=False)
@@ -373,9 +373,7 @@ class OrientationEkf:
         core: str | None = None,
     ) -> None:
         self.params = params or EkfParams()
-        self.core = default_core() if core is None else core
-        if self.core not in CORES:
-            raise ValueError(f"core {self.core!r}: allowed are {', '.join(CORES)}")
+        self.core = resolve_core(core)
         self._q = quat.normalize(quat.IDENTITY if q0 is None else np.asarray(q0, dtype=float))
         self._z = quat.normalize(quat.IDENTITY if z0 is None else np.asarray(z0, dtype=float))
         self._b = np.zeros(3) if b0 is None else np.array(b0, dtype=float).reshape(3)

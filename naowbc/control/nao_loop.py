@@ -102,7 +102,7 @@ class PositionControlLoop:
         self.dt_s = dt_s
         self.virtual = VirtualRobot(nao, config.virtual, q0, core=controller.core)
         # the compiled core's model for the encoders' kinematics (on the controller's core)
-        self._compiled = CompiledCore(nao) if controller.core == "compiled" else None
+        self._compiled = CompiledCore.of(nao) if controller.core == "compiled" else None
         self._data = nao.create_data()
         self._stance: str | None = None
         self._anchor: pin.SE3 | None = None

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from naowbc.control.compiled import CORES, CompiledCore, default_core
+from naowbc.control.compiled import CompiledCore, resolve_core
 from naowbc.control.contact import ContactDynamics, contact_dynamics
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.errors import DivergenceError
@@ -70,10 +70,8 @@ class VirtualRobot:
     ) -> None:
         if config.substeps < 1:
             raise ValueError("the virtual model needs at least one substep")
-        self.core = default_core() if core is None else core
-        if self.core not in CORES:
-            raise ValueError(f"core {self.core!r}: allowed are {', '.join(CORES)}")
-        self._compiled = CompiledCore(nao) if self.core == "compiled" else None
+        self.core = resolve_core(core)
+        self._compiled = CompiledCore.of(nao) if self.core == "compiled" else None
         self.nao = nao
         self.config = config
         self.q = np.array(q0, dtype=float)
