@@ -700,10 +700,7 @@ class EmulatedBackend(OnDartWorld, Backend):
         for attempt in range(2):
             jacobian = self._contact_jacobian(contacts)
             motor = self._motor_torques(dynamics, jacobian, explicit, implicit, qd, limit)
-            self._forces[idx] = motor - motors.viscous_friction_nms * qd
-            self.skeleton.setForces(self._forces)
-            self.sim.advance(self._pushes)  # raises DivergenceError on a diverged state
-            loaded = self._loaded_ground_contacts()
+            loaded = self._advance_with(motor, qd)
             if attempt == 1 or _contact_keys(loaded) == _contact_keys(contacts):
                 break
             self._restore_state(saved)
@@ -717,10 +714,7 @@ class EmulatedBackend(OnDartWorld, Backend):
         if (inside != motor).any():
             self._restore_state(saved)
             motor = inside
-            self._forces[idx] = motor - motors.viscous_friction_nms * qd
-            self.skeleton.setForces(self._forces)
-            self.sim.advance(self._pushes)
-            loaded = self._loaded_ground_contacts()
+            loaded = self._advance_with(motor, qd)
         self._loaded_contacts = loaded
         self._positions, self._velocities = self.sim.positions, self.sim.velocities
         # the drive train: motor, viscous friction, and DART's Coulomb friction and end stops
@@ -728,6 +722,19 @@ class EmulatedBackend(OnDartWorld, Backend):
         tau = self._forces[idx] + impulses / h
         self.sim.record_physics_step(motor[: self.nao.na])
         return y, tau, motor
+
+    def _advance_with(
+        self, motor: np.ndarray, qd: np.ndarray
+    ) -> list[tuple[dart.dynamics.BodyNode, np.ndarray]]:
+        """One physics step with the motors' torques ``motor`` (viscous friction at ``qd``).
+
+        Returns the step's ground contacts that bore load; raises DivergenceError on a
+        diverged state.
+        """
+        self._forces[self._plant_dofs] = motor - self.servos.motors.viscous_friction_nms * qd
+        self.skeleton.setForces(self._forces)
+        self.sim.advance(self._pushes)
+        return self._loaded_ground_contacts()
 
     def _motor_torques(
         self,
