@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
 import pytest
 
-from naowbc.control.compiled import CORE_ENV, CORES, CompiledCore
+from naowbc.control.compiled import CORE_ENV, CORES, CompiledCore, CompiledStack
 from naowbc.control.contact import contact_dynamics
 from naowbc.control.robot_state import compute_robot_state
 from naowbc.control.wbosc import WboscSolution, wbosc_torque
@@ -45,16 +43,11 @@ def core(request, monkeypatch):
     return request.param
 
 
-@functools.cache
-def _compiled(nao):
-    return CompiledCore(nao)
-
-
 def robot_state(nao, q, v, core, include_bias=True):
     """The rigid-body quantities at (q, v), computed by ``core``."""
     if core == "python":
         return compute_robot_state(nao, nao.create_data(), q, v, include_bias)
-    return _compiled(nao).robot_state(q, v, include_bias)
+    return CompiledCore.of(nao).robot_state(q, v, include_bias)
 
 
 class GivenTerms:
@@ -82,7 +75,7 @@ def solve(nao, s, feet, terms, core):
         return c, wbosc_torque(c, terms)
     no_limit = np.full(nao.na, np.inf)
     tasks = [GivenTerms(t) for t in terms]
-    torque, c, out = _compiled(nao).tick(
-        s, feet, tasks, [None] * len(tasks), False, -no_limit, no_limit, no_limit
-    )
-    return c, WboscSolution(torque=torque, contact=c, tasks=out)
+    stack = CompiledStack(CompiledCore.of(nao), tasks, True, False, -no_limit, no_limit, no_limit)
+    order = tuple(range(len(tasks)))
+    torque, _, c, pending = stack.tick(s.q, s.v, s, feet, order, [None] * len(tasks))
+    return c, WboscSolution(torque=torque, contact=c, tasks=stack.terms(pending))

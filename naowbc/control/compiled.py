@@ -178,28 +178,6 @@ class CompiledCore:
         """The rotation base ← ``stance`` sole at the joint positions ``joints``, compiled."""
         return self._core.sole_rotation_in_base(joints, FEET.index(stance))
 
-    def tick(
-        self,
-        state: RobotState,
-        feet: tuple[str, ...],
-        tasks: Sequence[Task],
-        targets: Sequence[Any],
-        hold: bool,
-        lower: np.ndarray,
-        upper: np.ndarray,
-        speed_limits: np.ndarray,
-    ) -> tuple[np.ndarray, ContactDynamics, tuple[TaskTerms, ...]]:
-        """One tick's torque, contact model and task terms on ``state`` for ``tasks``.
-
-        For a stack used once (a test's); a controller packs its stack once
-        (:class:`CompiledStack`). ``state`` must come from :meth:`robot_state`; ``targets[k]`` is
-        ``tasks[k]``'s.
-        """
-        stack = CompiledStack(self, tasks, True, hold, lower, upper, speed_limits)
-        order = tuple(range(len(stack.tasks)))
-        torque, _, contact, pending = stack.tick(state.q, state.v, state, feet, order, targets)
-        return torque, contact, stack.terms(pending)
-
 
 class CompiledStack:
     """A controller's task stack on the core, packed once (``_core.Stack``).
