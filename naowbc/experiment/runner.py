@@ -326,11 +326,12 @@ def simulate(
         if on_event is not None:
             on_event(event)
 
-    motor_monitor = _MotorMonitor(robot_motors(scenario, nao))
+    robot = robot_motors(scenario, nao)  # the robot version's motors: monitor and backend
+    motor_monitor = _MotorMonitor(robot)
     pushes = _Pushes(scenario)
     wall_start = time.perf_counter()
     try:
-        with connected(scenario, nao, robot_motors(scenario, nao), _collect) as backend:
+        with connected(scenario, nao, robot, _collect) as backend:
             info = backend.info
             source = "truth" if info.has_ground_truth else "estimate"
             position_controlled = info.actuation == "position"
