@@ -49,7 +49,11 @@ class JointMotors:
     def torque_bounds(self, velocity_rad_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(lower(ω), upper(ω))``, the motor torques reachable at joint speeds ω."""
         stall, slope = self.stall_torque_nm, self.back_emf_damping_nms * velocity_rad_s
-        return np.clip(-stall - slope, -stall, stall), np.clip(stall - slope, -stall, stall)
+        minimum, maximum = np.minimum, np.maximum  # np.clip's values, at half its cost
+        return (
+            minimum(maximum(-stall - slope, -stall), stall),
+            minimum(maximum(stall - slope, -stall), stall),
+        )
 
     def clip(self, torque_nm: np.ndarray, velocity_rad_s: np.ndarray) -> np.ndarray:
         """The torque nearest to ``torque_nm`` inside the envelope at ``velocity_rad_s``."""

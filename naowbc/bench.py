@@ -210,6 +210,9 @@ RATIO_KEYS = (
     "dart_world_step_us_p99",
     "run_us_per_sim_ms",
     "run_per_sim_ms_over_world_step",
+    "floor_loop_us_per_sim_ms",
+    "floor_loop_over_world_step",
+    "run_over_floor_loop",
     "tick_single_compiled_over_python_p50",
     "tick_double_compiled_over_python_p50",
     "position_loop_p50_over_cycle",
@@ -263,6 +266,56 @@ def bench_world_step(repeats: int, batch: int = 100) -> np.ndarray:
     return np.concatenate(samples) * 1e6
 
 
+def bench_floor_loop(steps: int = 1000) -> float:
+    """µs per simulated ms of the least a Python loop over dartpy does to run the controller.
+
+    µs per simulated ms of the least any Python loop over dartpy must do to run the
+    :data:`RATIO_RUN` scenario's controller at its rate: read DART's state, convert it,
+    tick the compiled controller on the behaviour's references, apply the torque inside
+    the motors' envelope and call ``world.step()`` (nothing observed, recorded or checked).
+    The run's own figure over this one is what the loop's bookkeeping costs; this one over
+    ``dart_world_step_us_p50`` is the floor of the issue-14 run ratio with DART driven from
+    Python (dartpy has no C++ API to run the loop in compiled code).
+    """
+    from naowbc.backends.dart import DartBackend
+    from naowbc.backends.registry import make_backend
+    from naowbc.experiment.runner import actuator_motors, build_model, build_tasks, make_behaviour
+    from naowbc.paths import scenarios_dir
+    from naowbc.scenario import load_scenario
+
+    scenario = load_scenario(scenarios_dir() / f"{RATIO_RUN}.yaml")
+    nao = build_model(scenario)
+    q0 = standing_configuration(nao, scenario.initial.support, scenario.initial.posture)
+    v0 = np.zeros(nao.nv)
+    controller = WboscController(nao, build_tasks(scenario),
+                                 include_bias=scenario.controller.gravity_compensation)  # fmt: skip
+    state = compute_robot_state(nao, nao.create_data(), q0, v0)
+    behaviour = make_behaviour(scenario, state, controller)
+    motors = actuator_motors(scenario, nao)
+    backend = make_backend(scenario, nao)
+    assert isinstance(backend, DartBackend)  # RATIO_RUN runs on the dart backend
+    dt = scenario.controller.dt
+    try:
+        backend.reset(q0, v0)
+        skeleton, world, state_map = backend.skeleton, backend.world, backend.state_map
+        joints = state_map.dart_joint_indices
+        forces = np.zeros(skeleton.getNumDofs())
+        per_tick = round(dt / backend.info.physics_dt_s)
+        t0 = time.perf_counter()
+        for k in range(steps):
+            q, v = state_map.from_dart(skeleton.getPositions(), skeleton.getVelocities())
+            tick, torque = controller.tick_blended(q, v, behaviour.references(k * dt, state))
+            state = tick.state
+            forces[joints] = motors.clip(torque, v[6:])
+            for _ in range(per_tick):
+                skeleton.setForces(forces)
+                world.step()
+        wall_s = time.perf_counter() - t0
+    finally:
+        backend.close()
+    return wall_s * 1e6 / (steps * dt * 1e3)
+
+
 def python_pass_ns(number: int = 1_000_000, repeat: int = 5) -> float:
     """The interpreter's speed, to compare machines: ns per loop of ``pass``.
 
@@ -276,12 +329,15 @@ def ratio_figures(figures: dict[str, float], world_step_us: np.ndarray) -> dict[
     """Issue 14's ratios from the figures of this bench run (see the module docstring)."""
     p50 = float(np.median(world_step_us))
     run_us = 1e3 / figures[f"realtime_factor_{RATIO_RUN}"]  # wall µs per simulated ms
+    floor_us = figures["floor_loop_us_per_sim_ms"]
     cycle_us = POSITION_CYCLE_S * 1e6
     return {
         "dart_world_step_us_p50": p50,
         "dart_world_step_us_p99": float(np.percentile(world_step_us, 99)),
         "run_us_per_sim_ms": run_us,
         "run_per_sim_ms_over_world_step": run_us / p50,
+        "floor_loop_over_world_step": floor_us / p50,
+        "run_over_floor_loop": run_us / floor_us,
         "tick_single_compiled_over_python_p50": figures["tick_single_us_p50"]
         / figures["tick_python_single_us_p50"],
         "tick_double_compiled_over_python_p50": figures["tick_double_us_p50"]
@@ -316,6 +372,7 @@ def run_bench(repeats: int = 2000) -> dict[str, float]:
         figures[f"{name}_us_p99"] = float(np.percentile(us, 99))
     for label, factor in bench_realtime_factors().items():
         figures[f"realtime_factor_{label}"] = factor
+    figures["floor_loop_us_per_sim_ms"] = bench_floor_loop()
     figures.update(ratio_figures(figures, bench_world_step(repeats)))
     figures["repeats"] = repeats
     figures["pinocchio_version"] = pin.__version__

@@ -100,6 +100,7 @@ class DartBackend(OnDartWorld, Backend):
         self._tau_shape = (nao.na,)  # checked at every step; nao.na asks Pinocchio
         self._joints = [self.skeleton.getJoint(name) for name in nao.joint_names]
         self._on_slope = np.zeros(nao.na, dtype=bool)
+        self._any_on_slope = False  # _on_slope.any(), asked at every physics step
         if motors is not None:
             for joint, coulomb, viscous in zip(
                 self._joints, motors.coulomb_friction_nm, motors.viscous_friction_nms, strict=True
@@ -167,7 +168,8 @@ class DartBackend(OnDartWorld, Backend):
                 forces[self._joint_dofs] = motor_torque
             skeleton.setForces(forces)
             sim.advance(pushes)  # raises DivergenceError on a diverged state
-            if self.motors is not None:  # the slope's damping acted at the end speed
+            if self._any_on_slope:  # the slope's damping acted at the end speed
+                assert self.motors is not None  # a joint is on the slope only with motors
                 velocities = sim.velocities[self._joint_dofs]
                 motor_torque = motor_torque - np.where(
                     self._on_slope, self.motors.back_emf_damping_nms * velocities, 0.0
@@ -189,8 +191,10 @@ class DartBackend(OnDartWorld, Backend):
         """
         motors = self.motors
         assert motors is not None  # called only with motors (step)
-        velocity = self.skeleton.getVelocities()[self._joint_dofs]
+        velocity = self.sim.velocities[self._joint_dofs]  # the state read after the last step
         lower, upper = motors.torque_bounds(velocity)
+        if not self._any_on_slope and (tau <= upper).all() and (tau >= lower).all():
+            return tau  # inside the envelope (the runner's commands are): no joint on the slope
         # The slope runs from stall at rest to −stall at twice the no-load speed, where the
         # current limit takes over (a joint driven that fast from outside: a fall).
         on_slope = (((tau > upper) & (velocity > 0.0)) | ((tau < lower) & (velocity < 0.0))) & (
@@ -202,4 +206,5 @@ class DartBackend(OnDartWorld, Backend):
             slope = motors.back_emf_damping_nms[i] if on_slope[i] else 0.0
             self._joints[i].setDampingCoefficient(0, float(motors.viscous_friction_nms[i] + slope))
         self._on_slope = on_slope
+        self._any_on_slope = bool(on_slope.any())
         return torque

@@ -376,7 +376,9 @@ class DartWorld:
         """
         positions, velocities = self.positions, self.velocities
         speed = np.abs(velocities).max()
-        if np.isfinite(positions).all() and speed <= MAX_SPEED:
+        # a NaN or ±inf position makes the sum non-finite (a finite sum that overflows is
+        # looked at closer below, and passes)
+        if speed <= MAX_SPEED and math.isfinite(positions.sum()):
             return
         if not (np.isfinite(positions).all() and np.isfinite(velocities).all()):
             raise DivergenceError(f"DART robot state became non-finite at t = {self.time_s:.4f} s")
@@ -395,12 +397,6 @@ class DartWorld:
         otherwise).
         """
         q, v = self.state_map.from_dart(self.positions, self.velocities)
-        sole_origins = np.array(
-            [
-                self.bodies[FOOT_BODIES[side]].getTransform().multiply(self._sole_offsets[side])
-                for side in FOOT_SIDES
-            ]
-        )
         # Per foot: total force and its moment about the world origin, summed in plain
         # floats (a handful of contacts; numpy per contact would cost more than the step).
         totals = [[0.0] * 6 for _ in FOOT_SIDES]
@@ -418,10 +414,19 @@ class DartWorld:
             acc[3] += py * fz - pz * fy
             acc[4] += pz * fx - px * fz
             acc[5] += px * fy - py * fx
-        origin_wrenches = np.array(totals)  # [f, m about the world origin] per foot
-        wrenches = origin_wrenches.copy()
-        for k in range(len(FOOT_SIDES)):  # moment about the sole origin o: m_o = m_0 − o × f
-            wrenches[k, 3:] -= pin.skew(sole_origins[k]) @ origin_wrenches[k, :3]
+        wrenches = {}
+        for k, side in enumerate(FOOT_SIDES):
+            fx, fy, fz, mx, my, mz = totals[k]
+            if touching[k] and with_forces:  # moment about the sole origin o: m_o = m_0 − o × f
+                body = self.bodies[FOOT_BODIES[side]]  # (a foot off the ground has no wrench)
+                ox, oy, oz = body.getTransform().multiply(self._sole_offsets[side]).tolist()
+                mx, my, mz = (
+                    mx - (oy * fz - oz * fy),
+                    my - (oz * fx - ox * fz),
+                    mz - (ox * fy - oy * fx),
+                )
+            wrenches[side] = np.array([fx, fy, fz, mx, my, mz])
+        left, right = totals
         steps = self._steps.take()
         self._steps = _StepTruth(len(steps.time_s), self._na)  # the next as many
         others = {body for step in steps.non_foot_ground_contact for body in step}
@@ -430,8 +435,8 @@ class DartWorld:
             q=q,
             v=v,
             foot_contact=dict(zip(FOOT_SIDES, touching, strict=True)),
-            foot_wrench_world=dict(zip(FOOT_SIDES, wrenches, strict=True)),
-            cop_world=_cop(origin_wrenches.sum(axis=0)),
+            foot_wrench_world=wrenches,
+            cop_world=_cop([a + b for a, b in zip(left, right, strict=True)]),
             non_foot_ground_contact=tuple(sorted(others)),
             ball_position=None
             if self.ball is None
@@ -518,7 +523,7 @@ def damping_rate(fraction_per_s: float) -> float:
     return -math.log1p(-fraction_per_s)
 
 
-def _cop(wrench_origin: np.ndarray) -> np.ndarray:
+def _cop(wrench_origin: Sequence[float]) -> np.ndarray:
     """CoP on the ground plane z = 0 from the total contact wrench ``[F, M]``.
 
     CoP on the ground plane z = 0 from the total contact wrench ``[F, M]`` about the
