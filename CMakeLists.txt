@@ -30,7 +30,7 @@ find_path(BOOST_INCLUDE_DIR boost/version.hpp HINTS ${CMEEL_INCLUDE_HINTS} REQUI
 message(STATUS "naowbc._core: pinocchio ${PINOCCHIO_INCLUDE_DIR}, eigen ${EIGEN_INCLUDE_DIR}")
 
 # NOMINSIZE: optimise for speed (-O3 of the Release build), not nanobind's default -Os
-nanobind_add_module(_core NOMINSIZE cpp/core.cpp cpp/model.cpp cpp/ekf.cpp)
+nanobind_add_module(_core NOMINSIZE cpp/core.cpp cpp/model.cpp cpp/ekf.cpp cpp/plant.cpp)
 target_include_directories(_core SYSTEM PRIVATE
   ${PINOCCHIO_INCLUDE_DIR} ${EIGEN_INCLUDE_DIR} ${BOOST_INCLUDE_DIR})
 # what Pinocchio's own CMake target asks of its users (pinocchioTargets.cmake); without

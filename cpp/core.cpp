@@ -32,7 +32,8 @@
 namespace nb = nanobind;
 
 namespace naowbc {
-void bind_ekf(nb::module_& m);  // cpp/ekf.cpp: the compiled orientation EKF
+void bind_ekf(nb::module_& m);    // cpp/ekf.cpp: the compiled orientation EKF
+void bind_plant(nb::module_& m);  // cpp/plant.cpp: the emulated NAO's contact solve
 }  // namespace naowbc
 
 using naowbc::Core;
@@ -976,4 +977,5 @@ NB_MODULE(_core, m) {
       .def("tick_on", &stack_tick_on, nb::arg("state"), nb::arg("feet"), nb::arg("order"),
            nb::arg("targets"));
   naowbc::bind_ekf(m);
+  naowbc::bind_plant(m);
 }

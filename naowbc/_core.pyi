@@ -92,6 +92,12 @@ def ekf_update(
     """(q̂, ẑ, b̂, P, K, y, S) after OrientationEkf.update's arithmetic (cpp/ekf.cpp)."""
     ...
 
+def contact_constrained_acceleration(
+    mass: np.ndarray, force: np.ndarray, jacobian: np.ndarray
+) -> np.ndarray:
+    """The emulated servo law's contact solve (cpp/plant.cpp; emulated.py states it)."""
+    ...
+
 class Stack:
     """A controller's task stack, packed once: kinds and parameters in ``evaluate``'s layouts."""
 

@@ -414,18 +414,18 @@ class DartWorld:
             acc[3] += py * fz - pz * fy
             acc[4] += pz * fx - px * fz
             acc[5] += px * fy - py * fx
-        wrenches = {}
-        for k, side in enumerate(FOOT_SIDES):
+        wrenches: dict[str, np.ndarray] = {}
+        for k, name in enumerate(FOOT_SIDES):
             fx, fy, fz, mx, my, mz = totals[k]
             if touching[k] and with_forces:  # moment about the sole origin o: m_o = m_0 − o × f
-                body = self.bodies[FOOT_BODIES[side]]  # (a foot off the ground has no wrench)
-                ox, oy, oz = body.getTransform().multiply(self._sole_offsets[side]).tolist()
+                body = self.bodies[FOOT_BODIES[name]]  # (a foot off the ground has no wrench)
+                ox, oy, oz = body.getTransform().multiply(self._sole_offsets[name]).tolist()
                 mx, my, mz = (
                     mx - (oy * fz - oz * fy),
                     my - (oz * fx - ox * fz),
                     mz - (ox * fy - oy * fx),
                 )
-            wrenches[side] = np.array([fx, fy, fz, mx, my, mz])
+            wrenches[name] = np.array([fx, fy, fz, mx, my, mz])
         left, right = totals
         steps = self._steps.take()
         self._steps = _StepTruth(len(steps.time_s), self._na)  # the next as many

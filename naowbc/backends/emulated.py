@@ -140,8 +140,8 @@ from dataclasses import dataclass
 import dartpy as dart
 import numpy as np
 import pinocchio as pin
-from scipy.linalg import cho_factor, cho_solve
 
+import naowbc._core as _core
 from naowbc.backends.base import (
     FOOT_SIDES,
     Backend,
@@ -195,22 +195,7 @@ def contact_constrained_acceleration(
     (λ_z < 0: it would lift) is let go and the rest solved again, as a unilateral contact
     does (an active set; at most m rounds).
     """
-    factor = cho_factor(mass)
-    free = cho_solve(factor, force)
-    if jacobian.shape[0] == 0:
-        return free
-    response = cho_solve(factor, jacobian.T)  # M⁻¹ Jᵀ
-    held = np.ones(jacobian.shape[0] // 3, dtype=bool)
-    while held.any():
-        rows = np.repeat(held, 3)
-        delassus = jacobian[rows] @ response[:, rows]
-        delassus[np.diag_indices_from(delassus)] += 1e-10 * np.trace(delassus) / rows.sum()
-        impulse = -np.linalg.solve(delassus, jacobian[rows] @ free)
-        pulling = impulse[2::3] < 0.0
-        if not pulling.any():
-            return free + response[:, rows] @ impulse
-        held[np.flatnonzero(held)[pulling]] = False
-    return free
+    return _core.contact_constrained_acceleration(mass, force, jacobian)  # cpp/plant.cpp
 
 
 class _StepDynamics:
