@@ -1187,6 +1187,46 @@ def test_contact_constrained_acceleration_holds_pushed_points_and_lets_pulled_on
     assert abs(a[3]) > 1.0 and np.allclose(a[4:], 0.0, atol=1e-9)  # about the line only
 
 
+def test_compiled_contact_solve_matches_the_closed_form_on_random_systems():
+    """The compiled contact solve (cpp/plant.cpp) is the docstring's active set, written out.
+
+    On 200 random systems (M = A Aᵀ + n I of n = 30, up to 8 contact points), against
+    that algorithm in numpy here: λ = −(J M⁻¹ Jᵀ + ε I)⁻¹ J M⁻¹ f on the held points, the
+    points with λ_z < 0 let go together. 1e-12 relative: the two differ only in the order
+    of LAPACK's and Eigen's sums (measured 8e-16), and these systems are well conditioned.
+    """
+    from naowbc.backends.emulated import contact_constrained_acceleration
+
+    def closed_form(mass, force, jacobian):
+        free = np.linalg.solve(mass, force)
+        response = np.linalg.solve(mass, jacobian.T)
+        held = np.ones(jacobian.shape[0] // 3, dtype=bool)
+        while held.any():
+            rows = np.repeat(held, 3)
+            delassus = jacobian[rows] @ response[:, rows]
+            delassus += 1e-10 * np.trace(delassus) / rows.sum() * np.eye(rows.sum())
+            impulse = -np.linalg.solve(delassus, jacobian[rows] @ free)
+            pulling = impulse[2::3] < 0.0
+            if not pulling.any():
+                return free + response[:, rows] @ impulse
+            held[np.flatnonzero(held)[pulling]] = False
+        return free
+
+    rng = np.random.default_rng(7)
+    n = 30
+    released = 0
+    for _ in range(200):
+        a = rng.standard_normal((n, n))
+        mass = a @ a.T + n * np.eye(n)
+        force = 10.0 * rng.standard_normal(n)
+        jacobian = 0.1 * rng.standard_normal((3 * int(rng.integers(0, 9)), n))
+        expected = closed_form(mass, force, jacobian)
+        got = contact_constrained_acceleration(mass, force, jacobian)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+        released += not np.allclose(jacobian @ got, 0.0, atol=1e-9)
+    assert 0 < released < 200  # both branches ran: some points let go, some systems all held
+
+
 def test_a_pushed_one_legged_robot_on_the_torque_law_comes_to_rest(nao):
     """Constant command, one foot, a 30 N sideways push for 20 ms: the rocking dies out.
 
