@@ -62,8 +62,18 @@ def _serve(socket_path: str, record: str) -> subprocess.Popen:
 
 
 def _stop(server: subprocess.Popen) -> None:
+    """Ctrl-C the server and wait for it.
+
+    A server that has not stopped in 30 s is killed: the test fails on the timeout and
+    leaves no server behind.
+    """
     server.send_signal(signal.SIGINT)
-    server.communicate(timeout=30)
+    try:
+        server.communicate(timeout=30)
+    finally:
+        if server.poll() is None:
+            server.kill()
+            server.communicate()
 
 
 def _run_folder(out) -> str:
