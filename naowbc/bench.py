@@ -16,9 +16,10 @@
    so the ratios are what to quote): DART's own bare ``world.step()`` on a torque-controlled
    run's world (``dart_world_step_us_p50``), the wall time of that run per simulated
    millisecond over it, the compiled tick over the Python one, and the position-controlled
-   loop's compute per 10 ms cycle (on the compiled core, the controller's default); with
-   the interpreter's speed (``python_pass_ns``, ``python -m timeit "pass"``) to compare
-   machines.
+   loop's compute per 10 ms cycle (on the compiled core, the controller's default), and
+   the floor of the run's figure, a loop that does only what any Python loop over dartpy
+   must (``floor_loop``, :func:`bench_floor_loop`); with the interpreter's speed
+   (``python_pass_ns``, ``python -m timeit "pass"``) to compare machines.
 
 Timings are wall-clock ``perf_counter``; median and p99.
 """
