@@ -98,6 +98,16 @@ class JointMotors:
         ratio = np.abs(velocity_rad_s) / self.no_load_speed_rad_s
         return np.asarray(np.max(ratio, axis=-1, initial=0.0))
 
+    def rotor_inertia_kgm2(self, time_constant_s: float) -> np.ndarray:
+        """The rotor inertia seen at each joint, ``J_a = τ_m τ_s / ω_0``, kg·m².
+
+        A DC motor's mechanical time constant ``τ_m = J_r ω_m0 / τ_m0`` (rotor inertia
+        ``J_r`` against the motor-side back-EMF slope) is the same seen through a gearbox of
+        ratio N: ``N² J_r = τ_m (N τ_m0) / (ω_m0 / N) = τ_m τ_s / ω_0`` at the joint. 0 for an
+        ideal source (ω_0 = ∞).
+        """
+        return time_constant_s * self.stall_torque_nm / self.no_load_speed_rad_s
+
     def ideal(self) -> JointMotors:
         """The same stall torques as ideal sources: no speed limit, no friction."""
         zeros = np.zeros_like(self.stall_torque_nm)

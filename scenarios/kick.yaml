@@ -53,6 +53,8 @@ kick:
 variants:
   spl_ball:
     ball: {mass: 0.045}   # the real 2016 SPL ball (B-Human: 45 g; Webots: 44 g)
+  rotors:  # the arm and head motors' rotor inertia, t_m = 8 ms assumed (README, issue 10)
+    backend: {rotor_time_constant_s: 0.008}
   end_stops:  # joint limits left to DART's end stops, as before the controller held them
     controller: {hold_joint_limits: false}
   ideal:  # the paper's Sec. VI robot and kick: stall torque only, 27 cm in 0.1 s

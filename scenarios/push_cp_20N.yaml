@@ -18,3 +18,4 @@ pushes:
 variants:
   motor: {}
   ideal: {backend: {actuators: ideal}}   # the paper's Sec. VI robot: stall torque only
+  rotors: {backend: {rotor_time_constant_s: 0.008}}  # arm and head rotors, t_m = 8 ms assumed

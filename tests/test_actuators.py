@@ -246,3 +246,36 @@ def test_a_joint_held_at_its_speed_limit_gets_the_torque_that_holds_it(nao):
             np.testing.assert_allclose(with_hold, planned, atol=1e-7)
             assert abs(with_hold[6 + i]) < 1e-7
             assert without[6 + i] > 1.0
+
+
+def test_rotors_are_the_arm_and_head_motors_inertia_in_plant_and_controller():
+    """``backend.rotor_time_constant_s``: J_a = τ_m τ_s / ω_0 on the arm and head joints.
+
+    The same inertia goes to the DART plant and, as Pinocchio's armature, to the
+    controller's model; none without the key, on ideal sources (ω_0 = ∞) or on another
+    backend.
+    """
+    from naowbc.backends.registry import ROTOR_JOINT_PARTS, rotor_inertia
+    from naowbc.experiment.runner import build_model
+    from naowbc.paths import scenarios_dir
+    from naowbc.scenario import load_scenario
+
+    motor = one_motor(stall=2.0, no_load=5.0)
+    assert motor.rotor_inertia_kgm2(0.008)[0] == pytest.approx(0.008 * 2.0 / 5.0, rel=1e-15)
+    assert motor.ideal().rotor_inertia_kgm2(0.008)[0] == 0.0
+
+    kick = scenarios_dir() / "kick.yaml"
+    scenario = load_scenario(kick, "rotors")
+    nao = build_model(scenario)
+    rotors = rotor_inertia(scenario, nao)
+    assert rotors is not None
+    on_rotor = np.array([any(p in n for p in ROTOR_JOINT_PARTS) for n in nao.joint_names])
+    assert on_rotor.any() and not on_rotor.all()  # the arms and head, not the legs
+    assert np.all(rotors[on_rotor] > 0.0) and np.all(rotors[~on_rotor] == 0.0)
+    np.testing.assert_array_equal(nao.model.armature[6:], rotors)
+    assert np.all(nao.model.armature[:6] == 0.0)
+    assert rotor_inertia(load_scenario(kick), nao) is None
+    assert not build_model(load_scenario(kick)).model.armature.any()
+    emulated = load_scenario(scenarios_dir() / "emulated_kick.yaml")
+    assert rotor_inertia(emulated.model_copy(update={"backend": emulated.backend.model_copy(
+        update={"rotor_time_constant_s": 0.008})}), nao) is None  # fmt: skip

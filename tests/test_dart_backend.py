@@ -278,6 +278,34 @@ def test_torque_is_applied_unclipped(nao):
     assert np.abs(obs.v[6:] - expected).max() < 1e-9 * np.abs(expected).max()
 
 
+def test_rotor_inertia_is_the_models_armature(nao):
+    """With rotors, one step from a moving state: joint rates = V + dt · ABA with armature.
+
+    The rotor of each joint (random J_a of 1-10 g·m², every joint) is DART's implicit
+    damping J_a/dt with the explicit force J_a q̇/dt beside it, which together are the
+    rotor's reaction −J_a q̈: DART then integrates (M + diag J_a) q̈ = τ − h, Pinocchio's
+    forward dynamics with ``model.armature``. In the air (no contact impulse, which DART
+    computes without the damping). 1e-9 relative, as for the unclipped torques above; the
+    same step against the model without armature misses by more than 10 %.
+    """
+    rng = np.random.default_rng(5)
+    rotors = rng.uniform(1e-3, 1e-2, nao.na)
+    backend = DartBackend(nao, physics_dt=DT, rotor_inertia=rotors)
+    q, v = in_air(nao, seed=6)
+    backend.reset(q, v)
+    tau = 0.5 * nao.effort_limits * rng.uniform(-1.0, 1.0, nao.na)
+    obs = backend.step(TorqueCommand(tau), DT)
+    geared = load_model(URDF, tuple(nao.locked_joints), nao.locked_joints)
+    geared.model.armature[6:] = rotors
+    for model, close in ((geared, True), (nao, False)):
+        accel = pin.aba(model.model, model.create_data(), q, v, np.r_[np.zeros(6), tau])
+        expected = v[6:] + DT * accel[6:]
+        error = np.abs(obs.v[6:] - expected).max() / np.abs(expected - v[6:]).max()
+        assert (error < 1e-9) if close else (error > 0.1), (close, error)
+    with pytest.raises(NaowbcError, match="rotor_inertia"):
+        DartBackend(nao, physics_dt=DT, rotor_inertia=-rotors)
+
+
 def test_joint_position_limits_are_enforced(nao):
     """DART's limit constraint stops each joint at its limit.
 

@@ -78,6 +78,12 @@ class DartBackend(OnDartWorld, Backend):
             (:class:`~naowbc.backends.dart_world.DartWorld`).
         motors: the joints' motors and gearboxes (``nao.joint_names`` order), or None for
             torques applied exactly as given.
+        rotor_inertia: (na,) kg·m², each joint's motor rotor as seen through its gearbox
+            (``J_a``), or None. DART has no armature, so a rotor is the joint's implicit
+            damping ``J_a / dt`` with the force ``J_a q̇ / dt`` at the step's start speed
+            beside it: together ``−J_a q̈``, the rotor's reaction, exact without contacts
+            (``tests/test_dart_backend.py``). DART computes contact and end-stop impulses
+            without that damping, so under an impulse the rotor does not resist.
     """
 
     def __init__(
@@ -89,6 +95,7 @@ class DartBackend(OnDartWorld, Backend):
         collision_detector: str = "bullet",
         ball_damping: tuple[float, float] = (0.0, 0.0),
         motors: JointMotors | None = None,
+        rotor_inertia: np.ndarray | None = None,
     ) -> None:
         self.nao = nao
         self.sim = DartWorld(
@@ -101,12 +108,18 @@ class DartBackend(OnDartWorld, Backend):
         self._joints = [self.skeleton.getJoint(name) for name in nao.joint_names]
         self._on_slope = np.zeros(nao.na, dtype=bool)
         self._any_on_slope = False  # _on_slope.any(), asked at every physics step
-        if motors is not None:
-            for joint, coulomb, viscous in zip(
-                self._joints, motors.coulomb_friction_nm, motors.viscous_friction_nms, strict=True
-            ):
-                joint.setCoulombFriction(0, float(coulomb))
-                joint.setDampingCoefficient(0, float(viscous))
+        rotors = np.zeros(nao.na) if rotor_inertia is None else np.asarray(rotor_inertia, float)
+        if rotors.shape != (nao.na,) or not (np.isfinite(rotors).all() and (rotors >= 0).all()):
+            raise NaowbcError(f"rotor_inertia must be {nao.na} finite values >= 0 (kg·m²)")
+        self._rotor_damping = rotors / self._dt  # J_a / dt, N·m·s/rad
+        self._has_rotors = bool(rotors.any())
+        viscous = np.zeros(nao.na) if motors is None else motors.viscous_friction_nms
+        self._damping = viscous + self._rotor_damping  # the joints' implicit damping, off-slope
+        for i, joint in enumerate(self._joints):
+            if motors is not None:
+                joint.setCoulombFriction(0, float(motors.coulomb_friction_nm[i]))
+            if motors is not None or self._has_rotors:
+                joint.setDampingCoefficient(0, float(self._damping[i]))
 
     # --- Backend interface ---------------------------------------------------------------
 
@@ -166,6 +179,9 @@ class DartBackend(OnDartWorld, Backend):
             if self.motors is not None:
                 motor_torque = self._motor_torque(tau)
                 forces[self._joint_dofs] = motor_torque
+            if self._has_rotors:  # the rotors' explicit half; their implicit half is damping
+                velocities = sim.velocities[self._joint_dofs]
+                forces[self._joint_dofs] = motor_torque + self._rotor_damping * velocities
             skeleton.setForces(forces)
             sim.advance(pushes)  # raises DivergenceError on a diverged state
             if self._any_on_slope:  # the slope's damping acted at the end speed
@@ -204,7 +220,7 @@ class DartBackend(OnDartWorld, Backend):
         torque = np.where(on_slope, np.sign(tau) * stall, np.clip(tau, lower, upper))
         for i in np.flatnonzero(on_slope != self._on_slope):
             slope = motors.back_emf_damping_nms[i] if on_slope[i] else 0.0
-            self._joints[i].setDampingCoefficient(0, float(motors.viscous_friction_nms[i] + slope))
+            self._joints[i].setDampingCoefficient(0, float(self._damping[i] + slope))
         self._on_slope = on_slope
         self._any_on_slope = bool(on_slope.any())
         return torque

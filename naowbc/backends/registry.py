@@ -15,6 +15,8 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, TypedDict
 
+import numpy as np
+
 from naowbc.actuators import JointMotors
 from naowbc.backends.base import Backend
 from naowbc.errors import NaowbcError
@@ -56,6 +58,28 @@ def actuator_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
     return motors if scenario.backend.actuators == "motor" else motors.ideal()
 
 
+# Joints whose rotors the dart backend can model (backend.rotor_time_constant_s): the arms
+# and the head. On a leg, whose foot's contact impulses DART computes without the rotor
+# (the rotor is an implicit damping of the joint, see DartBackend), the rotor becomes a
+# pseudo-force: with rotors on every joint the kick falls (README, issue 10).
+ROTOR_JOINT_PARTS = ("Head", "Shoulder", "Elbow", "Wrist", "Hand")
+
+
+def rotor_inertia(scenario: Scenario, nao: NaoModel) -> np.ndarray | None:
+    """The rotor inertia at ``nao``'s joints (kg·m², na), or None without rotors.
+
+    The scenario's ``backend.rotor_time_constant_s`` on the dart backend's motors
+    (:meth:`~naowbc.actuators.JointMotors.rotor_inertia_kgm2`), on the arm and head joints
+    (:data:`ROTOR_JOINT_PARTS`); None on other backends or with no time constant.
+    """
+    backend = scenario.backend
+    if backend.type != "dart" or backend.rotor_time_constant_s == 0.0:
+        return None
+    inertia = actuator_motors(scenario, nao).rotor_inertia_kgm2(backend.rotor_time_constant_s)
+    on_rotor = [any(part in name for part in ROTOR_JOINT_PARTS) for name in nao.joint_names]
+    return np.where(on_rotor, inertia, 0.0)
+
+
 def _ball(
     scenario: Scenario,
 ) -> tuple[tuple[float, float, tuple[float, ...]] | None, tuple[float, float]]:
@@ -79,6 +103,7 @@ def _dart(scenario: Scenario, nao: NaoModel) -> Backend:
         ball=ball,
         ball_damping=damping,
         motors=actuator_motors(scenario, nao),
+        rotor_inertia=rotor_inertia(scenario, nao),
     )
 
 

@@ -36,7 +36,7 @@ from naowbc.backends.base import (
     RobotReading,
     TorqueCommand,
 )
-from naowbc.backends.registry import actuator_motors, plant_profile
+from naowbc.backends.registry import actuator_motors, plant_profile, rotor_inertia
 from naowbc.control import quaternion as quat
 from naowbc.control.controller import ControlTick, WboscController, speed_hold_torque
 from naowbc.control.references import References
@@ -103,8 +103,16 @@ def build_tasks(scenario: Scenario) -> list[Task]:
 
 
 def build_model(scenario: Scenario) -> NaoModel:
-    """The controller's model of ``scenario``: its URDF, the controller's joints locked."""
-    return load_model(scenario.urdf_path, scenario.controller.locked_joints, scenario.locked_angles)
+    """The controller's model of ``scenario``: its URDF, the controller's joints locked.
+
+    With rotors in the plant (``backend.rotor_time_constant_s``), the model carries their
+    inertia as Pinocchio's armature (added to the mass matrix's joint diagonal).
+    """
+    nao = load_model(scenario.urdf_path, scenario.controller.locked_joints, scenario.locked_angles)
+    rotors = rotor_inertia(scenario, nao)
+    if rotors is not None:
+        nao.model.armature[6:] = rotors
+    return nao
 
 
 def robot_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:

@@ -89,6 +89,13 @@ class BackendSpec(Spec):
         "envelope, with gearbox friction) | ideal (stall torque only: the paper's Sec. VI "
         "fully torque-controllable robot)",
     )
+    rotor_time_constant_s: number(ge=0, le=0.05, unit="s") = Field(
+        0.0,
+        description="dart backend with actuators: motor: the rotor inertia of the arm and "
+        "head motors seen at their joints, J_a = t_m stall_torque / no_load_speed, from "
+        "this mechanical time constant t_m in s (0: none; 0..0.05; an assumption, no NAO "
+        "value is published); the controller's model carries the same armature",
+    )
     plant_error: PlantErrorSpec = Field(
         default_factory=PlantErrorSpec,
         description="emulated backend: the plant's masses, CoMs and encoder offsets "
