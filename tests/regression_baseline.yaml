@@ -30,6 +30,9 @@ suite:
 - scenario: ../scenarios/kick.yaml
   variant: spl_ball
   duration: 4.0
+- scenario: ../scenarios/kick.yaml
+  variant: rotors
+  duration: 4.0
 - scenario: ../scenarios/emulated_balance.yaml
   variant: ekf
   duration: 3.0
@@ -115,23 +118,23 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.002612826780858409
-      - 0.002612826780858733
+      - 0.0026128267808583944
+      - 0.0026128267808587136
       rms_cp_error_m:
-      - 0.0006825718547429924
-      - 0.000682571854743292
+      - 0.0006825718547430312
+      - 0.0006825718547433751
       max_com_height_error_m:
-      - 0.00038582333367931376
+      - 0.0003858233336793693
       - 0.0003858233336793693
       max_torso_tilt_deg:
       - 0.3489045955105437
       - 0.3489045955105437
       rms_cam:
-      - 0.001750653130566282
-      - 0.0017506531305664728
+      - 0.001750653130566237
+      - 0.001750653130566373
       peak_cam:
-      - 0.010847448995775317
-      - 0.01084744899577558
+      - 0.010847448995775307
+      - 0.010847448995775605
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -141,11 +144,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.0639950434383037
-      - 0.06399504343832438
+      - 0.06399504343829435
+      - 0.06399504343832373
       joint_tracking_rms_rad:
-      - 0.0015511366884161063
-      - 0.0015511366884163645
+      - 0.0015511366884161137
+      - 0.0015511366884163609
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -162,23 +165,23 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.0025607605957020203
-      - 0.002560760595702109
+      - 0.0025607605957020415
+      - 0.0025607605957022514
       rms_cp_error_m:
-      - 0.0007317221010688964
-      - 0.0007317221010691607
+      - 0.0007317221010689441
+      - 0.0007317221010690531
       max_com_height_error_m:
-      - 0.0003924484517333071
+      - 0.0003924484517333626
       - 0.00039244845173341814
       max_torso_tilt_deg:
       - 0.344056916956958
       - 0.344056916956958
       rms_cam:
-      - 0.0017057072109804164
-      - 0.001705707210980564
+      - 0.0017057072109804047
+      - 0.0017057072109804994
       peak_cam:
-      - 0.010847448995775317
-      - 0.01084744899577558
+      - 0.010847448995775307
+      - 0.010847448995775605
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -188,11 +191,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.07235944569786827
-      - 0.07235944569787178
+      - 0.07235944569787006
+      - 0.07235944569787432
       joint_tracking_rms_rad:
-      - 0.0015463862878470997
-      - 0.0015463862878473753
+      - 0.0015463862878470802
+      - 0.0015463862878473764
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -209,23 +212,23 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.0027188145470211757
-      - 0.002718814547021362
+      - 0.002718814547021205
+      - 0.0027188145470213084
       rms_cp_error_m:
-      - 0.0007666897408101982
-      - 0.0007666897408103154
+      - 0.000766689740810193
+      - 0.0007666897408102284
       max_com_height_error_m:
       - 0.000399881988545181
-      - 0.0003998819885453475
+      - 0.000399881988545292
       max_torso_tilt_deg:
       - 0.3671556143226194
       - 0.3671556143226194
       rms_cam:
-      - 0.0022215406831870886
-      - 0.002221540683187274
+      - 0.002221540683187092
+      - 0.0022215406831871693
       peak_cam:
-      - 0.011756395213358445
-      - 0.011756395213358577
+      - 0.011756395213358466
+      - 0.011756395213358578
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -235,11 +238,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.04567773247258545
-      - 0.045677732472612725
+      - 0.04567773247257822
+      - 0.0456777324726142
       joint_tracking_rms_rad:
-      - 0.0014168223460401855
-      - 0.001416822346040616
+      - 0.001416822346040168
+      - 0.0014168223460405956
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -256,45 +259,45 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.03671490887142488
-      - 0.03671490887419849
+      - 0.03671490887064046
+      - 0.036714908874099034
       rms_cp_error_m:
-      - 0.009051545483574995
-      - 0.009051545483988944
+      - 0.009051545483749247
+      - 0.009051545484177635
       max_com_height_error_m:
-      - 0.0022846575166746708
-      - 0.002284657516788191
+      - 0.0022846575166757255
+      - 0.002284657516814448
       max_torso_tilt_deg:
-      - 14.764163560428816
-      - 14.764163561004045
+      - 14.764163560428193
+      - 14.764163561285658
       rms_cam:
-      - 0.030806952740934656
-      - 0.030806952741026763
+      - 0.03080695274096013
+      - 0.030806952741083297
       peak_cam:
-      - 0.18079203566595828
-      - 0.18079203566780866
+      - 0.1807920356660104
+      - 0.18079203566827376
       swing_foot_rms_m:
-      - 0.012493486763704096
-      - 0.012493486763895315
+      - 0.012493486763701862
+      - 0.012493486763976066
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.1604662946967492
-      - 1.16046629470998
+      - 1.1604662946967348
+      - 1.1604662947097815
       ball_at_rest:
       - false
       orientation_rms_deg:
-      - 0.1771605473671377
-      - 0.1771605476975956
+      - 0.17716054737065046
+      - 0.17716054781804125
       joint_tracking_rms_rad:
-      - 0.0098958371131222
-      - 0.009895837113390744
+      - 0.009895837113116512
+      - 0.00989583711338299
       switch_torque_jump_nm:
-      - 0.5795298529149603
-      - 0.5795298529283304
+      - 0.579529852913846
+      - 0.5795298529278194
       peak_speed_ratio:
-      - 1.148800308901917
-      - 1.1488003089025534
+      - 1.1488003089019476
+      - 1.1488003089026522
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -343,6 +346,54 @@ spread:
       peak_speed_ratio:
       - 2.560982638586744
       - 2.5609826390980226
+      peak_envelope_excess_nm:
+      - 0.0
+      - 0.0
+    kick:rotors:
+      status:
+      - ok
+      fell:
+      - false
+      fall_time_s:
+      - null
+      max_cp_error_m:
+      - 0.0455651659687791
+      - 0.04556516596878033
+      rms_cp_error_m:
+      - 0.025717946299700197
+      - 0.025717946300040116
+      max_com_height_error_m:
+      - 0.0035608882572589207
+      - 0.0035608882633801353
+      max_torso_tilt_deg:
+      - 22.211488310111037
+      - 22.211488314297647
+      rms_cam:
+      - 0.013752750353102769
+      - 0.013752750353870106
+      peak_cam:
+      - 0.08019636110510911
+      - 0.08019636110517048
+      swing_foot_rms_m:
+      - 0.012702697716786076
+      - 0.012702697716902057
+      ball_distance_m:
+      - null
+      ball_speed_mps:
+      - 1.4654357639273043
+      - 1.465435763927306
+      ball_at_rest:
+      - false
+      orientation_rms_deg:
+      - null
+      joint_tracking_rms_rad:
+      - null
+      switch_torque_jump_nm:
+      - 0.0823332544808815
+      - 0.08233325448088741
+      peak_speed_ratio:
+      - 1.1753843194868974
+      - 1.1753843194881883
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -985,18 +1036,18 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.0026128267808585193
-    rms_cp_error_m: 0.0006825718547431884
-    max_com_height_error_m: 0.00038582333367931376
+    max_cp_error_m: 0.002612826780858711
+    rms_cp_error_m: 0.0006825718547433751
+    max_com_height_error_m: 0.0003858233336793693
     max_torso_tilt_deg: 0.3489045955105437
-    rms_cam: 0.001750653130566282
-    peak_cam: 0.01084744899577558
+    rms_cam: 0.0017506531305663587
+    peak_cam: 0.010847448995775605
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.0639950434383037
-    joint_tracking_rms_rad: 0.0015511366884161258
+    orientation_rms_deg: 0.06399504343829435
+    joint_tracking_rms_rad: 0.0015511366884161384
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09736163079626277
     peak_envelope_excess_nm: 0.0
@@ -1004,18 +1055,18 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.002560760595702109
-    rms_cp_error_m: 0.0007317221010690394
+    max_cp_error_m: 0.0025607605957020415
+    rms_cp_error_m: 0.0007317221010690429
     max_com_height_error_m: 0.00039244845173341814
     max_torso_tilt_deg: 0.344056916956958
-    rms_cam: 0.0017057072109804832
-    peak_cam: 0.01084744899577558
+    rms_cam: 0.0017057072109804047
+    peak_cam: 0.010847448995775605
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.07235944569786827
-    joint_tracking_rms_rad: 0.0015463862878471073
+    orientation_rms_deg: 0.07235944569787035
+    joint_tracking_rms_rad: 0.0015463862878470802
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09736163079626277
     peak_envelope_excess_nm: 0.0
@@ -1023,37 +1074,37 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.0367149088734912
-    rms_cp_error_m: 0.009051545483619817
-    max_com_height_error_m: 0.00228465751670226
-    max_torso_tilt_deg: 14.764163560428816
-    rms_cam: 0.030806952740934656
-    peak_cam: 0.18079203566645546
-    swing_foot_rms_m: 0.012493486763708444
+    max_cp_error_m: 0.03671490887135246
+    rms_cp_error_m: 0.009051545483921753
+    max_com_height_error_m: 0.0022846575167841388
+    max_torso_tilt_deg: 14.764163560998952
+    rms_cam: 0.030806952741026437
+    peak_cam: 0.1807920356678591
+    swing_foot_rms_m: 0.012493486763888733
     ball_distance_m: null
-    ball_speed_mps: 1.1604662947042172
+    ball_speed_mps: 1.1604662946969475
     ball_at_rest: false
-    orientation_rms_deg: 0.1771605474119883
-    joint_tracking_rms_rad: 0.009895837113250773
-    switch_torque_jump_nm: 0.5795298529223615
-    peak_speed_ratio: 1.1488003089021588
+    orientation_rms_deg: 0.17716054769385045
+    joint_tracking_rms_rad: 0.009895837113116512
+    switch_torque_jump_nm: 0.579529852913846
+    peak_speed_ratio: 1.1488003089025618
     peak_envelope_excess_nm: 0.0
   emulated_balance:v6:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.0027188145470211783
-    rms_cp_error_m: 0.0007666897408102767
+    max_cp_error_m: 0.0027188145470212715
+    rms_cp_error_m: 0.000766689740810193
     max_com_height_error_m: 0.000399881988545181
     max_torso_tilt_deg: 0.3671556143226194
-    rms_cam: 0.0022215406831871385
-    peak_cam: 0.011756395213358514
+    rms_cam: 0.002221540683187092
+    peak_cam: 0.01175639521335851
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.04567773247260035
-    joint_tracking_rms_rad: 0.0014168223460401855
+    orientation_rms_deg: 0.04567773247259748
+    joint_tracking_rms_rad: 0.001416822346040168
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09333220956992937
     peak_envelope_excess_nm: 0.0
@@ -1144,3 +1195,22 @@ results:
     pre_push.peak_cam: 0.11102715687262639
     pre_push.peak_speed_ratio: 1.3057660808542277
     pre_push.peak_envelope_excess_nm: 0.5538119696153884
+  kick:rotors:
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.0455651659687791
+    rms_cp_error_m: 0.02571794629991802
+    max_com_height_error_m: 0.0035608882594546643
+    max_torso_tilt_deg: 22.2114883127952
+    rms_cam: 0.013752750353594714
+    peak_cam: 0.08019636110514766
+    swing_foot_rms_m: 0.012702697716827973
+    ball_distance_m: null
+    ball_speed_mps: 1.465435763927305
+    ball_at_rest: false
+    orientation_rms_deg: null
+    joint_tracking_rms_rad: null
+    switch_torque_jump_nm: 0.0823332544808815
+    peak_speed_ratio: 1.1753843194879419
+    peak_envelope_excess_nm: 0.0

@@ -23,7 +23,7 @@ DEFAULT = {"default": {"abs": 1e-4, "rel": 0.02}}
 def test_committed_suite_matches_its_baseline():
     res = CliRunner().invoke(main, ["regress", "--baseline", str(BASELINE)])
     assert res.exit_code == 0, res.output
-    assert "no regression: 13 runs" in res.output
+    assert "no regression: 14 runs" in res.output
 
 
 def test_the_committed_spread_was_measured_on_at_least_four_kernels_for_every_entry():
