@@ -13,7 +13,7 @@ task keeps the two equal. See models/PROVENANCE.md.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TypeVar
 
@@ -119,6 +119,16 @@ class NaoModel:
     def neutral(self) -> np.ndarray:
         """The neutral configuration (base at the origin, all joints at 0)."""
         return pin.neutral(self.model)
+
+    def with_armature(self, armature_kgm2: np.ndarray) -> NaoModel:
+        """This model with ``armature_kgm2`` (na,) on its joints' mass-matrix diagonal.
+
+        A copy: Pinocchio's ``model.armature`` (a rotor's inertia seen at its joint, added
+        to the joint's diagonal of the mass matrix by crba and ABA); the base gets none.
+        """
+        model = self.model.copy()
+        model.armature[6:] = armature_kgm2
+        return replace(self, model=model)
 
 
 def load_model(

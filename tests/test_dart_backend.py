@@ -295,13 +295,13 @@ def test_rotor_inertia_is_the_models_armature(nao):
     backend.reset(q, v)
     tau = 0.5 * nao.effort_limits * rng.uniform(-1.0, 1.0, nao.na)
     obs = backend.step(TorqueCommand(tau), DT)
-    geared = load_model(URDF, tuple(nao.locked_joints), nao.locked_joints)
-    geared.model.armature[6:] = rotors
+    geared = nao.with_armature(rotors)
     for model, close in ((geared, True), (nao, False)):
         accel = pin.aba(model.model, model.create_data(), q, v, np.r_[np.zeros(6), tau])
         expected = v[6:] + DT * accel[6:]
         error = np.abs(obs.v[6:] - expected).max() / np.abs(expected - v[6:]).max()
         assert (error < 1e-9) if close else (error > 0.1), (close, error)
+    assert not nao.model.armature.any()  # with_armature copied the model
     with pytest.raises(NaowbcError, match="rotor_inertia"):
         DartBackend(nao, physics_dt=DT, rotor_inertia=-rotors)
 

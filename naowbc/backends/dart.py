@@ -178,10 +178,11 @@ class DartBackend(OnDartWorld, Backend):
         for _ in range(n):
             if self.motors is not None:
                 motor_torque = self._motor_torque(tau)
-                forces[self._joint_dofs] = motor_torque
             if self._has_rotors:  # the rotors' explicit half; their implicit half is damping
                 velocities = sim.velocities[self._joint_dofs]
                 forces[self._joint_dofs] = motor_torque + self._rotor_damping * velocities
+            elif self.motors is not None:
+                forces[self._joint_dofs] = motor_torque
             skeleton.setForces(forces)
             sim.advance(pushes)  # raises DivergenceError on a diverged state
             if self._any_on_slope:  # the slope's damping acted at the end speed

@@ -110,9 +110,7 @@ def build_model(scenario: Scenario) -> NaoModel:
     """
     nao = load_model(scenario.urdf_path, scenario.controller.locked_joints, scenario.locked_angles)
     rotors = rotor_inertia(scenario, nao)
-    if rotors is not None:
-        nao.model.armature[6:] = rotors
-    return nao
+    return nao if rotors is None else nao.with_armature(rotors)
 
 
 def robot_motors(scenario: Scenario, nao: NaoModel) -> JointMotors:
