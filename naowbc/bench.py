@@ -29,6 +29,8 @@ from __future__ import annotations
 import time
 import timeit
 from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
@@ -37,7 +39,7 @@ from naowbc.control.compiled import CompiledCore
 from naowbc.control.contact import contact_dynamics
 from naowbc.control.controller import WboscController
 from naowbc.control.references import References
-from naowbc.control.robot_state import compute_robot_state
+from naowbc.control.robot_state import RobotState, compute_robot_state
 from naowbc.control.stance import standing_configuration, support_feet
 from naowbc.control.tasks import (
     CamTask,
@@ -48,8 +50,12 @@ from naowbc.control.tasks import (
 )
 from naowbc.control.wbosc import wbosc_torque
 from naowbc.experiment.behaviour import Balance
-from naowbc.model import load_model
+from naowbc.model import NaoModel, load_model
 from naowbc.paths import models_dir
+
+if TYPE_CHECKING:
+    from naowbc.backends.dart import DartBackend
+    from naowbc.scenario import Scenario
 
 REDUCED_LOCK = ("LWristYaw", "RWristYaw")
 COMPONENTS = (
@@ -222,6 +228,39 @@ RATIO_KEYS = (
 )
 
 
+@dataclass(frozen=True, eq=False)
+class _RatioRun:
+    """The :data:`RATIO_RUN` scenario's pieces, as its run builds them, at its initial state."""
+
+    scenario: Scenario
+    nao: NaoModel
+    q0: np.ndarray
+    v0: np.ndarray
+    controller: WboscController
+    state: RobotState
+    backend: DartBackend
+
+
+def _ratio_run() -> _RatioRun:
+    """The world, model, controller and initial state of :data:`RATIO_RUN` (close the backend)."""
+    from naowbc.backends.dart import DartBackend
+    from naowbc.backends.registry import make_backend
+    from naowbc.experiment.runner import build_model, build_tasks
+    from naowbc.paths import scenarios_dir
+    from naowbc.scenario import load_scenario
+
+    scenario = load_scenario(scenarios_dir() / f"{RATIO_RUN}.yaml")
+    nao = build_model(scenario)
+    q0 = standing_configuration(nao, scenario.initial.support, scenario.initial.posture)
+    v0 = np.zeros(nao.nv)
+    controller = WboscController(nao, build_tasks(scenario),
+                                 include_bias=scenario.controller.gravity_compensation)  # fmt: skip
+    state = compute_robot_state(nao, nao.create_data(), q0, v0)
+    backend = make_backend(scenario, nao)
+    assert isinstance(backend, DartBackend)  # RATIO_RUN runs on the dart backend
+    return _RatioRun(scenario, nao, q0, v0, controller, state, backend)
+
+
 def bench_world_step(repeats: int, batch: int = 100) -> np.ndarray:
     """µs per bare ``world.step()`` of DART, in batches of ``batch`` steps.
 
@@ -231,30 +270,17 @@ def bench_world_step(repeats: int, batch: int = 100) -> np.ndarray:
     torques (set before each step, outside the timing), in batches of ``batch`` steps from
     the initial state.
     """
-    from naowbc.backends.dart import DartBackend
-    from naowbc.backends.registry import make_backend
-    from naowbc.experiment.runner import build_model, build_tasks
-    from naowbc.paths import scenarios_dir
-    from naowbc.scenario import load_scenario
-
-    scenario = load_scenario(scenarios_dir() / f"{RATIO_RUN}.yaml")
-    nao = build_model(scenario)
-    support = scenario.initial.support
-    q0 = standing_configuration(nao, support, scenario.initial.posture)
-    v0 = np.zeros(nao.nv)
-    controller = WboscController(nao, build_tasks(scenario),
-                                 include_bias=scenario.controller.gravity_compensation)  # fmt: skip
-    s = compute_robot_state(nao, nao.create_data(), q0, v0)
-    targets = Balance(s, support).references(0.0).targets
-    torque = controller.tick(q0, v0, support_feet(support), targets).torque
-    backend = make_backend(scenario, nao)
-    assert isinstance(backend, DartBackend)  # RATIO_RUN runs on the dart backend
+    run = _ratio_run()
+    support = run.scenario.initial.support
+    targets = Balance(run.state, support).references(0.0).targets
+    torque = run.controller.tick(run.q0, run.v0, support_feet(support), targets).torque
+    backend = run.backend
     try:
         forces = backend.state_map.torque_to_dart(torque)
         world, skeleton = backend.world, backend.skeleton
         samples = []
         for _ in range(max(repeats // batch, 3)):
-            backend.reset(q0, v0)
+            backend.reset(run.q0, run.v0)
             out = np.empty(batch)
             for i in range(batch):
                 skeleton.setForces(forces)
@@ -278,26 +304,15 @@ def bench_floor_loop(steps: int = 1000) -> float:
     ``dart_world_step_us_p50`` is the floor of the issue-14 run ratio with DART driven from
     Python (dartpy has no C++ API to run the loop in compiled code).
     """
-    from naowbc.backends.dart import DartBackend
-    from naowbc.backends.registry import make_backend
-    from naowbc.experiment.runner import actuator_motors, build_model, build_tasks, make_behaviour
-    from naowbc.paths import scenarios_dir
-    from naowbc.scenario import load_scenario
+    from naowbc.experiment.runner import actuator_motors, make_behaviour
 
-    scenario = load_scenario(scenarios_dir() / f"{RATIO_RUN}.yaml")
-    nao = build_model(scenario)
-    q0 = standing_configuration(nao, scenario.initial.support, scenario.initial.posture)
-    v0 = np.zeros(nao.nv)
-    controller = WboscController(nao, build_tasks(scenario),
-                                 include_bias=scenario.controller.gravity_compensation)  # fmt: skip
-    state = compute_robot_state(nao, nao.create_data(), q0, v0)
-    behaviour = make_behaviour(scenario, state, controller)
-    motors = actuator_motors(scenario, nao)
-    backend = make_backend(scenario, nao)
-    assert isinstance(backend, DartBackend)  # RATIO_RUN runs on the dart backend
-    dt = scenario.controller.dt
+    run = _ratio_run()
+    controller, state, backend = run.controller, run.state, run.backend
+    behaviour = make_behaviour(run.scenario, state, controller)
+    motors = actuator_motors(run.scenario, run.nao)
+    dt = run.scenario.controller.dt
     try:
-        backend.reset(q0, v0)
+        backend.reset(run.q0, run.v0)
         skeleton, world, state_map = backend.skeleton, backend.world, backend.state_map
         joints = state_map.dart_joint_indices
         forces = np.zeros(skeleton.getNumDofs())
