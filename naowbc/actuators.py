@@ -1,17 +1,20 @@
 """NAO's joint actuators: a brushed DC motor behind a gearbox, seen from the joint.
 
 A DC motor driven through a saturating voltage gives at speed ω at most the torque on the
-line through its stall torque τ_s (ω = 0) and its no-load speed ω_0 (τ = 0):
-``τ <= τ_s (1 − ω / ω_0)``, and at least ``−τ_s (1 + ω / ω_0)``. Its driver also limits
-the current to the stall current, so ``|τ| <= τ_s`` whichever way it turns (a joint
-driven past twice its no-load speed from outside gets a braking ``∓τ_s``):
+line through its stall torque τ_s (ω = 0) and its no-load speed ω_0 (τ = 0), and at least
+the line's mirror image:
 
-    upper(ω) = clip(τ_s − b ω, ±τ_s),  lower(ω) = clip(−τ_s − b ω, ±τ_s),  b = τ_s / ω_0,
+    upper(ω) = τ_s − b ω,  lower(ω) = −τ_s − b ω,  b = τ_s / ω_0,
 
-where ``b`` is the motor's back-EMF damping seen from the joint. The gearbox adds Coulomb
-friction ``τ_c`` and viscous friction ``d`` against the motion; they act on the joint
-beside the motor torque and are not part of the envelope. ``ω_0 = ∞`` is an ideal torque
-source limited at its stall torque (the paper's Sec. VI assumption).
+a band of constant width ``2 τ_s`` (the voltage's range) that slides with the speed;
+``b`` is the motor's back-EMF damping seen from the joint. No current limit is modelled:
+how NAO's motor boards bound their output is not published (docs/nao-hardware.md §5.1
+and §10 item 3, [U]). So a motor driven against its motion gives more than its stall
+torque (the back-EMF adds to the supply), and a joint driven past its no-load speed from
+outside is braked ever harder, as a DC motor is. The gearbox adds Coulomb friction
+``τ_c`` and viscous friction ``d`` against the motion; they act on the joint beside the
+motor torque and are not part of the envelope. ``ω_0 = ∞`` is an ideal torque source
+limited at its stall torque (the paper's Sec. VI assumption).
 
 The numbers per robot version and their sources are in
 :mod:`naowbc.robot_description` (docs/nao-hardware.md §4).
@@ -49,11 +52,7 @@ class JointMotors:
     def torque_bounds(self, velocity_rad_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``(lower(ω), upper(ω))``, the motor torques reachable at joint speeds ω."""
         stall, slope = self.stall_torque_nm, self.back_emf_damping_nms * velocity_rad_s
-        minimum, maximum = np.minimum, np.maximum  # np.clip's values, at half its cost
-        return (
-            minimum(maximum(-stall - slope, -stall), stall),
-            minimum(maximum(stall - slope, -stall), stall),
-        )
+        return -stall - slope, stall - slope
 
     def clip(self, torque_nm: np.ndarray, velocity_rad_s: np.ndarray) -> np.ndarray:
         """The torque nearest to ``torque_nm`` inside the envelope at ``velocity_rad_s``."""

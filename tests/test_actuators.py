@@ -32,20 +32,22 @@ def one_motor(stall=2.0, no_load=5.0, coulomb=0.0, viscous=0.0) -> JointMotors:
     return JointMotors(*(np.array([x]) for x in (no_load, stall, coulomb, viscous)))
 
 
-def test_the_envelope_is_the_line_through_stall_and_no_load_with_a_current_limit():
+def test_the_envelope_is_the_band_between_the_lines_through_stall_and_no_load():
     """The torque-speed envelope of a motor with τ_s = 2 N·m, ω_0 = 5 rad/s, exactly.
 
-    τ_s = 2 N·m, ω_0 = 5 rad/s: upper(ω) = 2 − 0.4 ω on [0, 10] (stall at rest, 0 at the
-    no-load speed, −stall at twice it), the current limit ±2 elsewhere; lower(ω) is its
-    mirror image. The numbers are exact (binary-exact inputs).
+    τ_s = 2 N·m, ω_0 = 5 rad/s: upper(ω) = 2 − 0.4 ω at every speed (stall at rest, 0 at
+    the no-load speed, more than stall against the motion: no current limit); lower(ω) is
+    its mirror image, so the band is 2 τ_s wide everywhere. The numbers are exact
+    (binary-exact inputs).
     """
     m = one_motor()
     speeds = np.array([-20.0, -10.0, -5.0, 0.0, 2.5, 5.0, 10.0, 20.0])
     lower, upper = m.torque_bounds(speeds)
-    np.testing.assert_allclose(upper, [2.0, 2.0, 2.0, 2.0, 1.0, 0.0, -2.0, -2.0], atol=1e-15)
+    np.testing.assert_allclose(upper, [10.0, 6.0, 4.0, 2.0, 1.0, 0.0, -2.0, -6.0], atol=1e-15)
     np.testing.assert_allclose(lower, -m.torque_bounds(-speeds)[1], atol=1e-15)
+    np.testing.assert_allclose(upper - lower, 4.0, atol=1e-15)
     assert m.clip(np.array([5.0]), np.array([2.5]))[0] == pytest.approx(1.0)
-    assert m.clip(np.array([-5.0]), np.array([2.5]))[0] == pytest.approx(-2.0)
+    assert m.clip(np.array([-5.0]), np.array([2.5]))[0] == pytest.approx(-3.0)  # −2 − 0.4·2.5
     assert m.speed_ratio(np.array([-6.0])) == pytest.approx(1.2)
     # a torque held over a step from 2.5 to 3 rad/s is inside if inside at either speed
     assert m.envelope_excess_nm(np.array([1.0]), np.array([2.5]), np.array([3.0])) == 0.0
@@ -111,12 +113,14 @@ def test_a_motor_spins_its_joint_up_to_the_envelope_s_free_speed(head):
     HeadYaw commanded far beyond its stall torque: the motor gives τ_s − b ω, friction
     takes τ_c + d ω, so the head spins up with time constant I / (b + d) (~4 ms) to the
     free speed (τ_s − τ_c) / (b + d) = 7.31 rad/s for V5, 0.98 of the no-load speed.
-    DART's step: the damping b + d implicit, then the friction impulse, up to τ_c dt, on
-    the damped velocity; its fixed point is ω = (τ_s − (1 + k) τ_c) / (b + d) with
-    k = dt (b + d) / I: friction counts 1 + k ≈ 1.3 times on this light head (0.3 % of
-    the free speed; O(dt b / I), an artefact of the 1 ms step we accept). After 100 ms
-    (> 20 time constants) that fixed point is met to 1e-6 relative, and the recorded motor
-    torque is τ_s − b ω. An ideal source at the same stall torque accelerates at τ_s / I
+    The motor's law is backward Euler: its torque τ_s − b ω' at the step's end speed ω'
+    predicted from the dynamics (naowbc.backends.motor_step); DART's step then has the
+    viscous d implicit and the friction impulse, up to τ_c dt, on the damped velocity, so
+    its fixed point is ω = (τ_s − (1 + c k) τ_c) / (b + d) with k = dt d / I and c of
+    order 1 (friction counts 1 + c k ≈ 1.005 times on this light head, an artefact of the
+    1 ms step we accept; c ≤ 2 asserted). After 100 ms (> 20 time constants) the recorded
+    motor torque is τ_s − b ω to within b times that artefact. An ideal source at the same
+    stall torque accelerates at τ_s / I
     all along instead, past 5 times the no-load speed in 20 ms (to 1e-6: no friction, one
     rigid body about a fixed axis).
     """
@@ -133,14 +137,17 @@ def test_a_motor_spins_its_joint_up_to_the_envelope_s_free_speed(head):
         speed = obs.v[6]
         b, d = m.back_emf_damping_nms[0], m.viscous_friction_nms[0]
         if kind == "motor":
-            k = DT * (b + d) / inertia
-            free = (m.stall_torque_nm[0] - (1.0 + k) * m.coulomb_friction_nm[0]) / (b + d)
-            assert speed == pytest.approx(free, rel=1e-6)
+            k = DT * d / inertia
             plain = (m.stall_torque_nm[0] - m.coulomb_friction_nm[0]) / (b + d)
-            assert speed == pytest.approx(plain, rel=0.005)
+            # friction counts 1 + O(k) times: at most 1 + 2k (the damped impulse, and the
+            # prediction's use of the last step's impulse; measured 1 + 1.3 k)
+            assert plain - 2.0 * k * m.coulomb_friction_nm[0] / (b + d) <= speed <= plain
             assert speed < motors.no_load_speed_rad_s[0]
             torque = obs.physics_steps.joint_torques[-1, 0]
-            assert torque == pytest.approx(m.stall_torque_nm[0] - b * speed, rel=1e-9)
+            # the law's torque is at the predicted end speed, which misses the real one by
+            # at most the friction artefact above
+            miss = b * 2.0 * k * m.coulomb_friction_nm[0] / (b + d)
+            assert abs(torque - (m.stall_torque_nm[0] - b * speed)) <= miss
         else:
             assert speed == pytest.approx(m.stall_torque_nm[0] / inertia * 0.02, rel=1e-6)
             assert speed > 5.0 * motors.no_load_speed_rad_s[0]
@@ -279,3 +286,47 @@ def test_rotors_are_the_arm_and_head_motors_inertia_in_plant_and_controller():
     emulated = load_scenario(scenarios_dir() / "emulated_kick.yaml")
     assert rotor_inertia(emulated.model_copy(update={"backend": emulated.backend.model_copy(
         update={"rotor_time_constant_s": 0.008})}), nao) is None  # fmt: skip
+
+
+def test_a_light_link_reversed_at_stall_does_not_overshoot_its_no_load_speed():
+    """The forearm, turning at −3 rad/s and commanded far the other way, stops at ω_0.
+
+    RElbowYaw turns the forearm about its own axis (every other joint locked, torso on a
+    stand): its back-EMF time constant I / b is below the 1 ms step, where a bound taken
+    at the step's start speed overshoots (the kick's elbow yaw went from −2.9 to +18 rad/s
+    in one step and back). Backward Euler gives each step the envelope at its end speed,
+    so the forearm reverses and approaches the free speed (τ_s − τ_c) / (b + d) from below,
+    never passing the no-load speed, and every recorded torque lies inside the envelope
+    at the step's end speed (to 1e-9 N·m: the law's prediction meets DART's step to
+    round-off when only friction acts, which the clip at the end takes up).
+    """
+    full = load_model(URDF)
+    lower, upper = full.position_limits
+    angles = np.clip(0.0, lower, upper)
+    locked = {
+        n: float(a) for n, a in zip(full.joint_names, angles, strict=True) if n != "RElbowYaw"
+    }
+    arm = load_model(URDF, locked, locked)
+    motors = joint_motors(PROFILES["v5"], arm.joint_names)
+    s = compute_robot_state(arm, arm.create_data(), arm.neutral(), np.zeros(arm.nv))
+    inertia = float(s.mass_matrix[6, 6])
+    assert inertia / motors.back_emf_damping_nms[0] < DT  # the stiff case
+    backend = stand(arm, motors)
+    q = arm.neutral()
+    q[2] += 0.5
+    v = np.zeros(arm.nv)
+    v[6] = -3.0
+    backend.reset(q, v)
+    speeds, torques = [], []
+    for _ in range(60):
+        obs = backend.step(TorqueCommand(np.array([100.0])), DT)
+        speeds.append(obs.v[6])
+        torques.append(obs.physics_steps.joint_torques[-1, 0])
+    speeds, torques = np.array(speeds), np.array(torques)
+    assert speeds.max() <= motors.no_load_speed_rad_s[0]
+    lo, up = motors.torque_bounds(speeds)
+    assert (torques <= up + 1e-9).all() and (torques >= lo - 1e-9).all()
+    free = (motors.stall_torque_nm[0] - motors.coulomb_friction_nm[0]) / (
+        motors.back_emf_damping_nms[0] + motors.viscous_friction_nms[0]
+    )
+    assert speeds[-1] == pytest.approx(free, rel=0.01)  # 60 ms: > 100 time constants

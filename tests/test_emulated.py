@@ -1165,7 +1165,7 @@ def test_contact_constrained_acceleration_holds_pushed_points_and_lets_pulled_on
     line between them plus a downward force, the points stay held and the body turns about
     that line only. Identities to round-off (1e-9).
     """
-    from naowbc.backends.emulated import contact_constrained_acceleration
+    from naowbc.backends.motor_step import contact_constrained_acceleration
 
     mass = np.diag([1.0, 1.0, 1.0, 0.01, 0.02, 0.03])  # [linear; angular] of a point frame
     points = np.array([[0.05, 0.0, -0.02], [-0.05, 0.0, -0.02]])
@@ -1195,7 +1195,7 @@ def test_compiled_contact_solve_matches_the_closed_form_on_random_systems():
     points with λ_z < 0 let go together. 1e-12 relative: the two differ only in the order
     of LAPACK's and Eigen's sums (measured 8e-16), and these systems are well conditioned.
     """
-    from naowbc.backends.emulated import contact_constrained_acceleration
+    from naowbc.backends.motor_step import contact_constrained_acceleration
 
     def closed_form(mass, force, jacobian):
         free = np.linalg.solve(mass, force)

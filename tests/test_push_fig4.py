@@ -14,10 +14,10 @@ Haswell, SkylakeX, Prescott, Sandybridge and Nehalem (the figures each test reco
 - ideal, cp+cam (the paper's damping CAM): falls under every kernel, at 2.20-2.41 s.
 - ideal, cp+flywheel: stands under every kernel, its torso tilting at most 33.38° (the
   fall criterion is 45°; 40° is asserted).
-- motor: all three fall under every kernel: cp at 1.251 s, cp+cam at 1.457-1.702 s
-  (Nehalem the late one),
-  cp+flywheel at 1.593 s (the motors cannot move the joints fast enough for the CP law's
-  CoP or the flywheel's moment).
+- motor (the backward-Euler motor law of the eighth session, naowbc.backends.motor_step):
+  cp stands under every kernel (SkylakeX, Haswell, Prescott, Nehalem, Sandybridge: its
+  joints at up to 1.026 times their no-load speed), cp+cam falls at 2.745-2.746 s and
+  cp+flywheel at 1.594 s.
 """
 
 from __future__ import annotations
@@ -59,8 +59,14 @@ def test_on_ideal_actuators_cp_alone_is_on_its_boundary(record_property):
     assert outcome.fall_time_s is None or outcome.fall_time_s > PUSH_END_S
 
 
-@pytest.mark.parametrize("variant", ["cp", "cp+cam", "cp+flywheel"])
-def test_on_the_motors_no_variant_stands_the_fig4_push(variant, record_property):
+def test_on_the_motors_cp_alone_stands_the_fig4_push(record_property):
+    sc, outcome = _run("cp", record_property)
+    assert outcome.status == "ok", outcome.fall_reason
+    assert outcome.simulated_s == pytest.approx(sc.duration)
+
+
+@pytest.mark.parametrize("variant", ["cp+cam", "cp+flywheel"])
+def test_on_the_motors_the_cam_variants_fall_after_the_push(variant, record_property):
     _, outcome = _run(variant, record_property)
     assert outcome.status == "fell", outcome.status
     assert outcome.fall_time_s > PUSH_END_S

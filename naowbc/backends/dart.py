@@ -10,13 +10,16 @@ Choices, and why:
 - Actuation: every unlocked joint is a DART ``FORCE`` joint driven by
   ``Skeleton.setForces``, which DART does *not* clip to the URDF effort limits (checked:
   100 N·m on HeadYaw, limit 1.547 N·m, gives the full acceleration). With ``motors``
-  (:class:`~naowbc.actuators.JointMotors`) each joint is a DC motor: at every physics
-  step the commanded torque is bounded by the motor's envelope at the joint's speed, and
-  the gearbox's friction acts on the joint. A joint whose command lies beyond the sloped
-  part of the envelope (``τ_s − b ω``, speeding up in the direction it pushes) gets
-  ``±τ_s`` with the slope ``b`` as DART's implicit joint damping for that step, so the
-  torque is ``τ_s − b ω`` at the step's end speed: explicit, that slope is unstable on a
-  light link (``b dt / I`` = 4 for a foot's ankle pitch, stable only below 2). Coulomb
+  (:class:`~naowbc.actuators.JointMotors`) each joint is a DC motor whose torque lies in
+  its envelope at the joint's speed, by backward Euler: a command inside the envelope at
+  the step's start and end speeds is applied as it is; where the envelope binds, each
+  motor gives the envelope's bound at the end speed that the robot's dynamics predict
+  with the loaded ground contacts held (:mod:`naowbc.backends.motor_step`). Evaluated
+  at the start speed, the bound overshoots on NAO's light links, whose back-EMF time
+  constant ``J / b`` is below the step (a forearm about its own axis: 0.35 ms), and
+  the joint chatters from step to step (the kick's elbow yaw went from −2 to +18 rad/s
+  and back). DART's implicit joint damping cannot carry the bound's slope on a loaded
+  leg: it acts before the contact impulses, on a speed they then take away. Coulomb
   friction is DART's joint friction constraint (it holds a joint still below ``τ_c``,
   solved with the contacts); viscous friction is implicit joint damping. Without
   ``motors`` the torque is applied as given.
@@ -45,6 +48,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+import dartpy as dart
 import numpy as np
 
 from naowbc.actuators import JointMotors
@@ -62,6 +66,11 @@ from naowbc.backends.dart_world import (
     DartWorld,
     OnDartWorld,
     damping_rate,
+)
+from naowbc.backends.motor_step import (
+    TORQUE_MOTOR_ROUNDS,
+    StepDynamics,
+    backward_euler_torques,
 )
 from naowbc.errors import DivergenceError, NaowbcError
 from naowbc.model import NaoModel
@@ -106,8 +115,9 @@ class DartBackend(OnDartWorld, Backend):
         self._joint_dofs = self.sim.joint_dofs
         self._tau_shape = (nao.na,)  # checked at every step; nao.na asks Pinocchio
         self._joints = [self.skeleton.getJoint(name) for name in nao.joint_names]
-        self._on_slope = np.zeros(nao.na, dtype=bool)
-        self._any_on_slope = False  # _on_slope.any(), asked at every physics step
+        self._no_law_damping = np.zeros(nao.na)  # a torque command's law: no implicit term
+        self._no_current_limit = np.full(nao.na, np.inf)  # the envelope alone bounds a motor
+        self._forces = np.zeros(self.skeleton.getNumDofs())
         rotors = np.zeros(nao.na) if rotor_inertia is None else np.asarray(rotor_inertia, float)
         if rotors.shape != (nao.na,) or not (np.isfinite(rotors).all() and (rotors >= 0).all()):
             raise NaowbcError(f"rotor_inertia must be {nao.na} finite values >= 0 (kg·m²)")
@@ -171,27 +181,14 @@ class DartBackend(OnDartWorld, Backend):
                 f"step duration {duration_s!r} s must be a positive multiple of "
                 f"physics_dt = {self._dt} s"
             )
-        sim, skeleton = self.sim, self.sim.skeleton
+        sim = self.sim
         pushes = sim.resolve_pushes(external_forces)
-        forces = sim.state_map.torque_to_dart(tau)
-        motor_torque = tau
         for _ in range(n):
-            if self.motors is not None:
-                motor_torque = self._motor_torque(tau)
-            if self._has_rotors:  # the rotors' explicit half; their implicit half is damping
-                velocities = sim.velocities[self._joint_dofs]
-                forces[self._joint_dofs] = motor_torque + self._rotor_damping * velocities
-            elif self.motors is not None:
-                forces[self._joint_dofs] = motor_torque
-            skeleton.setForces(forces)
-            sim.advance(pushes)  # raises DivergenceError on a diverged state
-            if self._any_on_slope:  # the slope's damping acted at the end speed
-                assert self.motors is not None  # a joint is on the slope only with motors
-                velocities = sim.velocities[self._joint_dofs]
-                motor_torque = motor_torque - np.where(
-                    self._on_slope, self.motors.back_emf_damping_nms * velocities, 0.0
-                )
-            sim.record_physics_step(motor_torque)
+            if self.motors is None:
+                self._advance(tau, pushes)
+                sim.record_physics_step(tau)
+            else:
+                sim.record_physics_step(self._motor_step(tau, pushes))
         return sim.observe(with_forces=True)
 
     def close(self) -> None:
@@ -199,29 +196,75 @@ class DartBackend(OnDartWorld, Backend):
 
     # --- internals -----------------------------------------------------------------------
 
-    def _motor_torque(self, tau: np.ndarray) -> np.ndarray:
-        """The motors' torques for command ``tau`` at the current joint speeds.
+    def _advance(self, joint_torque: np.ndarray, pushes: Sequence) -> None:
+        """One physics step with ``joint_torque`` (na,) on the joints (and the rotors' part)."""
+        forces = self._forces
+        forces[self._joint_dofs] = joint_torque
+        if self._has_rotors:  # the rotors' explicit half; their implicit half is damping
+            forces[self._joint_dofs] += self._rotor_damping * self.sim.velocities[self._joint_dofs]
+        self.sim.skeleton.setForces(forces)
+        self.sim.advance(pushes)  # raises DivergenceError on a diverged state
 
-        The motors' torques for command ``tau`` at the current joint speeds, to apply
-        this step, and which joints are on the envelope's slope (their damping becomes
-        ``viscous + b`` for the step; see the module docstring).
+    def _motor_step(self, tau: np.ndarray, pushes: Sequence) -> np.ndarray:
+        """One physics step of the motors under command ``tau``; their torques over it.
+
+        A command inside the envelope at the step's start and end speeds is the torque. A
+        command the envelope binds gets the motors' backward-Euler torques, taken at the
+        end speed the robot's dynamics predict with the loaded ground contacts held
+        (:func:`~naowbc.backends.motor_step.backward_euler_torques`); where the step's real
+        end speed (DART's contact solve) leaves such a torque outside the envelope at every
+        speed of the step, the step is taken again with it clipped there.
         """
-        motors = self.motors
+        motors, sim, idx = self.motors, self.sim, self._joint_dofs
         assert motors is not None  # called only with motors (step)
-        velocity = self.sim.velocities[self._joint_dofs]  # the state read after the last step
-        lower, upper = motors.torque_bounds(velocity)
-        if not self._any_on_slope and (tau <= upper).all() and (tau >= lower).all():
-            return tau  # inside the envelope (the runner's commands are): no joint on the slope
-        # The slope runs from stall at rest to −stall at twice the no-load speed, where the
-        # current limit takes over (a joint driven that fast from outside: a fall).
-        on_slope = (((tau > upper) & (velocity > 0.0)) | ((tau < lower) & (velocity < 0.0))) & (
-            np.abs(velocity) < 2.0 * motors.no_load_speed_rad_s
+        start = sim.velocities[idx]
+        saved = sim.save()
+        lower, upper = motors.torque_bounds(start)
+        if (tau <= upper).all() and (tau >= lower).all():
+            self._advance(tau, pushes)
+            lower, upper = motors.torque_bounds(sim.velocities[idx])
+            if (tau <= upper).all() and (tau >= lower).all():
+                return tau  # inside the envelope all through the step: the command, exactly
+            sim.undo_step(saved)  # its contact solve still tells which contacts bear load
+        motor = backward_euler_torques(
+            motors,
+            self._step_dynamics(start),
+            sim.contact_jacobian(sim.loaded_ground_contacts()),
+            tau,
+            self._no_law_damping,
+            start,
+            self._no_current_limit,
+            self._dt,
+            TORQUE_MOTOR_ROUNDS,
         )
-        stall = motors.stall_torque_nm
-        torque = np.where(on_slope, np.sign(tau) * stall, np.clip(tau, lower, upper))
-        for i in np.flatnonzero(on_slope != self._on_slope):
-            slope = motors.back_emf_damping_nms[i] if on_slope[i] else 0.0
-            self._joints[i].setDampingCoefficient(0, float(self._damping[i] + slope))
-        self._on_slope = on_slope
-        self._any_on_slope = bool(on_slope.any())
-        return torque
+        self._advance(motor, pushes)
+        lower, upper = motors.torque_bounds_over_step(start, sim.velocities[idx])
+        inside = np.minimum(np.maximum(motor, lower), upper)
+        if (inside != motor).any():
+            sim.undo_step(saved)
+            motor = inside
+            self._advance(motor, pushes)
+        return motor
+
+    def _step_dynamics(self, qd: np.ndarray) -> StepDynamics:
+        """This step's dynamics at the joint speeds ``qd``, the joints' damping implicit.
+
+        DART integrates each joint's damping ``d`` (viscous friction, and the rotor's
+        ``J_a / dt``) at the end speed, ``−d (q̇ + dt a)``; the rotor's explicit half
+        ``+J_a q̇ / dt`` cancels its ``−J_a q̇ / dt``. The last step's joint constraint
+        forces (Coulomb friction, end stops) stand in for this step's.
+        """
+        skeleton, idx, dt = self.sim.skeleton, self._joint_dofs, self._dt
+        mass = np.array(skeleton.getMassMatrix())
+        force = -np.asarray(skeleton.getCoriolisAndGravityForces())
+        viscous = self._damping - self._rotor_damping
+        mass[idx, idx] += dt * self._damping
+        force[idx] += np.asarray(skeleton.getJointConstraintImpulses())[idx] / dt - viscous * qd
+        locked = dart.dynamics.ActuatorType.LOCKED  # held by DART's velocity constraint
+        moving = [
+            joint.getIndexInSkeleton(i)
+            for joint in skeleton.getJoints()
+            if joint.getActuatorType() != locked
+            for i in range(joint.getNumDofs())
+        ]
+        return StepDynamics(mass, force, idx, np.array(moving, dtype=int))

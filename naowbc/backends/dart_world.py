@@ -132,6 +132,13 @@ class DartWorld:
                     if shape.hasCollisionAspect():
                         self._shape_owner[shape] = body.getName() if kind == "robot" else kind
         self._owner_by_name = {s.getName(): owner for s, owner in self._shape_owner.items()}
+        self._robot_shape_body = {
+            shape: body
+            for body in self.skeleton.getBodyNodes()
+            for shape in body.getShapeNodes()
+            if shape.hasCollisionAspect()
+        }
+        self._ground_shapes = {s for s, owner in self._shape_owner.items() if owner == "ground"}
         self.n_steps = 0
         # The robot's DART state and ground contacts now (after the last reset or physics
         # step), read once per step and shared by the divergence check, the step's truth and
@@ -278,6 +285,60 @@ class DartWorld:
         self.n_steps += 1
         self._read_state(self.world.getLastCollisionResult().getContacts())
         self.check_divergence()
+
+    def loaded_ground_contacts(self) -> list[tuple[dart.dynamics.BodyNode, np.ndarray]]:
+        """The last step's robot-ground contacts that bore load: (body, point in its frame)."""
+        loaded = []
+        frames: dict[str, tuple[np.ndarray, np.ndarray]] = {}  # body -> (R, p), one call each
+        for contact in self.world.getLastCollisionResult().getContacts():
+            first = self._robot_shape_body.get(contact.collisionObject1.getShapeFrame())
+            second = self._robot_shape_body.get(contact.collisionObject2.getShapeFrame())
+            body = first if second is None else second if first is None else None
+            if body is None or not contact.force.any():
+                continue  # robot-robot, or a touching point the solver gave no force
+            other = contact.collisionObject2 if body is first else contact.collisionObject1
+            if other.getShapeFrame() not in self._ground_shapes:
+                continue  # the ball
+            name = body.getName()
+            if name not in frames:
+                pose = body.getTransform().matrix()
+                frames[name] = (pose[:3, :3], pose[:3, 3])
+            rotation, origin = frames[name]
+            loaded.append((body, rotation.T @ (contact.point - origin)))
+        return loaded
+
+    def contact_jacobian(
+        self, contacts: Sequence[tuple[dart.dynamics.BodyNode, np.ndarray]]
+    ) -> np.ndarray:
+        """(3 m, n): the world-frame linear Jacobians of ``contacts``' points."""
+        if not contacts:
+            return np.zeros((0, self.skeleton.getNumDofs()))
+        return np.vstack(
+            [np.asarray(self.skeleton.getLinearJacobian(body, point)) for body, point in contacts]
+        )
+
+    def save(self) -> tuple[np.ndarray, ...]:
+        """The state now (robot, and ball if any), for :meth:`undo_step` after the next step."""
+        state = (self.positions, self.velocities)  # read after the last step; never mutated
+        if self.ball is not None:
+            state += (self.ball.getPositions(), self.ball.getVelocities())
+        return state
+
+    def undo_step(self, saved: tuple[np.ndarray, ...]) -> None:
+        """Undo the last physics step, back to ``saved`` (:meth:`save` before it).
+
+        Undo the last physics step, back to the state ``saved`` before it, so that the
+        step can be taken again with other forces: DART keeps no other state from step
+        to step (its contact solve starts afresh; the forces were cleared by the step).
+        """
+        self.positions, self.velocities = saved[0], saved[1]
+        self.skeleton.setPositions(self.positions)
+        self.skeleton.setVelocities(self.velocities)
+        if self.ball is not None:
+            self.ball.setPositions(saved[2])
+            self.ball.setVelocities(saved[3])
+        self.n_steps -= 1
+        self.world.setTime(self.time_s)
 
     def _read_state(self, contacts: Sequence[dart.collision.Contact]) -> None:
         """Read the robot's state and sort ``contacts`` (the current ones), once per step."""

@@ -50,8 +50,8 @@ What happens in one cycle, and the assumptions behind it:
   Stepped as backward Euler: ``q̇, q`` at the end of the step stand in for the start's,
   with the step's acceleration ``a`` predicted from the robot's dynamics,
   ``(M + h B + h² K) a = τ₀ − c + Jᵀ λ``, the ground holding the contact points that bore
-  load in the last step (:func:`contact_constrained_acceleration`: an active set of
-  unilateral point contacts); when this step's contact solve loads another set of points
+  load in the last step (:mod:`naowbc.backends.motor_step`: an active set of unilateral
+  point contacts); when this step's contact solve loads another set of points
   (a foot lands, lifts or tips), the step is taken again from the same state with that
   set. An explicit PD at 1 ms is unstable here (a foot's ~3e-4 kg·m² behind 684 N·m/rad;
   NAO's rotor inertia, which would slow that mode, is not published and DART has no
@@ -141,7 +141,6 @@ import dartpy as dart
 import numpy as np
 import pinocchio as pin
 
-import naowbc._core as _core
 from naowbc.backends.base import (
     FOOT_SIDES,
     Backend,
@@ -156,6 +155,7 @@ from naowbc.backends.base import (
     command_arrays,
 )
 from naowbc.backends.dart_world import COLLISION_DETECTORS, DartWorld, OnDartWorld
+from naowbc.backends.motor_step import StepDynamics, backward_euler_torques, contact_keys
 from naowbc.backends.nao_sensors import FsrCells, fsr_cell_positions, quantize_angle
 from naowbc.backends.servos import (
     PositionLoopGains,
@@ -181,58 +181,6 @@ MIN_FOOT_FORCE_N = 1e-6
 
 
 # --- the backend ------------------------------------------------------------------------
-
-
-def contact_constrained_acceleration(
-    mass: np.ndarray, force: np.ndarray, jacobian: np.ndarray
-) -> np.ndarray:
-    """The acceleration of ``M a = f + Jᵀ λ`` with the contact points held, ``J a = 0``.
-
-    ``mass`` M (n, n), ``force`` f (n,), ``jacobian`` J (3 m, n) of m contact points in
-    the world frame. ``λ = −(J M⁻¹ Jᵀ + ε I)⁻¹ J M⁻¹ f``, ε = 1e-10 of the Delassus
-    matrix's mean diagonal (a flat foot's four corners are redundant: the regularized
-    solve picks the least-norm forces), then a point the solution would pull on
-    (λ_z < 0: it would lift) is let go and the rest solved again, as a unilateral contact
-    does (an active set; at most m rounds).
-    """
-    return _core.contact_constrained_acceleration(mass, force, jacobian)  # cpp/plant.cpp
-
-
-class _StepDynamics:
-    """One physics step's dynamics as the servo law's prediction sees them.
-
-    ``mass`` M and ``force`` f (−c, the gearbox's viscous friction and the last step's
-    joint constraint forces) over the skeleton's dofs; ``joints`` the servo dofs; ``free``
-    the dofs that move (all, or the joints of a welded torso).
-    """
-
-    def __init__(
-        self, mass: np.ndarray, force: np.ndarray, joints: np.ndarray, free: np.ndarray | None
-    ) -> None:
-        self.mass, self.force, self.joints = mass, force, joints
-        self.free = np.arange(force.size) if free is None else free
-
-    def acceleration(
-        self, explicit: np.ndarray, implicit: np.ndarray, jacobian: np.ndarray
-    ) -> np.ndarray:
-        """The servo joints' acceleration under ``τ = explicit − implicit a``, contacts held.
-
-        ``(M + diag(implicit)) a = f + explicit + Jᵀ λ`` (:func:`contact_constrained_acceleration`).
-        """
-        mass, force = self.mass.copy(), self.force.copy()
-        mass[self.joints, self.joints] += implicit
-        force[self.joints] += explicit
-        free = self.free
-        acc = np.zeros_like(force)
-        acc[free] = contact_constrained_acceleration(
-            mass[np.ix_(free, free)], force[free], jacobian[:, free]
-        )
-        return acc[self.joints]
-
-
-def _contact_keys(contacts: Sequence[tuple[dart.dynamics.BodyNode, np.ndarray]]) -> set:
-    """Contacts by body and point (to 0.1 mm): the same set of contacts, or not."""
-    return {(body.getName(), *(round(x * 1e4) for x in point.tolist())) for body, point in contacts}
 
 
 @dataclass(frozen=True)
@@ -355,18 +303,6 @@ class EmulatedBackend(OnDartWorld, Backend):
                 joint.setCoulombFriction(0, float(coulomb))
             else:
                 joint.setActuatorType(dart.dynamics.ActuatorType.SERVO)
-        self._robot_shape_body = {
-            shape: body
-            for body in self.skeleton.getBodyNodes()
-            for shape in body.getShapeNodes()
-            if shape.hasCollisionAspect()
-        }
-        self._ground_shapes = {
-            shape
-            for body in self.sim.ground.getBodyNodes()
-            for shape in body.getShapeNodes()
-            if shape.hasCollisionAspect()
-        }
         self._loaded_contacts: list[tuple[dart.dynamics.BodyNode, np.ndarray]] = []
         n_dofs = self.skeleton.getNumDofs()
         self._forces = np.zeros(n_dofs)  # "pd": the joint torques applied; root 0
@@ -676,19 +612,21 @@ class EmulatedBackend(OnDartWorld, Backend):
         # the last step's joint constraint forces (stiction, end stops) stand in for this
         # step's: bounded by the friction and the stops, they carry no servo torque
         rhs[idx] += np.asarray(self.skeleton.getJointConstraintImpulses())[idx] / h
-        dynamics = _StepDynamics(mass, rhs, idx, self._joint_dofs_all if self.fixed_base else None)
+        dynamics = StepDynamics(mass, rhs, idx, self._joint_dofs_all if self.fixed_base else None)
         # Predict with the contacts that bore load in the last step; if this step's contact
         # solve loads another set (a foot lands, lifts or tips), step again from the same
         # state with that set, so the servo's implicit terms see the contacts they act on.
         contacts = self._loaded_contacts
-        saved = self._save_state()
+        saved = self.sim.save()
         for attempt in range(2):
-            jacobian = self._contact_jacobian(contacts)
-            motor = self._motor_torques(dynamics, jacobian, explicit, implicit, qd, limit)
+            jacobian = self.sim.contact_jacobian(contacts)
+            motor = backward_euler_torques(
+                self.servos.motors, dynamics, jacobian, explicit, implicit, qd, limit, h
+            )
             loaded = self._advance_with(motor, qd)
-            if attempt == 1 or _contact_keys(loaded) == _contact_keys(contacts):
+            if attempt == 1 or contact_keys(loaded) == contact_keys(contacts):
                 break
-            self._restore_state(saved)
+            self.sim.undo_step(saved)
             contacts = loaded
         # The torque lies inside the envelope at the end speed the step predicted; where
         # the step's real end speed (DART's contact and friction solve, a gear engaging in
@@ -697,7 +635,7 @@ class EmulatedBackend(OnDartWorld, Backend):
         lower, upper = motors.torque_bounds_over_step(qd, self.sim.velocities[idx])
         inside = np.clip(motor, np.clip(lower, -limit, limit), np.clip(upper, -limit, limit))
         if (inside != motor).any():
-            self._restore_state(saved)
+            self.sim.undo_step(saved)
             motor = inside
             loaded = self._advance_with(motor, qd)
         self._loaded_contacts = loaded
@@ -719,49 +657,7 @@ class EmulatedBackend(OnDartWorld, Backend):
         self._forces[self._plant_dofs] = motor - self.servos.motors.viscous_friction_nms * qd
         self.skeleton.setForces(self._forces)
         self.sim.advance(self._pushes)
-        return self._loaded_ground_contacts()
-
-    def _motor_torques(
-        self,
-        dynamics: _StepDynamics,
-        jacobian: np.ndarray,
-        explicit: np.ndarray,
-        implicit: np.ndarray,
-        qd: np.ndarray,
-        limit: np.ndarray,
-    ) -> np.ndarray:
-        """The motors' backward-Euler torques ``τ = τ_e − D a`` inside their envelopes.
-
-        The motors' backward-Euler torques ``τ = τ_e − D a`` (``a`` the step's predicted
-        acceleration with the contacts of ``jacobian`` held), inside the envelope
-        ``[clip(−τ_s − b ω), clip(τ_s − b ω)]`` (clipped to ``±s τ_s``). A joint whose
-        torque leaves it at the start speed takes that bound as its law, implicit where
-        the bound is the motor's line, ``τ_s − b q̇ − h b a`` (its back-EMF: on a foot's
-        ~7e-4 kg·m² its time constant ``J / b`` is 0.5 ms, below the step), and the step is
-        predicted again; the torque then lies inside the envelope at a speed between the
-        start and the predicted end speed. A bound taken explicitly at the start speed made
-        a saturated swing ankle chatter between ±15 rad/s from step to step.
-        """
-        h, motors = self.physics_dt, self.servos.motors
-        stall, emf = motors.stall_torque_nm, motors.back_emf_damping_nms
-        acc = dynamics.acceleration(explicit, implicit, jacobian)
-        motor = explicit - implicit * acc
-        pieces = []  # per bound at the start speed: (its law's explicit, implicit part)
-        for side in (1.0, -1.0):  # the upper, then the lower bound
-            line = side * stall - emf * qd
-            on_line = np.abs(line) < limit
-            pieces.append((np.where(on_line, line, np.sign(line) * limit), h * emf * on_line))
-        (up_e, up_i), (lo_e, lo_i) = pieces
-        over, under = motor > up_e, motor < lo_e
-        if not (over | under).any():
-            return motor
-        law_e = np.where(over, up_e, np.where(under, lo_e, explicit))
-        law_i = np.where(over, up_i, np.where(under, lo_i, implicit))
-        acc = dynamics.acceleration(law_e, law_i, jacobian)
-        lower_end, upper_end = motors.torque_bounds(qd + h * acc)
-        lower = np.minimum(lo_e, np.clip(lower_end, -limit, limit))
-        upper = np.maximum(up_e, np.clip(upper_end, -limit, limit))
-        return np.clip(law_e - law_i * acc, lower, upper)
+        return self.sim.loaded_ground_contacts()
 
     def _gear_engaged(self, drive: np.ndarray, qd: np.ndarray, h: float) -> np.ndarray:
         """Which joints the motor drives through the gearbox's dead band this step.
@@ -788,53 +684,6 @@ class EmulatedBackend(OnDartWorld, Backend):
         crossing = np.clip(self._gap + h * (free_speed - qd), -half, half)
         self._gap = np.where(engaged, self._gap, crossing)
         return engaged
-
-    def _loaded_ground_contacts(self) -> list[tuple[dart.dynamics.BodyNode, np.ndarray]]:
-        """The last step's robot-ground contacts that bore load: (body, point in its frame)."""
-        loaded = []
-        frames: dict[str, tuple[np.ndarray, np.ndarray]] = {}  # body -> (R, p), one call each
-        for contact in self.world.getLastCollisionResult().getContacts():
-            first = self._robot_shape_body.get(contact.collisionObject1.getShapeFrame())
-            second = self._robot_shape_body.get(contact.collisionObject2.getShapeFrame())
-            body = first if second is None else second if first is None else None
-            if body is None or not contact.force.any():
-                continue  # robot-robot, or a touching point the solver gave no force
-            other = contact.collisionObject2 if body is first else contact.collisionObject1
-            if other.getShapeFrame() not in self._ground_shapes:
-                continue  # the ball
-            name = body.getName()
-            if name not in frames:
-                pose = body.getTransform().matrix()
-                frames[name] = (pose[:3, :3], pose[:3, 3])
-            rotation, origin = frames[name]
-            loaded.append((body, rotation.T @ (contact.point - origin)))
-        return loaded
-
-    def _contact_jacobian(
-        self, contacts: Sequence[tuple[dart.dynamics.BodyNode, np.ndarray]]
-    ) -> np.ndarray:
-        """(3 m, n): the world-frame linear Jacobians of ``contacts``' points."""
-        if not contacts:
-            return np.zeros((0, self.skeleton.getNumDofs()))
-        return np.vstack(
-            [np.asarray(self.skeleton.getLinearJacobian(body, point)) for body, point in contacts]
-        )
-
-    def _save_state(self) -> tuple[np.ndarray, ...]:
-        state = [self.skeleton.getPositions(), self.skeleton.getVelocities()]
-        if self.ball is not None:
-            state += [self.ball.getPositions(), self.ball.getVelocities()]
-        return tuple(state)
-
-    def _restore_state(self, state: tuple[np.ndarray, ...]) -> None:
-        """Undo the last physics step (a repeat of :meth:`DartWorld.advance`)."""
-        self.skeleton.setPositions(state[0])
-        self.skeleton.setVelocities(state[1])
-        if self.ball is not None:
-            self.ball.setPositions(state[2])
-            self.ball.setVelocities(state[3])
-        self.sim.n_steps -= 1
-        self.world.setTime(self.sim.time_s)
 
     def _latch(self, command: Command) -> tuple[np.ndarray, np.ndarray]:
         """Validate a command; return (positions clipped to the limits, stiffness).
