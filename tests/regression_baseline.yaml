@@ -312,28 +312,28 @@ spread:
       - 0.04656367071310136
       - 0.04656367071310176
       rms_cp_error_m:
-      - 0.026155836513078214
-      - 0.026155836514151487
+      - 0.026075268955537616
+      - 0.02607526895681798
       max_com_height_error_m:
-      - 0.002413381413274074
-      - 0.0024133814132742404
+      - 0.004700379904250318
+      - 0.004700379906801444
       max_torso_tilt_deg:
-      - 19.444994396511486
-      - 19.44499440890842
+      - 24.283105826432877
+      - 24.283105842492898
       rms_cam:
-      - 0.010945418891005943
-      - 0.010945418896486179
+      - 0.013126055289348218
+      - 0.013126055300742838
       peak_cam:
-      - 0.042622588702608294
-      - 0.042622588702652876
+      - 0.06629769740163306
+      - 0.06629769756028035
       swing_foot_rms_m:
-      - 0.012483654806285353
-      - 0.012483654807592625
+      - 0.012991136438982259
+      - 0.012991136440472062
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.499257225177948
-      - 1.4992572251807375
+      - 1.5299227477255186
+      - 1.529922747725546
       ball_at_rest:
       - false
       orientation_rms_deg:
@@ -344,8 +344,8 @@ spread:
       - 0.07985313040120134
       - 0.0798531304012331
       peak_speed_ratio:
-      - 2.560982638586744
-      - 2.5609826390980226
+      - 1.5539909160406271
+      - 1.5539909164138277
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -360,28 +360,28 @@ spread:
       - 0.0455651659687791
       - 0.04556516596878033
       rms_cp_error_m:
-      - 0.025717946299700197
-      - 0.025717946300040116
+      - 0.025720422659529885
+      - 0.025720422659532557
       max_com_height_error_m:
-      - 0.0035608882572589207
-      - 0.0035608882633801353
+      - 0.005519730812995005
+      - 0.005519730813004886
       max_torso_tilt_deg:
-      - 22.211488310111037
-      - 22.211488314297647
+      - 28.369051878222106
+      - 28.369051878252698
       rms_cam:
-      - 0.013752750353102769
-      - 0.013752750353870106
+      - 0.017801150433931594
+      - 0.01780115043394033
       peak_cam:
-      - 0.08019636110510911
-      - 0.08019636110517048
+      - 0.11936452408360188
+      - 0.1193645240836329
       swing_foot_rms_m:
-      - 0.012702697716786076
-      - 0.012702697716902057
+      - 0.013227689689760957
+      - 0.013227689689779401
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.4654357639273043
-      - 1.465435763927306
+      - 1.5488722355132574
+      - 1.5488722355132585
       ball_at_rest:
       - false
       orientation_rms_deg:
@@ -392,8 +392,8 @@ spread:
       - 0.0823332544808815
       - 0.08233325448088741
       peak_speed_ratio:
-      - 1.1753843194868974
-      - 1.1753843194881883
+      - 1.4060508432565462
+      - 1.4060508433182106
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -408,28 +408,28 @@ spread:
       - 0.04656367071310136
       - 0.04656367071310176
       rms_cp_error_m:
-      - 0.02611064362061106
-      - 0.026110643620826077
+      - 0.02607096440900079
+      - 0.026070964409031634
       max_com_height_error_m:
-      - 0.002413381413274074
-      - 0.0024133814132742404
+      - 0.004543375298513508
+      - 0.004543375298530272
       max_torso_tilt_deg:
-      - 18.34322833479923
-      - 18.343228339763833
+      - 23.28824639150518
+      - 23.28824639166353
       rms_cam:
-      - 0.010671791772555294
-      - 0.010671791772574567
+      - 0.012601554004846773
+      - 0.012601554004891704
       peak_cam:
-      - 0.04124783898132347
-      - 0.04124783898132374
+      - 0.05567253505006234
+      - 0.05567253505065272
       swing_foot_rms_m:
-      - 0.01212429723715997
-      - 0.012124297238381758
+      - 0.012821311034691186
+      - 0.012821311034707883
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.5496294801568782
-      - 1.5496294801569341
+      - 1.5579670476418577
+      - 1.5579670476418577
       ball_at_rest:
       - false
       orientation_rms_deg:
@@ -440,37 +440,36 @@ spread:
       - 0.07985313040120134
       - 0.0798531304012331
       peak_speed_ratio:
-      - 2.7410814802415437
-      - 2.7410814859548003
+      - 1.1808170505059674
+      - 1.180817051066678
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
     push_15n_20n:cp:
       status:
-      - fell
+      - ok
       fell:
-      - true
+      - false
       fall_time_s:
-      - 1.2510000000000001
-      - 1.2510000000000001
+      - null
       max_cp_error_m:
-      - 0.08845558955892183
-      - 0.08845561614106806
+      - 0.06706392610569649
+      - 0.06706392610569913
       rms_cp_error_m:
-      - 0.027680680873884575
-      - 0.027680684458085476
+      - 0.023729496041307127
+      - 0.023729496041389547
       max_com_height_error_m:
-      - 0.0323384300370374
-      - 0.03233846342218963
+      - 0.005023171898684731
+      - 0.005023171898771994
       max_torso_tilt_deg:
-      - 45.20839845692732
-      - 45.20843598037595
+      - 11.456605223524507
+      - 11.456605223540967
       rms_cam:
-      - 0.13785141006865873
-      - 0.13785142671418324
+      - 0.043520043392159334
+      - 0.043520043392597206
       peak_cam:
-      - 0.5798099490996893
-      - 0.5798101157829577
+      - 0.15476344282629773
+      - 0.15476344282630092
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -486,8 +485,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 12.86352641139148
-      - 12.86356343628165
+      - 1.0262722282494412
+      - 1.0262722282496668
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -525,26 +524,26 @@ spread:
       fell:
       - true
       fall_time_s:
-      - 1.453
-      - 1.982
+      - 2.745
+      - 2.746
       max_cp_error_m:
-      - 0.10753491990590386
-      - 0.25388555504217075
+      - 0.2615344647474564
+      - 0.2712522807019975
       rms_cp_error_m:
-      - 0.04568691574386045
-      - 0.10093012613009733
+      - 0.07935042220438704
+      - 0.07981246983669237
       max_com_height_error_m:
-      - 0.0409249752640424
-      - 0.05018141357185901
+      - 0.0661484592716283
+      - 0.0676211302853478
       max_torso_tilt_deg:
-      - 45.000787522505576
-      - 45.11659535686589
+      - 45.05090378166912
+      - 45.20909178943188
       rms_cam:
-      - 0.0915194096536486
-      - 0.10375878327846048
+      - 0.09370340996350592
+      - 0.09521107985773031
       peak_cam:
-      - 0.2605350414528721
-      - 0.37550576678774866
+      - 0.5102426731000129
+      - 0.525984243338404
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -560,8 +559,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 13.580691793230407
-      - 13.989215329268308
+      - 1.6700294508537017
+      - 2.021385819245988
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -570,26 +569,26 @@ spread:
       pre_push.fell:
       - false
       pre_push.max_cp_error_m:
-      - 0.07201634643323503
-      - 0.07201634643323533
+      - 0.07203322722088364
+      - 0.07203322722088389
       pre_push.rms_cp_error_m:
-      - 0.012181294519480846
-      - 0.012181294519480912
+      - 0.012185799868370603
+      - 0.012185799868370657
       pre_push.max_com_height_error_m:
-      - 0.0008009368938149408
-      - 0.0008009368938150518
+      - 0.0007774671960125712
+      - 0.0007774671960127377
       pre_push.max_torso_tilt_deg:
-      - 4.073654099312123
-      - 4.073654099312123
+      - 4.065408398856259
+      - 4.0654083988563485
       pre_push.rms_cam:
-      - 0.02193249172186536
-      - 0.02193249172186542
+      - 0.021882881524842582
+      - 0.021882881524842687
       pre_push.peak_cam:
-      - 0.095958233975759
-      - 0.09595823397576017
+      - 0.09228829468989087
+      - 0.0922882946898913
       pre_push.peak_speed_ratio:
-      - 1.0167934092704267
-      - 1.0167934092704327
+      - 1.0360747903947907
+      - 1.0360747903947929
       pre_push.peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -599,26 +598,26 @@ spread:
       fell:
       - true
       fall_time_s:
-      - 1.593
-      - 1.593
+      - 1.594
+      - 1.594
       max_cp_error_m:
-      - 0.06394965195714986
-      - 0.06394965195715012
+      - 0.06395225316579355
+      - 0.06395225316579377
       rms_cp_error_m:
-      - 0.029237875106469708
-      - 0.029237875106469906
+      - 0.029240924210399317
+      - 0.029240924210399498
       max_com_height_error_m:
-      - 0.0027653868605462817
-      - 0.0027653868605463927
+      - 0.0027452760949817634
+      - 0.0027452760949818744
       max_torso_tilt_deg:
-      - 45.05611364321532
-      - 45.05611364321647
+      - 45.05752802880151
+      - 45.057528028803105
       rms_cam:
-      - 0.10094394465852748
-      - 0.10094394465852992
+      - 0.10086161809929266
+      - 0.10086161809929582
       peak_cam:
-      - 0.24638824515645677
-      - 0.2463882451564654
+      - 0.24616007859927583
+      - 0.24616007859929034
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -634,8 +633,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 0.9974994296862718
-      - 0.9974994296862756
+      - 0.9973166956787762
+      - 0.9973166956787799
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -644,26 +643,26 @@ spread:
       pre_push.fell:
       - false
       pre_push.max_cp_error_m:
-      - 0.06394965195714986
-      - 0.06394965195715012
+      - 0.06395225316579355
+      - 0.06395225316579377
       pre_push.rms_cp_error_m:
-      - 0.011457107442403061
-      - 0.011457107442403133
+      - 0.011455403784050838
+      - 0.0114554037840509
       pre_push.max_com_height_error_m:
-      - 0.0016378728819294586
-      - 0.001637872881929625
+      - 0.0016128086099422845
+      - 0.0016128086099425065
       pre_push.max_torso_tilt_deg:
-      - 4.73716129165248
-      - 4.737161291652558
+      - 4.733830898682607
+      - 4.733830898682607
       pre_push.rms_cam:
-      - 0.028485103949069772
-      - 0.028485103949069904
+      - 0.028461770323059726
+      - 0.028461770323059892
       pre_push.peak_cam:
-      - 0.16844632315809263
-      - 0.16844632315809338
+      - 0.16830669252247463
+      - 0.1683066925224757
       pre_push.peak_speed_ratio:
-      - 0.9974994296862718
-      - 0.9974994296862756
+      - 0.9973166956787762
+      - 0.9973166956787799
       pre_push.peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -751,17 +750,17 @@ spread:
       - 0.0528586629349568
       - 0.052858662934957154
       rms_cp_error_m:
-      - 0.014757550447076473
-      - 0.014757550447076762
+      - 0.014748666701965873
+      - 0.014748666701966073
       max_com_height_error_m:
-      - 0.003346183065597308
-      - 0.0033461830655979186
+      - 0.003350925377660796
+      - 0.0033509253776617953
       max_torso_tilt_deg:
       - 10.006817564461098
       - 10.006817564461427
       rms_cam:
-      - 0.02341790938839968
-      - 0.023417909388400077
+      - 0.02341520141738792
+      - 0.023415201417388405
       peak_cam:
       - 0.11111448574571034
       - 0.11111448574571307
@@ -780,8 +779,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 1.1579513852335845
-      - 1.1579513852337358
+      - 1.114378694069795
+      - 1.1143786940698293
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -857,8 +856,8 @@ spread:
       - 30.54872356285623
       - 71.6913122411228
       peak_envelope_excess_nm:
-      - 27.376800000000003
-      - 27.376800000000003
+      - 361.0512352025233
+      - 782.9051097437887
       pre_push.status:
       - ok
       pre_push.fell:
@@ -912,10 +911,10 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.0528586629349568
-    rms_cp_error_m: 0.014757550447076762
-    max_com_height_error_m: 0.0033461830655976965
+    rms_cp_error_m: 0.014748666701966052
+    max_com_height_error_m: 0.0033509253776613512
     max_torso_tilt_deg: 10.006817564461134
-    rms_cam: 0.023417909388399733
+    rms_cam: 0.023415201417388048
     peak_cam: 0.11111448574571119
     swing_foot_rms_m: null
     ball_distance_m: null
@@ -924,7 +923,7 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 1.1579513852336583
+    peak_speed_ratio: 1.114378694069809
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
@@ -937,15 +936,15 @@ results:
     pre_push.peak_speed_ratio: 1.040097511456095
     pre_push.peak_envelope_excess_nm: 0.0
   push_15n_20n:cp:
-    status: fell
-    fell: true
-    fall_time_s: 1.2510000000000001
-    max_cp_error_m: 0.08845561614106806
-    rms_cp_error_m: 0.027680682605978352
-    max_com_height_error_m: 0.032338437724829444
-    max_torso_tilt_deg: 45.20840562916701
-    rms_cam: 0.13785141006865873
-    peak_cam: 0.5798099490996893
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.0670639261056968
+    rms_cp_error_m: 0.023729496041383896
+    max_com_height_error_m: 0.005023171898690171
+    max_torso_tilt_deg: 11.456605223525788
+    rms_cam: 0.04352004339218792
+    peak_cam: 0.15476344282629773
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -953,7 +952,7 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 12.86355564182647
+    peak_speed_ratio: 1.0262722282494678
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
@@ -968,13 +967,13 @@ results:
   push_15n_20n:cp+cam:
     status: fell
     fell: true
-    fall_time_s: 1.455
-    max_cp_error_m: 0.10753491990590386
-    rms_cp_error_m: 0.04568691574386045
-    max_com_height_error_m: 0.0409249752640424
-    max_torso_tilt_deg: 45.000787522505576
-    rms_cam: 0.10247805214716645
-    peak_cam: 0.37550576678774866
+    fall_time_s: 2.745
+    max_cp_error_m: 0.2644846746567201
+    rms_cp_error_m: 0.07935042220438704
+    max_com_height_error_m: 0.0661484592716283
+    max_torso_tilt_deg: 45.11896163177181
+    rms_cam: 0.09435634403248565
+    peak_cam: 0.5207387616119655
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -982,55 +981,55 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 13.58620706139372
+    peak_speed_ratio: 1.6700294508537017
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
-    pre_push.max_cp_error_m: 0.07201634643323504
-    pre_push.rms_cp_error_m: 0.012181294519480855
-    pre_push.max_com_height_error_m: 0.0008009368938149408
-    pre_push.max_torso_tilt_deg: 4.073654099312123
-    pre_push.rms_cam: 0.02193249172186539
-    pre_push.peak_cam: 0.09595823397576017
-    pre_push.peak_speed_ratio: 1.0167934092704327
+    pre_push.max_cp_error_m: 0.07203322722088369
+    pre_push.rms_cp_error_m: 0.012185799868370619
+    pre_push.max_com_height_error_m: 0.0007774671960125712
+    pre_push.max_torso_tilt_deg: 4.065408398856259
+    pre_push.rms_cam: 0.021882881524842582
+    pre_push.peak_cam: 0.09228829468989119
+    pre_push.peak_speed_ratio: 1.0360747903947929
     pre_push.peak_envelope_excess_nm: 0.0
   kick:base:
     status: ok
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.046563670713101524
-    rms_cp_error_m: 0.02615583651384462
-    max_com_height_error_m: 0.0024133814132742404
-    max_torso_tilt_deg: 19.444994405248536
-    rms_cam: 0.010945418894874864
-    peak_cam: 0.04262258870263829
-    swing_foot_rms_m: 0.01248365480719155
+    rms_cp_error_m: 0.026075268956598903
+    max_com_height_error_m: 0.004700379906796448
+    max_torso_tilt_deg: 24.283105841700397
+    rms_cam: 0.013126055300255192
+    peak_cam: 0.06629769753886747
+    swing_foot_rms_m: 0.012991136440472062
     ball_distance_m: null
-    ball_speed_mps: 1.4992572251798721
+    ball_speed_mps: 1.529922747725546
     ball_at_rest: false
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: 0.0798531304012331
-    peak_speed_ratio: 2.5609826389391825
+    peak_speed_ratio: 1.5539909163838659
     peak_envelope_excess_nm: 0.0
   kick:spl_ball:
     status: ok
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.046563670713101524
-    rms_cp_error_m: 0.02611064362075511
-    max_com_height_error_m: 0.0024133814132742404
-    max_torso_tilt_deg: 18.343228336523556
-    rms_cam: 0.01067179177257185
-    peak_cam: 0.04124783898132354
-    swing_foot_rms_m: 0.012124297237954853
+    rms_cp_error_m: 0.026070964409031634
+    max_com_height_error_m: 0.004543375298530272
+    max_torso_tilt_deg: 23.28824639166353
+    rms_cam: 0.01260155400487161
+    peak_cam: 0.05567253505020112
+    swing_foot_rms_m: 0.012821311034691186
     ball_distance_m: null
-    ball_speed_mps: 1.5496294801569057
+    ball_speed_mps: 1.5579670476418577
     ball_at_rest: false
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: 0.0798531304012331
-    peak_speed_ratio: 2.7410814821928304
+    peak_speed_ratio: 1.1808170505059674
     peak_envelope_excess_nm: 0.0
   emulated_balance:ekf:
     status: ok
@@ -1111,13 +1110,13 @@ results:
   push_15n_20n:cp+flywheel:
     status: fell
     fell: true
-    fall_time_s: 1.593
-    max_cp_error_m: 0.06394965195715009
-    rms_cp_error_m: 0.029237875106469895
-    max_com_height_error_m: 0.0027653868605463927
-    max_torso_tilt_deg: 45.05611364321548
-    rms_cam: 0.1009439446585278
-    peak_cam: 0.24638824515645677
+    fall_time_s: 1.594
+    max_cp_error_m: 0.06395225316579373
+    rms_cp_error_m: 0.02924092421039947
+    max_com_height_error_m: 0.002745276094981819
+    max_torso_tilt_deg: 45.057528028802665
+    rms_cam: 0.10086161809929482
+    peak_cam: 0.24616007859928654
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -1125,17 +1124,17 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 0.9974994296862718
+    peak_speed_ratio: 0.9973166956787776
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
-    pre_push.max_cp_error_m: 0.06394965195715009
-    pre_push.rms_cp_error_m: 0.011457107442403127
-    pre_push.max_com_height_error_m: 0.001637872881929514
-    pre_push.max_torso_tilt_deg: 4.73716129165248
-    pre_push.rms_cam: 0.028485103949069814
-    pre_push.peak_cam: 0.16844632315809296
-    pre_push.peak_speed_ratio: 0.9974994296862718
+    pre_push.max_cp_error_m: 0.06395225316579373
+    pre_push.rms_cp_error_m: 0.011455403784050886
+    pre_push.max_com_height_error_m: 0.00161280860994234
+    pre_push.max_torso_tilt_deg: 4.733830898682607
+    pre_push.rms_cam: 0.028461770323059868
+    pre_push.peak_cam: 0.16830669252247535
+    pre_push.peak_speed_ratio: 0.9973166956787776
     pre_push.peak_envelope_excess_nm: 0.0
   push_15n_20n:cp+flywheel_ideal:
     status: ok
@@ -1184,7 +1183,7 @@ results:
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
     peak_speed_ratio: 44.224227416030665
-    peak_envelope_excess_nm: 27.376800000000003
+    peak_envelope_excess_nm: 424.68728392382354
     pre_push.status: ok
     pre_push.fell: false
     pre_push.max_cp_error_m: 0.055414760572035406
@@ -1200,17 +1199,17 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.0455651659687791
-    rms_cp_error_m: 0.02571794629991802
-    max_com_height_error_m: 0.0035608882594546643
-    max_torso_tilt_deg: 22.2114883127952
-    rms_cam: 0.013752750353594714
-    peak_cam: 0.08019636110514766
-    swing_foot_rms_m: 0.012702697716827973
+    rms_cp_error_m: 0.025720422659529885
+    max_com_height_error_m: 0.005519730813004886
+    max_torso_tilt_deg: 28.369051878252698
+    rms_cam: 0.01780115043394033
+    peak_cam: 0.11936452408362141
+    swing_foot_rms_m: 0.01322768968977444
     ball_distance_m: null
-    ball_speed_mps: 1.465435763927305
+    ball_speed_mps: 1.5488722355132585
     ball_at_rest: false
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: 0.0823332544808815
-    peak_speed_ratio: 1.1753843194879419
+    peak_speed_ratio: 1.4060508433182106
     peak_envelope_excess_nm: 0.0
