@@ -319,7 +319,7 @@ class DartWorld:
 
     def save(self) -> tuple[np.ndarray, ...]:
         """The state now (robot, and ball if any), for :meth:`undo_step` after the next step."""
-        state = (self.positions, self.velocities)  # read after the last step; never mutated
+        state: tuple[np.ndarray, ...] = (self.positions, self.velocities)  # never mutated
         if self.ball is not None:
             state += (self.ball.getPositions(), self.ball.getVelocities())
         return state
