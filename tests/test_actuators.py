@@ -84,25 +84,32 @@ def test_profile_motors_are_the_fact_sheet_figures():
 @pytest.fixture(scope="module")
 def head():
     """A NAO with every joint locked but HeadYaw (vertical axis: no gravity torque)."""
+    return only_joint("HeadYaw")
+
+
+def only_joint(name: str):
+    """A NAO with every joint locked at 0 (within its limits) but ``name``."""
     full = load_model(URDF)
     lower, upper = full.position_limits
     angles = np.clip(0.0, lower, upper)  # the elbow rolls exclude 0
-    locked = {n: float(a) for n, a in zip(full.joint_names, angles, strict=True) if n != "HeadYaw"}
+    locked = {n: float(a) for n, a in zip(full.joint_names, angles, strict=True) if n != name}
     return load_model(URDF, locked, locked)
 
 
-def stand(nao, motors: JointMotors | None) -> DartBackend:
-    """The NAO on a stand: torso welded 0.5 m up, gravity on."""
+def stand(nao, motors: JointMotors | None, joint_speed: float = 0.0) -> DartBackend:
+    """The NAO on a stand: torso welded 0.5 m up, gravity on, its joints at ``joint_speed``."""
     backend = DartBackend(nao, motors=motors)
     q = nao.neutral()
     q[2] += 0.5
+    v = np.zeros(nao.nv)
+    v[6:] = joint_speed
     backend.skeleton.getRootJoint().setActuatorType(dart.dynamics.ActuatorType.LOCKED)
-    backend.reset(q, np.zeros(nao.nv))
+    backend.reset(q, v)
     return backend
 
 
-def yaw_inertia(nao) -> float:
-    """The head's inertia about the HeadYaw axis: the mass matrix's joint entry."""
+def joint_inertia(nao) -> float:
+    """The inertia about a one-joint model's axis: the mass matrix's joint entry."""
     s = compute_robot_state(nao, nao.create_data(), nao.neutral(), np.zeros(nao.nv))
     return float(s.mass_matrix[6, 6])
 
@@ -125,7 +132,7 @@ def test_a_motor_spins_its_joint_up_to_the_envelope_s_free_speed(head):
     rigid body about a fixed axis).
     """
     motors = joint_motors(PROFILES["v5"], head.joint_names)
-    inertia = yaw_inertia(head)
+    inertia = joint_inertia(head)
     assert inertia / (motors.back_emf_damping_nms[0] + motors.viscous_friction_nms[0]) < 0.005
     for kind in ("motor", "ideal"):
         m = motors if kind == "motor" else motors.ideal()
@@ -165,7 +172,7 @@ def test_gearbox_friction_holds_a_joint_below_coulomb_and_takes_its_share_above(
     """
     motors = joint_motors(PROFILES["v5"], head.joint_names)
     coulomb, viscous = motors.coulomb_friction_nm[0], motors.viscous_friction_nms[0]
-    inertia = yaw_inertia(head)
+    inertia = joint_inertia(head)
     t = 0.2
     for factor in (0.5, 2.0):
         backend = stand(head, motors)
@@ -300,23 +307,10 @@ def test_a_light_link_reversed_at_stall_does_not_overshoot_its_no_load_speed():
     at the step's end speed (to 1e-9 N·m: the law's prediction meets DART's step to
     round-off when only friction acts, which the clip at the end takes up).
     """
-    full = load_model(URDF)
-    lower, upper = full.position_limits
-    angles = np.clip(0.0, lower, upper)
-    locked = {
-        n: float(a) for n, a in zip(full.joint_names, angles, strict=True) if n != "RElbowYaw"
-    }
-    arm = load_model(URDF, locked, locked)
+    arm = only_joint("RElbowYaw")
     motors = joint_motors(PROFILES["v5"], arm.joint_names)
-    s = compute_robot_state(arm, arm.create_data(), arm.neutral(), np.zeros(arm.nv))
-    inertia = float(s.mass_matrix[6, 6])
-    assert inertia / motors.back_emf_damping_nms[0] < DT  # the stiff case
-    backend = stand(arm, motors)
-    q = arm.neutral()
-    q[2] += 0.5
-    v = np.zeros(arm.nv)
-    v[6] = -3.0
-    backend.reset(q, v)
+    assert joint_inertia(arm) / motors.back_emf_damping_nms[0] < DT  # the stiff case
+    backend = stand(arm, motors, joint_speed=-3.0)
     speeds, torques = [], []
     for _ in range(60):
         obs = backend.step(TorqueCommand(np.array([100.0])), DT)

@@ -114,7 +114,6 @@ class DartBackend(OnDartWorld, Backend):
         self.motors = motors
         self._joint_dofs = self.sim.joint_dofs
         self._tau_shape = (nao.na,)  # checked at every step; nao.na asks Pinocchio
-        self._joints = [self.skeleton.getJoint(name) for name in nao.joint_names]
         self._no_law_damping = np.zeros(nao.na)  # a torque command's law: no implicit term
         self._no_current_limit = np.full(nao.na, np.inf)  # the envelope alone bounds a motor
         self._forces = np.zeros(self.skeleton.getNumDofs())
@@ -123,9 +122,10 @@ class DartBackend(OnDartWorld, Backend):
             raise NaowbcError(f"rotor_inertia must be {nao.na} finite values >= 0 (kg·m²)")
         self._rotor_damping = rotors / self._dt  # J_a / dt, N·m·s/rad
         self._has_rotors = bool(rotors.any())
-        viscous = np.zeros(nao.na) if motors is None else motors.viscous_friction_nms
-        self._damping = viscous + self._rotor_damping  # the joints' implicit damping, off-slope
-        for i, joint in enumerate(self._joints):
+        self._viscous = np.zeros(nao.na) if motors is None else motors.viscous_friction_nms
+        self._damping = self._viscous + self._rotor_damping  # the joints' implicit damping
+        for i, name in enumerate(nao.joint_names):
+            joint = self.skeleton.getJoint(name)
             if motors is not None:
                 joint.setCoulombFriction(0, float(motors.coulomb_friction_nm[i]))
             if motors is not None or self._has_rotors:
@@ -257,9 +257,9 @@ class DartBackend(OnDartWorld, Backend):
         skeleton, idx, dt = self.sim.skeleton, self._joint_dofs, self._dt
         mass = np.array(skeleton.getMassMatrix())
         force = -np.asarray(skeleton.getCoriolisAndGravityForces())
-        viscous = self._damping - self._rotor_damping
         mass[idx, idx] += dt * self._damping
-        force[idx] += np.asarray(skeleton.getJointConstraintImpulses())[idx] / dt - viscous * qd
+        force[idx] += np.asarray(skeleton.getJointConstraintImpulses())[idx] / dt
+        force[idx] -= self._viscous * qd
         locked = dart.dynamics.ActuatorType.LOCKED  # held by DART's velocity constraint
         moving = [
             joint.getIndexInSkeleton(i)

@@ -127,7 +127,7 @@ def backward_euler_torques(
     piece = np.zeros(qd.shape)  # per joint: 0 the command, +1 the upper, -1 the lower bound
     law_e, law_i = explicit, implicit
     speed = qd  # where the bounds are chosen: the start speed, then the predicted end speed
-    for _ in range(rounds):
+    for round_ in range(rounds):
         motor = explicit - implicit * acc
         lower, upper = motors.torque_bounds(speed)
         lower, upper = np.clip(lower, -limit, limit), np.clip(upper, -limit, limit)
@@ -145,7 +145,7 @@ def backward_euler_torques(
                 )
                 law_i = np.where(on_side, h * emf * on_line, law_i)
             acc = dynamics.acceleration(law_e, law_i, jacobian)
-        elif speed is not qd:
+        elif round_ > 0:
             break  # no joint left the envelope at the predicted end speed
         speed = qd + h * acc
     if not piece.any():
