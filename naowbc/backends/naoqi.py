@@ -91,7 +91,16 @@ RETRY_S = 0.002  # between reads of a cycle not published yet (each one costs th
 CHARGE_WARNING = 0.2  # warn below 20 % battery
 # libqi's errors for a call that the session's end cut short (a closing NAOqi unregisters
 # its services first: "Service removed"), seen before the disconnected signal arrives
-LOST_CONNECTION_MESSAGES = ("service removed", "not connected", "disconnected", "socket")
+# libqi's messages for a call whose session is gone. "could not be handled" is its answer to
+# a call sent while the session is closing, before isConnected() turns False (seen in the
+# served-robot test under load).
+LOST_CONNECTION_MESSAGES = (
+    "service removed",
+    "not connected",
+    "disconnected",
+    "socket",
+    "could not be handled",
+)
 
 
 def import_qi() -> ModuleType:
