@@ -189,6 +189,39 @@ def test_gearbox_friction_holds_a_joint_below_coulomb_and_takes_its_share_above(
             assert turned == pytest.approx(expected, rel=0.01)
 
 
+def test_a_link_pulled_off_its_end_stop_after_an_impact_gets_its_motors_full_torque():
+    """An end stop is a constraint in the motor law's prediction, not its last impulse.
+
+    RElbowRoll (every other joint locked, torso on a stand) hits its lower stop at −6 and
+    −3 rad/s, then is commanded +10 N·m, four times its stall torque, away from the stop.
+    The motor gives the most its envelope allows at the step's end speed, every step,
+    from the first on: within the Coulomb friction τ_c (the prediction takes the last
+    step's friction impulse, the stuck joint's, for this step's; measured 0.0055 N·m on
+    the first step, 1.2e-5 after). Taken as a force, the impact's stop impulse threw the
+    forearm off the stop in the prediction, and the law gave 0.16 and 1.09 N·m on the
+    first step instead of 2.03 (the kick's elbow roll was flung to −9 rad/s so).
+    """
+    arm = only_joint("RElbowRoll")
+    motors = joint_motors(PROFILES["v5"], arm.joint_names)
+    lower = arm.position_limits[0][0]
+    for impact_speed in (-6.0, -3.0):
+        backend = stand(arm, motors)
+        q = arm.neutral()
+        q[2] += 0.5  # as stand() has it, the forearm on its stop
+        q[7] = lower
+        v = np.zeros(arm.nv)
+        v[6] = impact_speed
+        backend.reset(q, v)
+        obs = backend.step(TorqueCommand(np.array([0.0])), DT)
+        assert abs(obs.v[6]) < 1e-6  # rad/s: the stop took the impact
+        for _ in range(4):
+            obs = backend.step(TorqueCommand(np.array([10.0])), DT)
+            torque = obs.physics_steps.joint_torques[-1, 0]
+            _, upper = motors.torque_bounds(obs.v[6:7])
+            assert obs.v[6] > 0.0
+            assert torque == pytest.approx(upper[0], abs=motors.coulomb_friction_nm[0])
+
+
 def test_the_controller_holds_a_joint_at_its_speed_limit(nao, core):
     """LShoulderPitch at its speed limit: the controller holds it.
 

@@ -117,6 +117,9 @@ class DartBackend(OnDartWorld, Backend):
         self._no_law_damping = np.zeros(nao.na)  # a torque command's law: no implicit term
         self._no_current_limit = np.full(nao.na, np.inf)  # the envelope alone bounds a motor
         self._forces = np.zeros(self.skeleton.getNumDofs())
+        joints = [self.skeleton.getJoint(name) for name in nao.joint_names]
+        self._lower_stop = np.array([j.getPositionLowerLimit(0) for j in joints])  # end stops
+        self._upper_stop = np.array([j.getPositionUpperLimit(0) for j in joints])
         rotors = np.zeros(nao.na) if rotor_inertia is None else np.asarray(rotor_inertia, float)
         if rotors.shape != (nao.na,) or not (np.isfinite(rotors).all() and (rotors >= 0).all()):
             raise NaowbcError(f"rotor_inertia must be {nao.na} finite values >= 0 (kg·m²)")
@@ -226,10 +229,11 @@ class DartBackend(OnDartWorld, Backend):
             if (tau <= upper).all() and (tau >= lower).all():
                 return tau  # inside the envelope all through the step: the command, exactly
             sim.undo_step(saved)  # its contact solve still tells which contacts bear load
+        jacobian = sim.contact_jacobian(sim.loaded_ground_contacts())
         motor = backward_euler_torques(
             motors,
-            self._step_dynamics(start),
-            sim.contact_jacobian(sim.loaded_ground_contacts()),
+            self._step_dynamics(start, tau, jacobian),
+            jacobian,
             tau,
             self._no_law_damping,
             start,
@@ -246,25 +250,31 @@ class DartBackend(OnDartWorld, Backend):
             self._advance(motor, pushes)
         return motor
 
-    def _step_dynamics(self, qd: np.ndarray) -> StepDynamics:
+    def _step_dynamics(self, qd: np.ndarray, tau: np.ndarray, jacobian: np.ndarray) -> StepDynamics:
         """This step's dynamics at the joint speeds ``qd``, the joints' damping implicit.
 
         DART integrates each joint's damping ``d`` (viscous friction, and the rotor's
         ``J_a / dt``) at the end speed, ``−d (q̇ + dt a)``; the rotor's explicit half
         ``+J_a q̇ / dt`` cancels its ``−J_a q̇ / dt``. The last step's joint constraint
-        forces (Coulomb friction, end stops) stand in for this step's.
+        forces stand in for this step's, but at an end stop, where a joint that the
+        command ``tau`` drives into its stop (the contacts of ``jacobian`` held) is held
+        there (:class:`~naowbc.backends.motor_step.StepDynamics`).
         """
         skeleton, idx, dt = self.sim.skeleton, self._joint_dofs, self._dt
         mass = np.array(skeleton.getMassMatrix())
         force = -np.asarray(skeleton.getCoriolisAndGravityForces())
         mass[idx, idx] += dt * self._damping
-        force[idx] += np.asarray(skeleton.getJointConstraintImpulses())[idx] / dt
         force[idx] -= self._viscous * qd
         locked = dart.dynamics.ActuatorType.LOCKED  # held by DART's velocity constraint
-        moving = [
+        moving = np.array([
             joint.getIndexInSkeleton(i)
             for joint in skeleton.getJoints()
             if joint.getActuatorType() != locked
             for i in range(joint.getNumDofs())
-        ]
-        return StepDynamics(mass, force, idx, np.array(moving, dtype=int))
+        ], dtype=int)  # fmt: skip
+        dynamics = StepDynamics(
+            mass, force, idx, moving,
+            np.asarray(skeleton.getJointConstraintImpulses())[idx] / dt,
+            self.sim.positions[idx], self._lower_stop, self._upper_stop,
+        )  # fmt: skip
+        return dynamics.holding_stops(tau, self._no_law_damping, jacobian)

@@ -609,10 +609,13 @@ class EmulatedBackend(OnDartWorld, Backend):
         mass = np.array(self.skeleton.getMassMatrix())
         rhs = -np.asarray(self.skeleton.getCoriolisAndGravityForces())
         rhs[idx] -= motors.viscous_friction_nms * qd
-        # the last step's joint constraint forces (stiction, end stops) stand in for this
-        # step's: bounded by the friction and the stops, they carry no servo torque
-        rhs[idx] += np.asarray(self.skeleton.getJointConstraintImpulses())[idx] / h
-        dynamics = StepDynamics(mass, rhs, idx, self._joint_dofs_all if self.fixed_base else None)
+        # the last step's joint constraint forces (stiction) stand in for this step's:
+        # bounded by the friction, they carry no servo torque; an end stop is held as one
+        dynamics = StepDynamics(
+            mass, rhs, idx, self._joint_dofs_all if self.fixed_base else None,
+            np.asarray(self.skeleton.getJointConstraintImpulses())[idx] / h,
+            self.sim.positions[idx], self._lower, self._upper,
+        )  # fmt: skip
         # Predict with the contacts that bore load in the last step; if this step's contact
         # solve loads another set (a foot lands, lifts or tips), step again from the same
         # state with that set, so the servo's implicit terms see the contacts they act on.
@@ -621,8 +624,9 @@ class EmulatedBackend(OnDartWorld, Backend):
         for attempt in range(2):
             jacobian = self.sim.contact_jacobian(contacts)
             motor = backward_euler_torques(
-                self.servos.motors, dynamics, jacobian, explicit, implicit, qd, limit, h
-            )
+                self.servos.motors, dynamics.holding_stops(explicit, implicit, jacobian),
+                jacobian, explicit, implicit, qd, limit, h,
+            )  # fmt: skip
             loaded = self._advance_with(motor, qd)
             if attempt == 1 or contact_keys(loaded) == contact_keys(contacts):
                 break

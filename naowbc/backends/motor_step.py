@@ -24,6 +24,7 @@ impulse, −0.26 after, every step), a torque of ``b × 7.8`` N·m that no motor
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Sequence
 
 import dartpy as dart
@@ -35,8 +36,13 @@ from naowbc.actuators import JointMotors
 # Rounds of choosing each joint's bound at the predicted end speed for the torque motors
 # (dart backend): the bounds settle in two or three; more only go round a kink.
 TORQUE_MOTOR_ROUNDS = 4
+# A joint this close to (or past) a position limit is at its end stop: DART's limit
+# constraint keeps a resting joint within ~1e-5 rad of the limit and lets a hard impact
+# through by a few mrad (the controller's LIMIT_MARGIN_RAD is the same 1 mrad).
+AT_STOP_RAD = 1e-3
 
 __all__ = [
+    "AT_STOP_RAD",
     "TORQUE_MOTOR_ROUNDS",
     "StepDynamics",
     "backward_euler_torques",
@@ -68,16 +74,54 @@ def contact_keys(contacts: Sequence[tuple[dart.dynamics.BodyNode, np.ndarray]]) 
 class StepDynamics:
     """One physics step's dynamics as a motor law's prediction sees them.
 
-    ``mass`` M and ``force`` f (−c, friction, the last step's joint constraint forces)
-    over the skeleton's dofs; ``joints`` the motor dofs; ``free`` the dofs that move (all,
-    or the joints of a welded torso).
+    ``mass`` M and ``force`` f (−c, friction) over the skeleton's dofs; ``joints`` the
+    motor dofs; ``free`` the dofs that move (all, or the joints of a welded torso).
+    The last step's joint constraint forces ``constraint_force`` (per motor joint: Coulomb
+    friction and end stops, DART's joint impulses over the step) stand in for this step's,
+    but at an end stop (a joint within :data:`AT_STOP_RAD` of its limit ``lower`` /
+    ``upper``): a stop is a one-sided constraint, not a force. Taken as a force, the
+    impulse of a hard stop (an arm swung into it) throws the light link off the stop in
+    the prediction, and the motor's bound at that predicted speed then drives it back
+    into the stop (measured in the kick: an elbow roll at −9 rad/s for one step, 1.4 times
+    its no-load speed); :meth:`holding_stops` holds such a joint at its stop instead.
     """
 
     def __init__(
-        self, mass: np.ndarray, force: np.ndarray, joints: np.ndarray, free: np.ndarray | None
+        self,
+        mass: np.ndarray,
+        force: np.ndarray,
+        joints: np.ndarray,
+        free: np.ndarray | None,
+        constraint_force: np.ndarray,
+        positions: np.ndarray,
+        lower: np.ndarray,
+        upper: np.ndarray,
     ) -> None:
-        self.mass, self.force, self.joints = mass, force, joints
+        self.mass, self.joints = mass, joints
         self.free = np.arange(force.size) if free is None else free
+        self._at_lower = positions <= lower + AT_STOP_RAD
+        self._at_upper = positions >= upper - AT_STOP_RAD
+        self.force = force.copy()
+        self.force[joints] += np.where(self._at_lower | self._at_upper, 0.0, constraint_force)
+
+    def holding_stops(
+        self, explicit: np.ndarray, implicit: np.ndarray, jacobian: np.ndarray
+    ) -> StepDynamics:
+        """These dynamics with the joints that the law drives into their stops held there.
+
+        The law ``τ = explicit − implicit a``, predicted without the stops with the contacts
+        of ``jacobian`` held; ``self`` if no joint is driven into its stop.
+        """
+        at_stop = self._at_lower | self._at_upper
+        if not at_stop.any():
+            return self
+        acc = self.acceleration(explicit, implicit, jacobian)
+        into = (self._at_lower & (acc < 0.0)) | (self._at_upper & (acc > 0.0))
+        if not into.any():
+            return self
+        held = copy.copy(self)
+        held.free = np.setdiff1d(self.free, self.joints[into])
+        return held
 
     def acceleration(
         self, explicit: np.ndarray, implicit: np.ndarray, jacobian: np.ndarray
