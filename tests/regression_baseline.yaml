@@ -121,8 +121,8 @@ spread:
       - 0.0026128267808583944
       - 0.0026128267808587136
       rms_cp_error_m:
-      - 0.0006825718547430312
-      - 0.0006825718547433751
+      - 0.0006822033042769431
+      - 0.0006822033042771968
       max_com_height_error_m:
       - 0.0003858233336793693
       - 0.0003858233336793693
@@ -130,8 +130,8 @@ spread:
       - 0.3489045955105437
       - 0.3489045955105437
       rms_cam:
-      - 0.001750653130566237
-      - 0.001750653130566373
+      - 0.0017508363597355551
+      - 0.0017508363597357381
       peak_cam:
       - 0.010847448995775307
       - 0.010847448995775605
@@ -144,11 +144,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.06399504343829435
-      - 0.06399504343832373
+      - 0.06366633881241784
+      - 0.06366633881242564
       joint_tracking_rms_rad:
-      - 0.0015511366884161137
-      - 0.0015511366884163609
+      - 0.0015514069652524012
+      - 0.0015514069652526612
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -168,8 +168,8 @@ spread:
       - 0.0025607605957020415
       - 0.0025607605957022514
       rms_cp_error_m:
-      - 0.0007317221010689441
-      - 0.0007317221010690531
+      - 0.000732384135856871
+      - 0.0007323841358570185
       max_com_height_error_m:
       - 0.0003924484517333626
       - 0.00039244845173341814
@@ -177,8 +177,8 @@ spread:
       - 0.344056916956958
       - 0.344056916956958
       rms_cam:
-      - 0.0017057072109804047
-      - 0.0017057072109804994
+      - 0.0017062433800570358
+      - 0.001706243380057185
       peak_cam:
       - 0.010847448995775307
       - 0.010847448995775605
@@ -191,11 +191,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.07235944569787006
-      - 0.07235944569787432
+      - 0.07251349998012514
+      - 0.07251349998013666
       joint_tracking_rms_rad:
-      - 0.0015463862878470802
-      - 0.0015463862878473764
+      - 0.0015433699794880295
+      - 0.0015433699794883441
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -215,8 +215,8 @@ spread:
       - 0.002718814547021205
       - 0.0027188145470213084
       rms_cp_error_m:
-      - 0.000766689740810193
-      - 0.0007666897408102284
+      - 0.0007667911404796882
+      - 0.0007667911404797293
       max_com_height_error_m:
       - 0.000399881988545181
       - 0.000399881988545292
@@ -224,8 +224,8 @@ spread:
       - 0.3671556143226194
       - 0.3671556143226194
       rms_cam:
-      - 0.002221540683187092
-      - 0.0022215406831871693
+      - 0.0022214478813143146
+      - 0.0022214478813144096
       peak_cam:
       - 0.011756395213358466
       - 0.011756395213358578
@@ -238,11 +238,11 @@ spread:
       ball_at_rest:
       - null
       orientation_rms_deg:
-      - 0.04567773247257822
-      - 0.0456777324726142
+      - 0.04568635383811434
+      - 0.04568635383814556
       joint_tracking_rms_rad:
-      - 0.001416822346040168
-      - 0.0014168223460405956
+      - 0.0014167844267204677
+      - 0.0014167844267209194
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
@@ -259,45 +259,45 @@ spread:
       fall_time_s:
       - null
       max_cp_error_m:
-      - 0.03671490887064046
-      - 0.036714908874099034
+      - 0.037930940624376144
+      - 0.03793094062793869
       rms_cp_error_m:
-      - 0.009051545483749247
-      - 0.009051545484177635
+      - 0.009333903673852955
+      - 0.009333903674505104
       max_com_height_error_m:
-      - 0.0022846575166757255
-      - 0.002284657516814448
+      - 0.0023341922504571677
+      - 0.002334192250561251
       max_torso_tilt_deg:
-      - 14.764163560428193
-      - 14.764163561285658
+      - 14.543852124446804
+      - 14.543852125327964
       rms_cam:
-      - 0.03080695274096013
-      - 0.030806952741083297
+      - 0.030986103011795812
+      - 0.030986103011874613
       peak_cam:
-      - 0.1807920356660104
-      - 0.18079203566827376
+      - 0.1846387275172438
+      - 0.1846387275182549
       swing_foot_rms_m:
-      - 0.012493486763701862
-      - 0.012493486763976066
+      - 0.01346553413746791
+      - 0.013465534138234356
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.1604662946967348
-      - 1.1604662947097815
+      - 1.1537686902132624
+      - 1.1537686902294446
       ball_at_rest:
       - false
       orientation_rms_deg:
-      - 0.17716054737065046
-      - 0.17716054781804125
+      - 0.20013643213914198
+      - 0.200136432566866
       joint_tracking_rms_rad:
-      - 0.009895837113116512
-      - 0.00989583711338299
+      - 0.00989182926317289
+      - 0.009891829263602426
       switch_torque_jump_nm:
-      - 0.579529852913846
-      - 0.5795298529278194
+      - 0.5816671139721921
+      - 0.581667113990316
       peak_speed_ratio:
-      - 1.1488003089019476
-      - 1.1488003089026522
+      - 1.1463817428763086
+      - 1.1463817428842042
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -312,23 +312,23 @@ spread:
       - 0.04656367071310136
       - 0.04656367071310176
       rms_cp_error_m:
-      - 0.026075268955537616
-      - 0.02607526895681798
+      - 0.026069193520395058
+      - 0.026069193521037527
       max_com_height_error_m:
-      - 0.004700379904250318
-      - 0.004700379906801444
+      - 0.0046415036707389
+      - 0.0046415036828647005
       max_torso_tilt_deg:
-      - 24.283105826432877
-      - 24.283105842492898
+      - 24.207149218325405
+      - 24.207149224730745
       rms_cam:
-      - 0.013126055289348218
-      - 0.013126055300742838
+      - 0.013114516486253978
+      - 0.013114516509076503
       peak_cam:
-      - 0.06629769740163306
-      - 0.06629769756028035
+      - 0.06631483933343586
+      - 0.06631483964260872
       swing_foot_rms_m:
-      - 0.012991136438982259
-      - 0.012991136440472062
+      - 0.012982793733574234
+      - 0.012982793735404329
       ball_distance_m:
       - null
       ball_speed_mps:
@@ -344,8 +344,8 @@ spread:
       - 0.07985313040120134
       - 0.0798531304012331
       peak_speed_ratio:
-      - 1.5539909160406271
-      - 1.5539909164138277
+      - 1.1260089882293371
+      - 1.1260089882293505
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -360,23 +360,23 @@ spread:
       - 0.0455651659687791
       - 0.04556516596878033
       rms_cp_error_m:
-      - 0.025720422659529885
-      - 0.025720422659532557
+      - 0.025725530587447958
+      - 0.025725530587449846
       max_com_height_error_m:
-      - 0.005519730812995005
-      - 0.005519730813004886
+      - 0.005513935414435234
+      - 0.005513935414441007
       max_torso_tilt_deg:
-      - 28.369051878222106
-      - 28.369051878252698
+      - 28.36630613147146
+      - 28.36630613149717
       rms_cam:
-      - 0.017801150433931594
-      - 0.01780115043394033
+      - 0.01779964517090907
+      - 0.01779964517092468
       peak_cam:
-      - 0.11936452408360188
-      - 0.1193645240836329
+      - 0.11936314489189627
+      - 0.11936314489192335
       swing_foot_rms_m:
-      - 0.013227689689760957
-      - 0.013227689689779401
+      - 0.013222994128405155
+      - 0.013222994128409861
       ball_distance_m:
       - null
       ball_speed_mps:
@@ -392,8 +392,8 @@ spread:
       - 0.0823332544808815
       - 0.08233325448088741
       peak_speed_ratio:
-      - 1.4060508432565462
-      - 1.4060508433182106
+      - 1.4018042534758806
+      - 1.4018042535347315
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -408,27 +408,27 @@ spread:
       - 0.04656367071310136
       - 0.04656367071310176
       rms_cp_error_m:
-      - 0.02607096440900079
-      - 0.026070964409031634
+      - 0.02608707788504196
+      - 0.02608707788507345
       max_com_height_error_m:
-      - 0.004543375298513508
-      - 0.004543375298530272
+      - 0.0038323725434083467
+      - 0.0038323725437958145
       max_torso_tilt_deg:
-      - 23.28824639150518
-      - 23.28824639166353
+      - 20.539791886392305
+      - 20.53979188656298
       rms_cam:
-      - 0.012601554004846773
-      - 0.012601554004891704
+      - 0.011653094142941236
+      - 0.011653094143020902
       peak_cam:
-      - 0.05567253505006234
-      - 0.05567253505065272
+      - 0.05572103178472812
+      - 0.05572103178574906
       swing_foot_rms_m:
-      - 0.012821311034691186
-      - 0.012821311034707883
+      - 0.012761438322876779
+      - 0.012761438322897806
       ball_distance_m:
       - null
       ball_speed_mps:
-      - 1.5579670476418577
+      - 1.5579670476418563
       - 1.5579670476418577
       ball_at_rest:
       - false
@@ -440,8 +440,8 @@ spread:
       - 0.07985313040120134
       - 0.0798531304012331
       peak_speed_ratio:
-      - 1.1808170505059674
-      - 1.180817051066678
+      - 1.1345118582022773
+      - 1.134511858202288
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -456,17 +456,17 @@ spread:
       - 0.06706392610569649
       - 0.06706392610569913
       rms_cp_error_m:
-      - 0.023729496041307127
-      - 0.023729496041389547
+      - 0.023719987575536998
+      - 0.023719987575620202
       max_com_height_error_m:
-      - 0.005023171898684731
-      - 0.005023171898771994
+      - 0.004999041287166994
+      - 0.004999041287266692
       max_torso_tilt_deg:
-      - 11.456605223524507
-      - 11.456605223540967
+      - 11.467980843615154
+      - 11.467980843786643
       rms_cam:
-      - 0.043520043392159334
-      - 0.043520043392597206
+      - 0.043511424333269454
+      - 0.043511424334048886
       peak_cam:
       - 0.15476344282629773
       - 0.15476344282630092
@@ -520,30 +520,29 @@ spread:
       - 0.0
     push_15n_20n:cp+cam:
       status:
-      - fell
+      - ok
       fell:
-      - true
+      - false
       fall_time_s:
-      - 2.745
-      - 2.746
+      - null
       max_cp_error_m:
-      - 0.2615344647474564
-      - 0.2712522807019975
+      - 0.34024971211773236
+      - 0.34024972277866905
       rms_cp_error_m:
-      - 0.07935042220438704
-      - 0.07981246983669237
+      - 0.10159342827168387
+      - 0.10159342841578864
       max_com_height_error_m:
-      - 0.0661484592716283
-      - 0.0676211302853478
+      - 0.04400091733699049
+      - 0.0440009184372008
       max_torso_tilt_deg:
-      - 45.05090378166912
-      - 45.20909178943188
+      - 28.191901969533227
+      - 28.191901969678863
       rms_cam:
-      - 0.09370340996350592
-      - 0.09521107985773031
+      - 0.09969928923239388
+      - 0.09969928959400245
       peak_cam:
-      - 0.5102426731000129
-      - 0.525984243338404
+      - 0.35466160759982046
+      - 0.3546616129738488
       swing_foot_rms_m:
       - null
       ball_distance_m:
@@ -559,8 +558,8 @@ spread:
       switch_torque_jump_nm:
       - null
       peak_speed_ratio:
-      - 1.6700294508537017
-      - 2.021385819245988
+      - 3.6514239750591897
+      - 3.651423975330711
       peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -569,26 +568,26 @@ spread:
       pre_push.fell:
       - false
       pre_push.max_cp_error_m:
-      - 0.07203322722088364
-      - 0.07203322722088389
+      - 0.07202501169880043
+      - 0.07202501169880073
       pre_push.rms_cp_error_m:
-      - 0.012185799868370603
-      - 0.012185799868370657
+      - 0.012185719224987918
+      - 0.012185719224987974
       pre_push.max_com_height_error_m:
       - 0.0007774671960125712
       - 0.0007774671960127377
       pre_push.max_torso_tilt_deg:
-      - 4.065408398856259
-      - 4.0654083988563485
+      - 4.06580440502203
+      - 4.06580440502212
       pre_push.rms_cam:
-      - 0.021882881524842582
-      - 0.021882881524842687
+      - 0.021884211780547787
+      - 0.021884211780547887
       pre_push.peak_cam:
       - 0.09228829468989087
       - 0.0922882946898913
       pre_push.peak_speed_ratio:
-      - 1.0360747903947907
-      - 1.0360747903947929
+      - 1.0359494098647226
+      - 1.0359494098647253
       pre_push.peak_envelope_excess_nm:
       - 0.0
       - 0.0
@@ -940,10 +939,10 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.0670639261056968
-    rms_cp_error_m: 0.023729496041383896
-    max_com_height_error_m: 0.005023171898690171
-    max_torso_tilt_deg: 11.456605223525788
-    rms_cam: 0.04352004339218792
+    rms_cp_error_m: 0.023719987575615453
+    max_com_height_error_m: 0.004999041287261086
+    max_torso_tilt_deg: 11.467980843624623
+    rms_cam: 0.04351142433331285
     peak_cam: 0.15476344282629773
     swing_foot_rms_m: null
     ball_distance_m: null
@@ -965,15 +964,15 @@ results:
     pre_push.peak_speed_ratio: 1.0262722282494678
     pre_push.peak_envelope_excess_nm: 0.0
   push_15n_20n:cp+cam:
-    status: fell
-    fell: true
-    fall_time_s: 2.745
-    max_cp_error_m: 0.2644846746567201
-    rms_cp_error_m: 0.07935042220438704
-    max_com_height_error_m: 0.0661484592716283
-    max_torso_tilt_deg: 45.11896163177181
-    rms_cam: 0.09435634403248565
-    peak_cam: 0.5207387616119655
+    status: ok
+    fell: false
+    fall_time_s: null
+    max_cp_error_m: 0.34024972277866905
+    rms_cp_error_m: 0.10159342827168387
+    max_com_height_error_m: 0.04400091733699049
+    max_torso_tilt_deg: 28.191901969678863
+    rms_cam: 0.09969928959400245
+    peak_cam: 0.35466160759982046
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
@@ -981,72 +980,72 @@ results:
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: null
-    peak_speed_ratio: 1.6700294508537017
+    peak_speed_ratio: 3.6514239750591897
     peak_envelope_excess_nm: 0.0
     pre_push.status: ok
     pre_push.fell: false
-    pre_push.max_cp_error_m: 0.07203322722088369
-    pre_push.rms_cp_error_m: 0.012185799868370619
+    pre_push.max_cp_error_m: 0.0720250116988005
+    pre_push.rms_cp_error_m: 0.012185719224987937
     pre_push.max_com_height_error_m: 0.0007774671960125712
-    pre_push.max_torso_tilt_deg: 4.065408398856259
-    pre_push.rms_cam: 0.021882881524842582
+    pre_push.max_torso_tilt_deg: 4.06580440502203
+    pre_push.rms_cam: 0.021884211780547787
     pre_push.peak_cam: 0.09228829468989119
-    pre_push.peak_speed_ratio: 1.0360747903947929
+    pre_push.peak_speed_ratio: 1.0359494098647253
     pre_push.peak_envelope_excess_nm: 0.0
   kick:base:
     status: ok
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.046563670713101524
-    rms_cp_error_m: 0.026075268956598903
-    max_com_height_error_m: 0.004700379906796448
-    max_torso_tilt_deg: 24.283105841700397
-    rms_cam: 0.013126055300255192
-    peak_cam: 0.06629769753886747
-    swing_foot_rms_m: 0.012991136440472062
+    rms_cp_error_m: 0.026069193520395058
+    max_com_height_error_m: 0.0046415036828647005
+    max_torso_tilt_deg: 24.20714922449185
+    rms_cam: 0.013114516509076503
+    peak_cam: 0.06631483964260872
+    swing_foot_rms_m: 0.012982793733574234
     ball_distance_m: null
     ball_speed_mps: 1.529922747725546
     ball_at_rest: false
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: 0.0798531304012331
-    peak_speed_ratio: 1.5539909163838659
+    peak_speed_ratio: 1.1260089882293371
     peak_envelope_excess_nm: 0.0
   kick:spl_ball:
     status: ok
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.046563670713101524
-    rms_cp_error_m: 0.026070964409031634
-    max_com_height_error_m: 0.004543375298530272
-    max_torso_tilt_deg: 23.28824639166353
-    rms_cam: 0.01260155400487161
-    peak_cam: 0.05567253505020112
-    swing_foot_rms_m: 0.012821311034691186
+    rms_cp_error_m: 0.02608707788507345
+    max_com_height_error_m: 0.0038323725437958145
+    max_torso_tilt_deg: 20.539791886535404
+    rms_cam: 0.011653094142941236
+    peak_cam: 0.05572103178472812
+    swing_foot_rms_m: 0.012761438322897806
     ball_distance_m: null
     ball_speed_mps: 1.5579670476418577
     ball_at_rest: false
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: 0.0798531304012331
-    peak_speed_ratio: 1.1808170505059674
+    peak_speed_ratio: 1.134511858202278
     peak_envelope_excess_nm: 0.0
   emulated_balance:ekf:
     status: ok
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.002612826780858711
-    rms_cp_error_m: 0.0006825718547433751
+    rms_cp_error_m: 0.0006822033042771968
     max_com_height_error_m: 0.0003858233336793693
     max_torso_tilt_deg: 0.3489045955105437
-    rms_cam: 0.0017506531305663587
+    rms_cam: 0.0017508363597357381
     peak_cam: 0.010847448995775605
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.06399504343829435
-    joint_tracking_rms_rad: 0.0015511366884161384
+    orientation_rms_deg: 0.06366633881241784
+    joint_tracking_rms_rad: 0.0015514069652524012
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09736163079626277
     peak_envelope_excess_nm: 0.0
@@ -1055,17 +1054,17 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.0025607605957020415
-    rms_cp_error_m: 0.0007317221010690429
+    rms_cp_error_m: 0.0007323841358570185
     max_com_height_error_m: 0.00039244845173341814
     max_torso_tilt_deg: 0.344056916956958
-    rms_cam: 0.0017057072109804047
+    rms_cam: 0.0017062433800570358
     peak_cam: 0.010847448995775605
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.07235944569787035
-    joint_tracking_rms_rad: 0.0015463862878470802
+    orientation_rms_deg: 0.07251349998013029
+    joint_tracking_rms_rad: 0.0015433699794880574
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09736163079626277
     peak_envelope_excess_nm: 0.0
@@ -1073,37 +1072,37 @@ results:
     status: ok
     fell: false
     fall_time_s: null
-    max_cp_error_m: 0.03671490887135246
-    rms_cp_error_m: 0.009051545483921753
-    max_com_height_error_m: 0.0022846575167841388
-    max_torso_tilt_deg: 14.764163560998952
-    rms_cam: 0.030806952741026437
-    peak_cam: 0.1807920356678591
-    swing_foot_rms_m: 0.012493486763888733
+    max_cp_error_m: 0.037930940625117704
+    rms_cp_error_m: 0.009333903674138683
+    max_com_height_error_m: 0.0023341922505351054
+    max_torso_tilt_deg: 14.543852125016166
+    rms_cam: 0.030986103011795812
+    peak_cam: 0.18463872751801644
+    swing_foot_rms_m: 0.013465534138011699
     ball_distance_m: null
-    ball_speed_mps: 1.1604662946969475
+    ball_speed_mps: 1.153768690213664
     ball_at_rest: false
-    orientation_rms_deg: 0.17716054769385045
-    joint_tracking_rms_rad: 0.009895837113116512
-    switch_torque_jump_nm: 0.579529852913846
-    peak_speed_ratio: 1.1488003089025618
+    orientation_rms_deg: 0.20013643245104204
+    joint_tracking_rms_rad: 0.009891829263180293
+    switch_torque_jump_nm: 0.5816671139722227
+    peak_speed_ratio: 1.1463817428771896
     peak_envelope_excess_nm: 0.0
   emulated_balance:v6:
     status: ok
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.0027188145470212715
-    rms_cp_error_m: 0.000766689740810193
+    rms_cp_error_m: 0.0007667911404796991
     max_com_height_error_m: 0.000399881988545181
     max_torso_tilt_deg: 0.3671556143226194
-    rms_cam: 0.002221540683187092
+    rms_cam: 0.0022214478813143146
     peak_cam: 0.01175639521335851
     swing_foot_rms_m: null
     ball_distance_m: null
     ball_speed_mps: null
     ball_at_rest: null
-    orientation_rms_deg: 0.04567773247259748
-    joint_tracking_rms_rad: 0.001416822346040168
+    orientation_rms_deg: 0.04568635383811786
+    joint_tracking_rms_rad: 0.0014167844267204677
     switch_torque_jump_nm: null
     peak_speed_ratio: 0.09333220956992937
     peak_envelope_excess_nm: 0.0
@@ -1199,17 +1198,17 @@ results:
     fell: false
     fall_time_s: null
     max_cp_error_m: 0.0455651659687791
-    rms_cp_error_m: 0.025720422659529885
-    max_com_height_error_m: 0.005519730813004886
-    max_torso_tilt_deg: 28.369051878252698
-    rms_cam: 0.01780115043394033
-    peak_cam: 0.11936452408362141
-    swing_foot_rms_m: 0.01322768968977444
+    rms_cp_error_m: 0.025725530587447958
+    max_com_height_error_m: 0.005513935414441007
+    max_torso_tilt_deg: 28.36630613149717
+    rms_cam: 0.017799645170920125
+    peak_cam: 0.11936314489189627
+    swing_foot_rms_m: 0.013222994128409861
     ball_distance_m: null
-    ball_speed_mps: 1.5488722355132585
+    ball_speed_mps: 1.5488722355132574
     ball_at_rest: false
     orientation_rms_deg: null
     joint_tracking_rms_rad: null
     switch_torque_jump_nm: 0.0823332544808815
-    peak_speed_ratio: 1.4060508433182106
+    peak_speed_ratio: 1.4018042535347315
     peak_envelope_excess_nm: 0.0
