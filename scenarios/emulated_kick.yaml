@@ -63,6 +63,12 @@ variants:
   paper_commands: {controller: {servo_delay_compensation: false}}
   plant_error:  # the plant's links ±5 % in mass and ±5 mm in CoM from the seed (issue 10)
     backend: {plant_error: {mass_fraction: 0.05, com_offset_m: 0.005}}
+  plant_error_onboard_angles:  # the plant error with the ablations (issue 10)
+    backend: {plant_error: {mass_fraction: 0.05, com_offset_m: 0.005}}
+    controller: {estimator: onboard_angles}
+  plant_error_measured_state:
+    backend: {plant_error: {mass_fraction: 0.05, com_offset_m: 0.005}}
+    controller: {feedback: measured_state}
   rigid_servos:  # the servos as rigid constraints (servo_law: constraint, the former default)
     backend: {profile_overrides: {servo_law: constraint}}
   v4: {backend: {profile: v4}}                           # no yaw gyro

@@ -71,6 +71,7 @@ from naowbc.backends.motor_step import (
     TORQUE_MOTOR_ROUNDS,
     StepDynamics,
     backward_euler_torques,
+    restep_into_envelope,
 )
 from naowbc.errors import DivergenceError, NaowbcError
 from naowbc.model import NaoModel
@@ -242,12 +243,10 @@ class DartBackend(OnDartWorld, Backend):
             TORQUE_MOTOR_ROUNDS,
         )
         self._advance(motor, pushes)
-        lower, upper = motors.torque_bounds_over_step(start, sim.velocities[idx])
-        inside = np.minimum(np.maximum(motor, lower), upper)
-        if (inside != motor).any():
-            sim.undo_step(saved)
-            motor = inside
-            self._advance(motor, pushes)
+        motor, _ = restep_into_envelope(
+            motors, sim, saved, motor, idx, self._no_current_limit,
+            lambda torque: self._advance(torque, pushes),
+        )  # fmt: skip
         return motor
 
     def _step_dynamics(self, qd: np.ndarray, tau: np.ndarray, jacobian: np.ndarray) -> StepDynamics:

@@ -155,7 +155,12 @@ from naowbc.backends.base import (
     command_arrays,
 )
 from naowbc.backends.dart_world import COLLISION_DETECTORS, DartWorld, OnDartWorld
-from naowbc.backends.motor_step import StepDynamics, backward_euler_torques, contact_keys
+from naowbc.backends.motor_step import (
+    StepDynamics,
+    backward_euler_torques,
+    contact_keys,
+    restep_into_envelope,
+)
 from naowbc.backends.nao_sensors import FsrCells, fsr_cell_positions, quantize_angle
 from naowbc.backends.servos import (
     PositionLoopGains,
@@ -632,17 +637,14 @@ class EmulatedBackend(OnDartWorld, Backend):
                 break
             self.sim.undo_step(saved)
             contacts = loaded
-        # The torque lies inside the envelope at the end speed the step predicted; where
-        # the step's real end speed (DART's contact and friction solve, a gear engaging in
-        # its play) leaves it outside the envelope at every speed of the step, the motor
-        # could not have given it: the step is taken again with the torque clipped there.
-        lower, upper = motors.torque_bounds_over_step(qd, self.sim.velocities[idx])
-        inside = np.clip(motor, np.clip(lower, -limit, limit), np.clip(upper, -limit, limit))
-        if (inside != motor).any():
-            self.sim.undo_step(saved)
-            motor = inside
-            loaded = self._advance_with(motor, qd)
-        self._loaded_contacts = loaded
+        # The torque lies inside the envelope at the end speed the step predicted; the
+        # step's real end speed (DART's contact and friction solve, a gear engaging in its
+        # play) may leave it outside: then the step is taken again with it clipped there.
+        motor, restepped = restep_into_envelope(
+            motors, self.sim, saved, motor, idx, limit,
+            lambda torque: self._advance_with(torque, qd),
+        )  # fmt: skip
+        self._loaded_contacts = loaded if restepped is None else restepped
         self._positions, self._velocities = self.sim.positions, self.sim.velocities
         # the drive train: motor, viscous friction, and DART's Coulomb friction and end stops
         impulses = np.asarray(self.skeleton.getJointConstraintImpulses())[idx]

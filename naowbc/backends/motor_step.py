@@ -25,13 +25,17 @@ impulse, −0.26 after, every step), a torque of ``b × 7.8`` N·m that no motor
 from __future__ import annotations
 
 import copy
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import TypeVar
 
 import dartpy as dart
 import numpy as np
 
 import naowbc._core as _core
 from naowbc.actuators import JointMotors
+from naowbc.backends.dart_world import DartWorld
+
+T = TypeVar("T")
 
 # Rounds of choosing each joint's bound at the predicted end speed for the torque motors
 # (dart backend): the bounds settle in two or three; more only go round a kink.
@@ -40,14 +44,20 @@ TORQUE_MOTOR_ROUNDS = 4
 # constraint keeps a resting joint within ~1e-5 rad of the limit and lets a hard impact
 # through by a few mrad (the controller's LIMIT_MARGIN_RAD is the same 1 mrad).
 AT_STOP_RAD = 1e-3
+# Re-steps a physics step may take to bring its torque inside the envelope at its real end
+# speed (:func:`restep_into_envelope`): a re-step's own end speed moves a little, and one
+# re-step left up to 0.002 N·m outside in the kick; they settle in one or two more.
+ENVELOPE_RESTEPS = 4
 
 __all__ = [
     "AT_STOP_RAD",
+    "ENVELOPE_RESTEPS",
     "TORQUE_MOTOR_ROUNDS",
     "StepDynamics",
     "backward_euler_torques",
     "contact_constrained_acceleration",
     "contact_keys",
+    "restep_into_envelope",
 ]
 
 
@@ -199,3 +209,35 @@ def backward_euler_torques(
     lower = np.clip(np.minimum(lower_start, lower_end), -limit, limit)
     upper = np.clip(np.maximum(upper_start, upper_end), -limit, limit)
     return np.clip(law_e - law_i * acc, lower, upper)
+
+
+def restep_into_envelope(
+    motors: JointMotors,
+    world: DartWorld,
+    saved: tuple[np.ndarray, ...],
+    torque: np.ndarray,
+    dofs: np.ndarray,
+    limit: np.ndarray,
+    advance: Callable[[np.ndarray], T],
+) -> tuple[np.ndarray, T | None]:
+    """The torque of the step just taken, re-stepped until it lies inside the envelope.
+
+    The step from the state ``saved`` was just taken with ``torque`` on the motors'
+    skeleton dofs ``dofs``. Where the step's real end speed (DART's contact and friction
+    solve) leaves it outside the envelope (clipped to ``±limit``) at every speed of the
+    step, the motor could not have given it: the step is undone and taken again by
+    ``advance`` with the torque clipped there, and again while that step's end speed
+    leaves it outside, at most :data:`ENVELOPE_RESTEPS` times. Returns the torque and the
+    last re-step's ``advance`` result (None if the first step stood).
+    """
+    start = saved[1][dofs]  # DartWorld.save: (positions, velocities, ...)
+    result: T | None = None
+    for _ in range(ENVELOPE_RESTEPS):
+        lower, upper = motors.torque_bounds_over_step(start, world.velocities[dofs])
+        inside = np.clip(torque, np.clip(lower, -limit, limit), np.clip(upper, -limit, limit))
+        if (inside == torque).all():
+            break
+        world.undo_step(saved)
+        torque = inside
+        result = advance(torque)
+    return torque, result
