@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from types import SimpleNamespace
 
 import pandas as pd
 import pytest
@@ -15,6 +16,7 @@ import yaml
 from click.testing import CliRunner
 
 from naowbc.cli import main
+from naowbc.experiment.compare import _column_title
 from naowbc.experiment.metrics import METRIC_COLUMNS, compute_metrics
 from naowbc.experiment.run import run_scenario
 from naowbc.experiment.runner import simulate
@@ -136,6 +138,19 @@ def test_compare_variants_writes_table_and_plot(tmp_path):
     assert list(table["variant"]) == ["cp", "cp+cam"]
     assert (folder / "comparison.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "cp+cam" in res.output and "max_cp_error_m" in res.output
+
+
+def test_a_comparison_column_says_how_a_run_that_did_not_complete_ended():
+    """A diverged (or interrupted, faulted) run's column title says so and when."""
+    sc = load_scenario_file(scenarios_dir() / "push_15N_20N.yaml").resolve("cp+cam")
+    label = "push_15n_20n:cp+cam"
+    for status, title in (
+        ("diverged", f"{label} (diverged at 3.04 s)"),
+        ("fell", label),
+        ("ok", label),
+    ):
+        outcome = SimpleNamespace(scenario=sc, status=status, simulated_s=3.041)
+        assert _column_title(outcome) == title
 
 
 @pytest.mark.parametrize("variant, mode", [("cp+cam", "damping"), ("cp+flywheel", "flywheel")])

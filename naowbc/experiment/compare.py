@@ -13,6 +13,7 @@ import pandas as pd
 from naowbc.experiment.metrics import METRIC_COLUMNS, metrics_frame
 from naowbc.experiment.results import atomic_write_text
 from naowbc.experiment.run import RunResult, run_scenario
+from naowbc.experiment.runner import RunOutcome
 from naowbc.scenario import Scenario
 
 
@@ -61,14 +62,15 @@ def compare(
         from naowbc.experiment.plots import comparison_figure
 
         png = comparison_figure(
-            [
-                (
-                    run_label(r.outcome.scenario),
-                    r.outcome.timeseries,
-                    r.outcome.fall_time_s,
-                )
-                for r in runs
-            ],
+            [(_column_title(r.outcome), r.outcome.timeseries, r.outcome.fall_time_s) for r in runs],
             folder / "comparison.png",
         )
     return Comparison(folder, tuple(runs), table[["run_folder", *METRIC_COLUMNS]], png)
+
+
+def _column_title(outcome: RunOutcome) -> str:
+    """A run's label, and how it ended when it did not complete (a fall has its line)."""
+    label = run_label(outcome.scenario)
+    if outcome.status in ("diverged", "interrupted", "robot_fault"):
+        return f"{label} ({outcome.status} at {outcome.simulated_s:.2f} s)"
+    return label
