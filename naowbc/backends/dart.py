@@ -14,7 +14,9 @@ Choices, and why:
   its envelope at the joint's speed, by backward Euler: a command inside the envelope at
   the step's start and end speeds is applied as it is; where the envelope binds, each
   motor gives the envelope's bound at the end speed that the robot's dynamics predict
-  with the loaded ground contacts held (:mod:`naowbc.backends.motor_step`). Evaluated
+  with the loaded ground contacts held and the joints that it drives into their end
+  stops held there (:mod:`naowbc.backends.motor_step`), re-stepped with the torque
+  clipped where DART's real end speed still leaves it outside. Evaluated
   at the start speed, the bound overshoots on NAO's light links, whose back-EMF time
   constant ``J / b`` is below the step (a forearm about its own axis: 0.35 ms), and
   the joint chatters from step to step (the kick's elbow yaw went from −2 to +18 rad/s
