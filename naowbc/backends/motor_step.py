@@ -90,10 +90,11 @@ class StepDynamics:
     friction and end stops, DART's joint impulses over the step) stand in for this step's,
     but at an end stop (a joint within :data:`AT_STOP_RAD` of its limit ``lower`` /
     ``upper``): a stop is a one-sided constraint, not a force. Taken as a force, the
-    impulse of a hard stop (an arm swung into it) throws the light link off the stop in
-    the prediction, and the motor's bound at that predicted speed then drives it back
-    into the stop (measured in the kick: an elbow roll at −9 rad/s for one step, 1.4 times
-    its no-load speed); :meth:`holding_stops` holds such a joint at its stop instead.
+    impulse of a hard stop (an arm swung into it) throws the link off the stop in the
+    prediction, and the motors' bounds at the speeds so predicted are wrong (measured in
+    the kick: when the shoulder pitch hit its stop, the elbow roll was flung to −10 rad/s
+    in one step, 1.55 times its no-load speed). :meth:`holding_stops` holds a joint that
+    the law drives into its stop at the stop instead.
     """
 
     def __init__(
