@@ -197,9 +197,9 @@ def test_a_link_pulled_off_its_end_stop_after_an_impact_gets_its_motors_full_tor
     The motor gives the most its envelope allows at the step's end speed, every step,
     from the first on: within the Coulomb friction τ_c (at the stop the prediction takes
     no joint constraint force, so it misses the step's friction, at most τ_c; off the stop
-    it takes the last step's; measured 0.0055 N·m on the first step, 1.2e-5 after). Taken as a force, the impact's stop impulse threw the
-    forearm off the stop in the prediction, and the law gave 0.16 and 1.09 N·m on the
-    first step instead of 2.03.
+    it takes the last step's; measured 0.0055 N·m on the first step, 1.2e-5 after). Taken
+    as a force, the impact's stop impulse threw the forearm off the stop in the
+    prediction, and the law gave 0.16 and 1.09 N·m on the first step instead of 2.03.
     """
     arm = only_joint("RElbowRoll")
     motors = joint_motors(PROFILES["v5"], arm.joint_names)

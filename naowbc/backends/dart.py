@@ -246,7 +246,7 @@ class DartBackend(OnDartWorld, Backend):
         )
         self._advance(motor, pushes)
         motor, _ = restep_into_envelope(
-            motors, sim, saved, motor, idx, self._no_current_limit,
+            motors, sim, saved, motor, idx, start, self._no_current_limit,
             lambda torque: self._advance(torque, pushes),
         )  # fmt: skip
         return motor

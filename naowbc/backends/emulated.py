@@ -641,7 +641,7 @@ class EmulatedBackend(OnDartWorld, Backend):
         # step's real end speed (DART's contact and friction solve, a gear engaging in its
         # play) may leave it outside: then the step is taken again with it clipped there.
         motor, restepped = restep_into_envelope(
-            motors, self.sim, saved, motor, idx, limit,
+            motors, self.sim, saved, motor, idx, qd, limit,
             lambda torque: self._advance_with(torque, qd),
         )  # fmt: skip
         self._loaded_contacts = loaded if restepped is None else restepped

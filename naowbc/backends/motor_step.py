@@ -45,8 +45,9 @@ TORQUE_MOTOR_ROUNDS = 4
 # through by a few mrad (the controller's LIMIT_MARGIN_RAD is the same 1 mrad).
 AT_STOP_RAD = 1e-3
 # Re-steps a physics step may take to bring its torque inside the envelope at its real end
-# speed (:func:`restep_into_envelope`): a re-step's own end speed moves a little, and one
-# re-step left up to 0.002 N·m outside in the kick; they settle in one or two more.
+# speed (:func:`restep_into_envelope`): a re-step's own end speed moves a little, and a
+# single re-step left 0.0007 N·m outside in a kick swung in 0.20 s and up to 0.93 N·m in
+# falling emulated runs; with up to four, no run of the ninth session had any left.
 ENVELOPE_RESTEPS = 4
 
 __all__ = [
@@ -218,20 +219,20 @@ def restep_into_envelope(
     saved: tuple[np.ndarray, ...],
     torque: np.ndarray,
     dofs: np.ndarray,
+    start: np.ndarray,
     limit: np.ndarray,
     advance: Callable[[np.ndarray], T],
 ) -> tuple[np.ndarray, T | None]:
     """The torque of the step just taken, re-stepped until it lies inside the envelope.
 
-    The step from the state ``saved`` was just taken with ``torque`` on the motors'
-    skeleton dofs ``dofs``. Where the step's real end speed (DART's contact and friction
-    solve) leaves it outside the envelope (clipped to ``±limit``) at every speed of the
-    step, the motor could not have given it: the step is undone and taken again by
-    ``advance`` with the torque clipped there, and again while that step's end speed
-    leaves it outside, at most :data:`ENVELOPE_RESTEPS` times. Returns the torque and the
-    last re-step's ``advance`` result (None if the first step stood).
+    The step from the state ``saved`` (the motors' skeleton dofs ``dofs`` at the speeds
+    ``start``) was just taken with ``torque``. Where the step's real end speed (DART's
+    contact and friction solve) leaves it outside the envelope (clipped to ``±limit``) at
+    every speed of the step, the motor could not have given it: the step is undone and
+    taken again by ``advance`` with the torque clipped there, and again while that step's
+    end speed leaves it outside, at most :data:`ENVELOPE_RESTEPS` times. Returns the torque
+    and the last re-step's ``advance`` result (None if the first step stood).
     """
-    start = saved[1][dofs]  # DartWorld.save: (positions, velocities, ...)
     result: T | None = None
     for _ in range(ENVELOPE_RESTEPS):
         lower, upper = motors.torque_bounds_over_step(start, world.velocities[dofs])
