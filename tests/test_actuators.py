@@ -96,11 +96,18 @@ def only_joint(name: str):
     return load_model(URDF, locked, locked)
 
 
-def stand(nao, motors: JointMotors | None, joint_speed: float = 0.0) -> DartBackend:
-    """The NAO on a stand: torso welded 0.5 m up, gravity on, its joints at ``joint_speed``."""
+def stand(
+    nao, motors: JointMotors | None, joint_speed: float = 0.0, joint_angle: float | None = None
+) -> DartBackend:
+    """The NAO on a stand: torso welded 0.5 m up, gravity on, its joints at ``joint_speed``.
+
+    Its joints at 0, or at ``joint_angle`` (rad) if given.
+    """
     backend = DartBackend(nao, motors=motors)
     q = nao.neutral()
     q[2] += 0.5
+    if joint_angle is not None:
+        q[7:] = joint_angle
     v = np.zeros(nao.nv)
     v[6:] = joint_speed
     backend.skeleton.getRootJoint().setActuatorType(dart.dynamics.ActuatorType.LOCKED)
@@ -205,13 +212,7 @@ def test_a_link_pulled_off_its_end_stop_after_an_impact_gets_its_motors_full_tor
     motors = joint_motors(PROFILES["v5"], arm.joint_names)
     lower = arm.position_limits[0][0]
     for impact_speed in (-6.0, -3.0):
-        backend = stand(arm, motors)
-        q = arm.neutral()
-        q[2] += 0.5  # as stand() has it, the forearm on its stop
-        q[7] = lower
-        v = np.zeros(arm.nv)
-        v[6] = impact_speed
-        backend.reset(q, v)
+        backend = stand(arm, motors, joint_speed=impact_speed, joint_angle=lower)
         obs = backend.step(TorqueCommand(np.array([0.0])), DT)
         assert abs(obs.v[6]) < 1e-6  # rad/s: the stop took the impact
         for _ in range(4):

@@ -130,8 +130,7 @@ class DartBackend(OnDartWorld, Backend):
         self._has_rotors = bool(rotors.any())
         self._viscous = np.zeros(nao.na) if motors is None else motors.viscous_friction_nms
         self._damping = self._viscous + self._rotor_damping  # the joints' implicit damping
-        for i, name in enumerate(nao.joint_names):
-            joint = self.skeleton.getJoint(name)
+        for i, joint in enumerate(joints):
             if motors is not None:
                 joint.setCoulombFriction(0, float(motors.coulomb_friction_nm[i]))
             if motors is not None or self._has_rotors:
@@ -235,7 +234,7 @@ class DartBackend(OnDartWorld, Backend):
         jacobian = sim.contact_jacobian(sim.loaded_ground_contacts())
         motor = backward_euler_torques(
             motors,
-            self._step_dynamics(start, tau, jacobian),
+            self._step_dynamics(start),
             jacobian,
             tau,
             self._no_law_damping,
@@ -251,15 +250,14 @@ class DartBackend(OnDartWorld, Backend):
         )  # fmt: skip
         return motor
 
-    def _step_dynamics(self, qd: np.ndarray, tau: np.ndarray, jacobian: np.ndarray) -> StepDynamics:
+    def _step_dynamics(self, qd: np.ndarray) -> StepDynamics:
         """This step's dynamics at the joint speeds ``qd``, the joints' damping implicit.
 
         DART integrates each joint's damping ``d`` (viscous friction, and the rotor's
         ``J_a / dt``) at the end speed, ``−d (q̇ + dt a)``; the rotor's explicit half
         ``+J_a q̇ / dt`` cancels its ``−J_a q̇ / dt``. The last step's joint constraint
-        forces stand in for this step's, but at an end stop, where a joint that the
-        command ``tau`` drives into its stop (the contacts of ``jacobian`` held) is held
-        there (:class:`~naowbc.backends.motor_step.StepDynamics`).
+        forces stand in for this step's, but at an end stop
+        (:class:`~naowbc.backends.motor_step.StepDynamics`).
         """
         skeleton, idx, dt = self.sim.skeleton, self._joint_dofs, self._dt
         mass = np.array(skeleton.getMassMatrix())
@@ -273,9 +271,8 @@ class DartBackend(OnDartWorld, Backend):
             if joint.getActuatorType() != locked
             for i in range(joint.getNumDofs())
         ], dtype=int)  # fmt: skip
-        dynamics = StepDynamics(
+        return StepDynamics(
             mass, force, idx, moving,
             np.asarray(skeleton.getJointConstraintImpulses())[idx] / dt,
             self.sim.positions[idx], self._lower_stop, self._upper_stop,
         )  # fmt: skip
-        return dynamics.holding_stops(tau, self._no_law_damping, jacobian)

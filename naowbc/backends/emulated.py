@@ -629,8 +629,7 @@ class EmulatedBackend(OnDartWorld, Backend):
         for attempt in range(2):
             jacobian = self.sim.contact_jacobian(contacts)
             motor = backward_euler_torques(
-                self.servos.motors, dynamics.holding_stops(explicit, implicit, jacobian),
-                jacobian, explicit, implicit, qd, limit, h,
+                self.servos.motors, dynamics, jacobian, explicit, implicit, qd, limit, h,
             )  # fmt: skip
             loaded = self._advance_with(motor, qd)
             if attempt == 1 or contact_keys(loaded) == contact_keys(contacts):

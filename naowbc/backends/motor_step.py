@@ -95,7 +95,7 @@ class StepDynamics:
     prediction, and the motors' bounds at the speeds so predicted are wrong (measured in
     the kick: when the shoulder pitch hit its stop, the elbow roll was flung to −10 rad/s
     in one step, 1.55 times its no-load speed). :meth:`holding_stops` holds a joint that
-    the law drives into its stop at the stop instead.
+    the law drives into its stop at the stop instead (:func:`backward_euler_torques`).
     """
 
     def __init__(
@@ -116,18 +116,12 @@ class StepDynamics:
         self.force = force.copy()
         self.force[joints] += np.where(self._at_lower | self._at_upper, 0.0, constraint_force)
 
-    def holding_stops(
-        self, explicit: np.ndarray, implicit: np.ndarray, jacobian: np.ndarray
-    ) -> StepDynamics:
-        """These dynamics with the joints that the law drives into their stops held there.
+    def holding_stops(self, acc: np.ndarray) -> StepDynamics:
+        """These dynamics with the joints that ``acc`` drives into their stops held there.
 
-        The law ``τ = explicit − implicit a``, predicted without the stops with the contacts
-        of ``jacobian`` held; ``self`` if no joint is driven into its stop.
+        ``acc`` the motor joints' acceleration predicted with these dynamics (the stops
+        free); ``self`` if no joint is driven into its stop.
         """
-        at_stop = self._at_lower | self._at_upper
-        if not at_stop.any():
-            return self
-        acc = self.acceleration(explicit, implicit, jacobian)
         into = (self._at_lower & (acc < 0.0)) | (self._at_upper & (acc > 0.0))
         if not into.any():
             return self
@@ -172,7 +166,9 @@ def backward_euler_torques(
     ``[−τ_s − b ω, τ_s − b ω]`` clipped to ``±limit`` (the servos' stiffness; ``inf`` for
     none). A joint whose torque leaves the envelope takes that bound as its law, implicit
     where the bound is the motor's line, ``τ_s − b q̇ − h b a``, and the step is predicted
-    again. The bounds are chosen at the start speed; with ``rounds`` > 1 they are chosen
+    again. A joint that the law drives into its end stop is held there
+    (:meth:`StepDynamics.holding_stops`). The bounds are chosen at the start speed; with
+    ``rounds`` > 1 they are chosen
     again at the predicted end speed, the command's torque there against the envelope
     there, until no joint changes (a joint can sit on a kink between the command and a
     bound). The torque is then clipped into the envelope at a speed between the start
@@ -180,6 +176,10 @@ def backward_euler_torques(
     """
     stall, emf = motors.stall_torque_nm, motors.back_emf_damping_nms
     acc = dynamics.acceleration(explicit, implicit, jacobian)
+    held = dynamics.holding_stops(acc)
+    if held is not dynamics:
+        dynamics = held
+        acc = dynamics.acceleration(explicit, implicit, jacobian)
     piece = np.zeros(qd.shape)  # per joint: 0 the command, +1 the upper, -1 the lower bound
     law_e, law_i = explicit, implicit
     speed = qd  # where the bounds are chosen: the start speed, then the predicted end speed

@@ -89,11 +89,10 @@ CONTROL_PERIOD_S = 0.010  # DCM cycle on V4/V5 (§6)
 VERSIONS = ("v4", "v5")
 RETRY_S = 0.002  # between reads of a cycle not published yet (each one costs the robot too)
 CHARGE_WARNING = 0.2  # warn below 20 % battery
-# libqi's errors for a call that the session's end cut short (a closing NAOqi unregisters
-# its services first: "Service removed"), seen before the disconnected signal arrives
-# libqi's messages for a call whose session is gone. "could not be handled" is its answer to
-# a call sent while the session is closing, before isConnected() turns False (seen in the
-# served-robot test under load).
+# libqi's errors for a call that the session's end cut short, seen before the disconnected
+# signal arrives: a closing NAOqi unregisters its services first ("Service removed"), and
+# answers a call sent while it closes, before isConnected() turns False, with "could not
+# be handled" (seen in the served-robot test under load).
 LOST_CONNECTION_MESSAGES = (
     "service removed",
     "not connected",
